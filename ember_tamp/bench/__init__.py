@@ -1,0 +1,1 @@
+"""Benchmarks behind ``ember-tamp bench``: each one times a naive baseline in the same run."""
