@@ -1,0 +1,328 @@
+"""Oracle controllers for the 14 skills, and the scripted marker re-orientation.
+
+The oracles read the simulator's privileged state (poses, joint positions) and act only through
+the paper's 5-D action, like any other executor. They exist to prove the scene (every skill can
+be done through that action space, every predicate flips) and as the ``oracle`` reference row in
+evaluations. They never produce training data for a learned skill, and are never one.
+
+A controller is a generator of actions: it reads the scene when it is resumed, so it reacts to
+what happened since its last action. :func:`run` drives one for at most a step budget.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+
+import numpy as np
+import pybullet as p
+
+from sim import assets, truth
+from sim.scene import DeskScene
+
+Controller = Iterator[np.ndarray]
+OPEN, CLOSE = 0.0, 1.0
+SAFE_Z = 0.24  # above the drawers' walls, the chest and the cabinet's walls
+
+
+def _action(scene: DeskScene, target: np.ndarray, yaw: float, grip: float) -> np.ndarray:
+    r = scene.cfg.robot
+    delta = np.clip((target - scene.target_pos) * 100.0, -r.max_translation_cm, r.max_translation_cm)
+    dyaw = float(np.clip(yaw - scene.target_yaw, -r.max_rotation, r.max_rotation))
+    return np.array([*delta, dyaw, grip])
+
+
+def go(scene: DeskScene, target: np.ndarray | tuple[float, ...], yaw: float, grip: float, tol: float = 0.01,
+       max_steps: int = 30, speed_cm: float | None = None) -> Controller:
+    """Move the end-effector to ``target`` (and ``yaw``), holding the gripper command.
+
+    Ends when the hand is there, or when it has stopped moving short of it (blocked).
+    """
+    target = np.asarray(target, dtype=float)
+    last = None
+    still = 0
+    for _ in range(max_steps):
+        a = _action(scene, target, yaw, grip)
+        if speed_cm is not None:
+            a[:3] = np.clip(a[:3], -speed_cm, speed_cm)
+        yield a
+        ee, _ = scene.ee_pose()
+        commanded = np.allclose(scene.target_pos, np.clip(target, *_ws(scene)), atol=1e-4)
+        if commanded and abs(scene.target_yaw - yaw) < 1e-3:
+            if np.linalg.norm(ee - scene.target_pos) < tol:
+                return
+            still = still + 1 if last is not None and np.linalg.norm(ee - last) < 0.0015 else 0
+            if still >= 3:
+                return
+        last = ee
+
+
+def _ws(scene: DeskScene) -> tuple[np.ndarray, np.ndarray]:
+    w = scene.cfg.robot.workspace
+    return np.array(w.low), np.array(w.high)
+
+
+def wait(scene: DeskScene, n: int, grip: float) -> Controller:
+    for _ in range(n):
+        yield np.array([0.0, 0.0, 0.0, 0.0, grip])
+
+
+def _above(xyz: np.ndarray, z: float) -> np.ndarray:
+    return np.array([xyz[0], xyz[1], z])
+
+
+def _shape(scene: DeskScene, name: str) -> np.ndarray:
+    """The item's surface points in the world frame (mesh vertices, or a marker's ends)."""
+    item = scene.items[name]
+    pos, orn = scene.pose(item.body)
+    rot = np.array(p.getMatrixFromQuaternion(orn.tolist())).reshape(3, 3)
+    if item.model is not None:
+        local = assets.object_vertices(item.model, scene.cfg.items.max_extent)
+    else:
+        m = scene.cfg.marker
+        ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+        ring = np.stack([m.radius * np.cos(ang), m.radius * np.sin(ang), np.zeros_like(ang)], 1)
+        local = np.concatenate([ring + [0, 0, m.length / 2], ring - [0, 0, m.length / 2]])
+    return local @ rot.T + pos
+
+
+def _pinch(points: np.ndarray, yaws: np.ndarray) -> tuple[float, np.ndarray]:
+    """The yaw whose finger-closing axis spans the least of the points, and the centre there."""
+    best = None
+    for yaw in yaws:
+        across = np.array([-np.sin(yaw), np.cos(yaw)])  # the fingers close along the hand's y axis
+        along = np.array([np.cos(yaw), np.sin(yaw)])
+        a, b = points[:, :2] @ across, points[:, :2] @ along
+        width = a.max() - a.min()
+        if best is None or width < best[0] - 1e-4:
+            mid = across * (a.max() + a.min()) / 2 + along * (b.max() + b.min()) / 2
+            best = (width, float(yaw), mid)
+    assert best is not None
+    return best[1], best[2]
+
+
+# -- grasp ------------------------------------------------------------------------------------
+
+
+def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Controller:
+    """Pick up one item resting at ``location`` (the first of ``targets`` still there)."""
+    names = [t for t in targets if truth.location_of(scene, t) == location] or [
+        n for n in scene.items if truth.location_of(scene, n) == location
+    ]
+    if not names:
+        return
+
+    # In clutter, take the item farthest from the others (the easiest to pinch alone).
+    def clearance(n: str) -> float:
+        pos = scene.pose(scene.items[n].body)[0]
+        others = [scene.pose(scene.items[o].body)[0] for o in scene.items if o != n]
+        return min((float(np.linalg.norm((pos - q)[:2])) for q in others), default=1.0)
+
+    name = max(names, key=clearance)
+    points = _shape(scene, name)
+    # In a drawer the hand's long side must lie across it (along y), clear of the front panel.
+    span = 0.35 if location != "desk" else np.pi / 2
+    yaw, mid = _pinch(points, np.linspace(-span, span, 25))
+    low, high = points[:, 2].min(), points[:, 2].max()
+    grasp_z = max(low + min(0.016, (high - low) / 2), low + 0.008)
+    center = np.array([mid[0], mid[1], grasp_z])
+    yield from go(scene, _above(center, SAFE_Z), yaw, OPEN)
+    yield from go(scene, _above(center, high + 0.05), yaw, OPEN, tol=0.006)
+    yield from go(scene, center, yaw, OPEN, tol=0.004, speed_cm=2.0)
+    for a in wait(scene, 6, CLOSE):
+        yield a
+        if scene.grasp is not None:
+            break
+    yield from wait(scene, 2, CLOSE)
+    yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, CLOSE, tol=0.03)
+
+
+# -- place ------------------------------------------------------------------------------------
+
+
+def _free_spot(scene: DeskScene, location: str, held: str) -> np.ndarray:
+    cfg = scene.cfg
+    others = [scene.pose(i.body)[0][:2] for n, i in scene.items.items() if n != held]
+    if location == "desk":
+        r = cfg.desk.region
+        grid = [np.array([x, y]) for x in np.linspace(r.low[0] + 0.03, r.high[0] - 0.03, 5)
+                for y in np.linspace(r.low[1] + 0.03, r.high[1] - 0.03, 7)]
+        z = 0.0
+    elif location == "cabinet":
+        (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
+        grid = [np.array([kx + dx, ky + dy]) for dx in (-0.06, 0.0, 0.06) for dy in (-0.05, 0.0, 0.05)]
+        z = 0.0
+    else:
+        dr = cfg.chest.drawer
+        ys = (-0.07, -0.03) if location == "left-drawer" else (-0.06, 0.0, 0.06)
+        grid = [np.array(scene.drawer_point(location, (x, y, 0))[:2]) for x in (0.05, 0.10) for y in ys]
+        z = dr.bottom_z
+    best = max(grid, key=lambda g: min((float(np.linalg.norm(g - o)) for o in others), default=1.0))
+    return np.array([best[0], best[1], z])
+
+
+def place(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Controller:
+    """Put the held item down at ``location``."""
+    if scene.grasp is None or scene.grasp.item is None:
+        return
+    held = scene.grasp.item
+    spot = _free_spot(scene, location, held)
+    lo, hi = scene.aabb(scene.items[held].body)
+    ee, _ = scene.ee_pose()
+    below = ee[2] - lo[2]  # how far the item hangs below the fingertips
+    release_z = spot[2] + below + 0.015
+    yaw = scene.target_yaw
+    yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, CLOSE, tol=0.03)
+    yield from go(scene, _above(spot, SAFE_Z), yaw, CLOSE, tol=0.02)
+    yield from go(scene, _above(spot, release_z), yaw, CLOSE, tol=0.006, speed_cm=2.5)
+    yield from wait(scene, 4, OPEN)
+    yield from go(scene, _above(spot, SAFE_Z), yaw, OPEN, tol=0.03)
+
+
+# -- drawers ------------------------------------------------------------------------------------
+
+
+def _handle(scene: DeskScene, drawer: str) -> np.ndarray:
+    c, h = scene.cfg.chest, scene.cfg.handle
+    return np.array(scene.drawer_point(drawer, (-c.wall - h.knob_standoff, 0.0, h.knob_height)))
+
+
+def open_drawer(scene: DeskScene, drawer: str) -> Controller:
+    """Grasp the drawer's knob from above and pull it out."""
+    handle = _handle(scene, drawer)
+    yaw = 0.0  # the hand's long side along the chest
+    yield from go(scene, _above(handle, SAFE_Z), yaw, OPEN)
+    yield from go(scene, _above(handle, handle[2] + 0.05), yaw, OPEN, tol=0.006)
+    yield from go(scene, handle, yaw, OPEN, tol=0.004, speed_cm=2.0)
+    for a in wait(scene, 6, CLOSE):
+        yield a
+        if scene.grasp is not None:
+            break
+    pulled = handle - np.array([scene.cfg.chest.drawer.travel, 0, 0])
+    yield from go(scene, pulled, yaw, CLOSE, tol=0.01, speed_cm=2.5)
+    yield from wait(scene, 2, OPEN)
+    yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, OPEN, tol=0.03)
+
+
+def close_drawer(scene: DeskScene, drawer: str) -> Controller:
+    """Push the drawer in by its handle, fingers closed."""
+    handle = _handle(scene, drawer)
+    start = handle - np.array([0.03, 0, 0.0])
+    yield from go(scene, _above(start, SAFE_Z), 0.0, CLOSE)
+    yield from go(scene, start, 0.0, CLOSE, tol=0.006)
+    closed = _handle_closed(scene, drawer) + np.array([0.0, 0, 0])
+    yield from go(scene, closed - np.array([0.012, 0, 0]), 0.0, CLOSE, tol=0.01, speed_cm=3.0)
+    yield from go(scene, scene.target_pos - np.array([0.05, 0, 0]), 0.0, CLOSE, tol=0.02)
+    yield from go(scene, _above(scene.target_pos, SAFE_Z), 0.0, OPEN, tol=0.03)
+
+
+def _handle_closed(scene: DeskScene, drawer: str) -> np.ndarray:
+    c, h = scene.cfg.chest, scene.cfg.handle
+    return np.array([c.front_x - c.wall - h.knob_standoff, c.drawer.centers_y[drawer], h.knob_height])
+
+
+# -- cabinet ----------------------------------------------------------------------------------
+
+
+def _door_handle(scene: DeskScene, angle: float) -> np.ndarray:
+    """Where the door's handle bar is when the door stands at ``angle``."""
+    cab, h = scene.cfg.cabinet, scene.cfg.handle
+    (kx, ky), (_, hy) = cab.center, cab.half_size
+    y, z = -2 * hy + 0.02, cab.wall + h.standoff
+    return np.array([kx, ky + hy + y * np.cos(angle) + z * np.sin(angle), cab.height - y * np.sin(angle) + z * np.cos(angle)])
+
+
+def _turn(scene: DeskScene, start: float, end: float, steps: int) -> Controller:
+    for angle in np.linspace(start, end, steps)[1:]:
+        yield from go(scene, _door_handle(scene, float(angle)), 0.0, CLOSE, tol=0.02, max_steps=4)
+
+
+def open_cabinet(scene: DeskScene) -> Controller:
+    """Grasp the door's handle and lift it along its arc until it falls open past vertical."""
+    handle = _door_handle(scene, scene.location_q("cabinet"))
+    yield from go(scene, _above(handle, SAFE_Z + 0.06), 0.0, OPEN)
+    yield from go(scene, _above(handle, handle[2] + 0.05), 0.0, OPEN, tol=0.006)
+    yield from go(scene, handle, 0.0, OPEN, tol=0.004, speed_cm=2.0)
+    for a in wait(scene, 6, CLOSE):
+        yield a
+        if scene.grasp is not None:
+            break
+    yield from _turn(scene, scene.location_q("cabinet"), 1.70, 12)
+    yield from wait(scene, 3, OPEN)
+    yield from go(scene, scene.target_pos + np.array([0, -0.08, 0.02]), 0.0, OPEN, tol=0.03)
+
+
+def close_cabinet(scene: DeskScene) -> Controller:
+    """Grasp the open door's handle and lower it along its arc."""
+    angle = scene.location_q("cabinet")
+    handle = _door_handle(scene, angle)
+    yield from go(scene, handle + np.array([0, -0.06, 0.05]), 0.0, OPEN)
+    yield from go(scene, handle + np.array([0, 0, 0.05]), 0.0, OPEN, tol=0.006)
+    yield from go(scene, handle, 0.0, OPEN, tol=0.004, speed_cm=2.0)
+    for a in wait(scene, 6, CLOSE):
+        yield a
+        if scene.grasp is not None:
+            break
+    yield from _turn(scene, angle, 0.15, 12)
+    yield from wait(scene, 3, OPEN)
+    yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.06), 0.0, OPEN, tol=0.03)
+
+
+# -- marker -----------------------------------------------------------------------------------
+
+
+def insert_marker(scene: DeskScene, targets: tuple[str, ...] = ()) -> Controller:
+    """Lower the vertical marker in the gripper into the holder and let go."""
+    if scene.grasp is None or scene.grasp.item is None:
+        return
+    marker = scene.items[scene.grasp.item]
+    hpos, _ = scene.pose(scene.holder)
+    lo, _ = scene.aabb(marker.body)
+    ee, _ = scene.ee_pose()
+    below = ee[2] - lo[2]
+    yaw = scene.target_yaw
+    floor = hpos[2] + 0.008
+    yield from go(scene, _above(hpos, max(SAFE_Z, floor + below + 0.08)), yaw, CLOSE, tol=0.01)
+    yield from go(scene, _above(hpos, floor + below + 0.06), yaw, CLOSE, tol=0.004, speed_cm=2.0)
+    yield from go(scene, _above(hpos, floor + below + 0.012), yaw, CLOSE, tol=0.004, speed_cm=1.5)
+    yield from wait(scene, 3, OPEN)
+    yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.05), yaw, OPEN, tol=0.03)
+
+
+# -- registry ---------------------------------------------------------------------------------
+
+ORACLES: dict[str, Callable[[DeskScene, tuple[str, ...]], Controller]] = {
+    "grasp-from-desk": lambda s, t: grasp(s, "desk", t),
+    "grasp-from-left-drawer": lambda s, t: grasp(s, "left-drawer", t),
+    "grasp-from-right-drawer": lambda s, t: grasp(s, "right-drawer", t),
+    "place-on-desk": lambda s, t: place(s, "desk", t),
+    "place-in-cabinet": lambda s, t: place(s, "cabinet", t),
+    "place-in-left-drawer": lambda s, t: place(s, "left-drawer", t),
+    "place-in-right-drawer": lambda s, t: place(s, "right-drawer", t),
+    "open-left-drawer": lambda s, t: open_drawer(s, "left-drawer"),
+    "open-right-drawer": lambda s, t: open_drawer(s, "right-drawer"),
+    "open-cabinet": lambda s, t: open_cabinet(s),
+    "close-left-drawer": lambda s, t: close_drawer(s, "left-drawer"),
+    "close-right-drawer": lambda s, t: close_drawer(s, "right-drawer"),
+    "close-cabinet": lambda s, t: close_cabinet(s),
+    "insert-marker": lambda s, t: insert_marker(s, t),
+}
+"""One oracle controller per PDDL action of domain/ember.pddl."""
+
+
+def run(scene: DeskScene, controller: Controller, max_steps: int = 100,
+        on_step: Callable[[np.ndarray], None] | None = None) -> int:
+    """Step the scene with a controller's actions until it ends or ``max_steps``; return steps."""
+    steps = 0
+    for action in controller:
+        if steps >= max_steps:
+            break
+        scene.step(action)
+        steps += 1
+        if on_step is not None:
+            on_step(action)
+    return steps
+
+
+def settle_physics(scene: DeskScene, n: int = 60) -> None:
+    for _ in range(n):
+        p.stepSimulation(physicsClientId=scene.client)
