@@ -85,17 +85,54 @@ def _shape(scene: DeskScene, name: str) -> np.ndarray:
     return local @ rot.T + pos
 
 
-def _pinch(points: np.ndarray, yaws: np.ndarray) -> tuple[float, np.ndarray]:
-    """The yaw whose finger-closing axis spans the least of the points, and the centre there."""
+HAND_HALF = (0.035, 0.105)  # the hand's footprint: half its thickness, half its length (finger axis)
+
+
+def _keep_out(scene: DeskScene) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Boxes (x-y) the hand must not cover when it reaches down to the desk."""
+    cfg = scene.cfg
+    ch, dr, h = cfg.chest, cfg.chest.drawer, cfg.handle
+    boxes = [(np.array([ch.front_x, -ch.half_width]), np.array([ch.front_x + ch.depth, ch.half_width]))]
+    for drawer, y in dr.centers_y.items():
+        front = ch.front_x - scene.location_q(drawer) - ch.wall - h.knob_standoff - h.radius - 0.01
+        half = dr.inner_half_width + ch.wall
+        boxes.append((np.array([front, y - half]), np.array([ch.front_x, y + half])))
+    (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
+    boxes.append((np.array([kx - hx, ky - hy]), np.array([kx + hx, ky + hy])))
+    return boxes
+
+
+def _footprint_clear(center: np.ndarray, yaw: float, boxes: list[tuple[np.ndarray, np.ndarray]]) -> float:
+    """How far (m) the hand's footprint stays from the nearest keep-out box (negative: overlap)."""
+    along, across = np.array([np.cos(yaw), np.sin(yaw)]), np.array([-np.sin(yaw), np.cos(yaw)])
+    corners = [center + sa * HAND_HALF[0] * along + sb * HAND_HALF[1] * across for sa in (-1, 1) for sb in (-1, 1)]
+    pts = np.array(corners + [center + t * across * HAND_HALF[1] for t in np.linspace(-1, 1, 5)])
+    gap = np.inf
+    for lo, hi in boxes:
+        outside = np.maximum(np.maximum(lo - pts, pts - hi), 0.0)
+        d = np.linalg.norm(outside, axis=1)
+        inside = np.all((pts >= lo) & (pts <= hi), axis=1)
+        gap = min(gap, float(np.min(np.where(inside, -1.0, d))))
+    return gap
+
+
+def _pinch(points: np.ndarray, yaws: np.ndarray,
+           keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None) -> tuple[float, np.ndarray]:
+    """The yaw whose finger-closing axis spans the least of the points, and the centre there.
+
+    With ``keep_out``, yaws whose hand footprint comes within 1 cm of a box lose to any that do not.
+    """
     best = None
     for yaw in yaws:
         across = np.array([-np.sin(yaw), np.cos(yaw)])  # the fingers close along the hand's y axis
         along = np.array([np.cos(yaw), np.sin(yaw)])
         a, b = points[:, :2] @ across, points[:, :2] @ along
         width = a.max() - a.min()
-        if best is None or width < best[0] - 1e-4:
-            mid = across * (a.max() + a.min()) / 2 + along * (b.max() + b.min()) / 2
-            best = (width, float(yaw), mid)
+        mid = across * (a.max() + a.min()) / 2 + along * (b.max() + b.min()) / 2
+        blocked = keep_out is not None and _footprint_clear(mid, float(yaw), keep_out) < 0.01
+        key = (blocked, round(float(width), 4))
+        if best is None or key < best[0]:
+            best = (key, float(yaw), mid)
     assert best is not None
     return best[1], best[2]
 
@@ -120,8 +157,10 @@ def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Con
     name = max(names, key=clearance)
     points = _shape(scene, name)
     # In a drawer the hand's long side must lie across it (along y), clear of the front panel.
-    span = 0.35 if location != "desk" else np.pi / 2
-    yaw, mid = _pinch(points, np.linspace(-span, span, 25))
+    if location == "desk":
+        yaw, mid = _pinch(points, np.linspace(-np.pi / 2, np.pi / 2, 25), _keep_out(scene))
+    else:
+        yaw, mid = _pinch(points, np.linspace(-0.35, 0.35, 15))
     low, high = points[:, 2].min(), points[:, 2].max()
     grasp_z = max(low + min(0.016, (high - low) / 2), low + 0.008)
     center = np.array([mid[0], mid[1], grasp_z])
@@ -286,6 +325,53 @@ def insert_marker(scene: DeskScene, targets: tuple[str, ...] = ()) -> Controller
     yield from go(scene, _above(hpos, floor + below + 0.012), yaw, CLOSE, tol=0.004, speed_cm=1.5)
     yield from wait(scene, 3, OPEN)
     yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.05), yaw, OPEN, tol=0.03)
+
+
+def reorient_marker(scene: DeskScene, max_steps: int = 80) -> Controller:
+    """The scripted re-orientation before insert-marker: turn the held marker upright.
+
+    The paper's robot pivots the marker against the desk's edge. Here the robot puts the marker
+    down, picks it up again near one end, relaxes its grip so the marker swings down about the
+    pinch point under gravity, and grips it firmly again once it hangs vertically. Like the
+    paper's, this skill is scripted (it reads the marker's pose); it is not learned.
+    """
+    if scene.grasp is None or scene.grasp.item is None or scene.items[scene.grasp.item].kind != "marker":
+        return
+    name = scene.grasp.item
+    if _upright(scene, name):
+        return
+    yield from place(scene, "desk")
+    pos, orn = scene.pose(scene.items[name].body)
+    axis = np.array(p.getMatrixFromQuaternion(orn.tolist())).reshape(3, 3)[:, 2]
+    horizontal = axis[:2] / max(np.linalg.norm(axis[:2]), 1e-6)
+    end = pos[:2] + horizontal * (scene.cfg.marker.length / 2 - 0.02)
+    yaw = float(np.arctan2(horizontal[1], horizontal[0]))
+    yaw = (yaw + np.pi / 2) % np.pi - np.pi / 2  # the same pinch, within the wrist's range
+    target = np.array([end[0], end[1], max(pos[2], 0.012)])
+    yield from go(scene, _above(target, SAFE_Z), yaw, OPEN)
+    yield from go(scene, target, yaw, OPEN, tol=0.004, speed_cm=2.0)
+    for a in wait(scene, 6, CLOSE):
+        yield a
+        if scene.grasp is not None:
+            break
+    if scene.grasp is None:
+        return
+    yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.06), yaw, CLOSE, tol=0.02)
+    scene.loosen()
+    body = scene.items[name].body
+    p.changeDynamics(body, -1, angularDamping=2.0, physicsClientId=scene.client)
+    for _ in range(12):
+        yield np.array([0.0, 0.0, 0.0, 0.0, CLOSE])
+        if _upright(scene, name, degrees=8):
+            break
+    p.changeDynamics(body, -1, angularDamping=0.04, physicsClientId=scene.client)
+    scene.tighten()
+
+
+def _upright(scene: DeskScene, name: str, degrees: float = 15) -> bool:
+    _, orn = scene.pose(scene.items[name].body)
+    axis = np.array(p.getMatrixFromQuaternion(orn.tolist())).reshape(3, 3)[:, 2]
+    return bool(abs(axis[2]) > np.cos(np.radians(degrees)))
 
 
 # -- registry ---------------------------------------------------------------------------------

@@ -159,12 +159,39 @@ class DeskScene:
             p.stepSimulation(physicsClientId=self.client)
 
     def set_location(self, location: str, q: float) -> None:
-        """Set a drawer's slide (metres) or the door's angle (radians) at once, and hold it there."""
+        """Set a drawer's slide (metres) or the door's angle (radians) at once, and hold it there.
+
+        What rests in a drawer moves with it (the holder, items), as it would if slid by hand.
+        """
         joint = self.links[location]
+        carried = self._contents(location) if location != "cabinet" else []
         p.resetJointState(self.furniture, joint, q, physicsClientId=self.client)
+        if carried:
+            dpos, dorn = self.link_pose(location)
+            for body, local_pos, local_orn in carried:
+                pos, orn = p.multiplyTransforms(dpos.tolist(), dorn.tolist(), local_pos, local_orn)
+                p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
+                p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
         friction = self.cfg.cabinet.door.friction if location == "cabinet" else self.cfg.chest.drawer.friction
         p.setJointMotorControl2(self.furniture, joint, p.VELOCITY_CONTROL, targetVelocity=0, force=friction,
                                 physicsClientId=self.client)
+
+    def _contents(self, drawer: str) -> list[tuple[int, tuple[float, ...], tuple[float, ...]]]:
+        """Bodies resting in a drawer, with their poses in the drawer's frame."""
+        dr = self.cfg.chest.drawer
+        dpos, dorn = self.link_pose(drawer)
+        inv = p.invertTransform(dpos.tolist(), dorn.tolist())
+        held = self.items[self.grasp.item].body if self.grasp is not None and self.grasp.item else None
+        out = []
+        for body in [self.holder, *(i.body for i in self.items.values())]:
+            if body == held:
+                continue
+            pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=self.client)
+            local_pos, local_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
+            if -0.01 <= local_pos[0] <= dr.inner_depth + 0.01 and abs(local_pos[1]) <= dr.inner_half_width + 0.01 \
+                    and local_pos[2] <= dr.bottom_z + dr.inner_height + 0.05:
+                out.append((body, local_pos, local_orn))
+        return out
 
     def location_q(self, location: str) -> float:
         return float(p.getJointState(self.furniture, self.links[location], physicsClientId=self.client)[0])
@@ -299,6 +326,8 @@ class DeskScene:
     def _try_grasp(self) -> None:
         """Hold what both fingers touch: an item (fixed) or a handle (point-to-point)."""
         c = self.client
+        if self.finger_gap() < 0.003:
+            return  # the fingers met: nothing is between them
         touching = []
         for finger in FINGER_JOINTS:
             contacts = p.getContactPoints(bodyA=self.robot, linkIndexA=finger, physicsClientId=c)
@@ -327,6 +356,45 @@ class DeskScene:
                 p.changeConstraint(cid, maxForce=300, physicsClientId=c)
                 self.grasp = Grasp(cid, handle=self._handle_links[link])
                 return
+
+    def loosen(self) -> bool:
+        """Relax the grip on a held item so it can turn about the pinch point (a loose grasp).
+
+        Used by the scripted marker re-orientation: a marker pinched near one end swings down
+        under gravity to hang vertically, as the paper's robot turns it against the desk edge.
+        """
+        if self.grasp is None or self.grasp.item is None:
+            return False
+        c = self.client
+        body = self.items[self.grasp.item].body
+        p.removeConstraint(self.grasp.constraint, physicsClientId=c)
+        ee = p.getLinkState(self.robot, EE_LINK, physicsClientId=c)
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
+        inv = p.invertTransform(pos, orn)
+        local, _ = p.multiplyTransforms(inv[0], inv[1], ee[0], (0, 0, 0, 1))
+        cid = p.createConstraint(self.robot, EE_LINK, body, -1, p.JOINT_POINT2POINT, (0, 0, 0), (0, 0, 0), local,
+                                 physicsClientId=c)
+        p.changeConstraint(cid, maxForce=200, physicsClientId=c)
+        self.grasp = Grasp(cid, item=self.grasp.item)
+        return True
+
+    def tighten(self) -> None:
+        """Grip a loosely held item firmly again, in whatever pose it now hangs."""
+        if self.grasp is None or self.grasp.item is None:
+            return
+        item = self.grasp.item
+        p.removeConstraint(self.grasp.constraint, physicsClientId=self.client)
+        self.grasp = None
+        body = self.items[item].body
+        c = self.client
+        ee = p.getLinkState(self.robot, EE_LINK, physicsClientId=c)
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
+        inv = p.invertTransform(ee[0], ee[1])
+        rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
+        cid = p.createConstraint(self.robot, EE_LINK, body, -1, p.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0),
+                                 rel_orn, (0, 0, 0, 1), physicsClientId=c)
+        p.changeConstraint(cid, maxForce=200, physicsClientId=c)
+        self.grasp = Grasp(cid, item=item)
 
     def release(self) -> None:
         """Let go of whatever is held."""

@@ -29,21 +29,21 @@ desk:
   rgba: [0.72, 0.58, 0.42, 1.0]
   # Where items may rest "on the desk": the region in front of the robot (x, y bounds).
   region:
-    low: [0.30, -0.28]
-    high: [0.44, 0.18]
+    low: [0.26, -0.26]
+    high: [0.38, 0.14]
 
 chest:
   # A chest of two drawers on the far side of the desk; the drawers slide toward the robot (-x).
-  front_x: 0.64
-  depth: 0.24
+  front_x: 0.68
+  depth: 0.22
   half_width: 0.32
   height: 0.16
   wall: 0.01
   rgba: [0.85, 0.85, 0.88, 1.0]
   drawer:
-    travel: 0.20        # fully open
-    opened_above: 0.10  # ground truth: a drawer is open when pulled out further than this
-    inner_depth: 0.21
+    travel: 0.18        # fully open
+    opened_above: 0.09  # ground truth: a drawer is open when pulled out further than this
+    inner_depth: 0.19
     inner_height: 0.06
     front_height: 0.10  # the front panel stands taller than the walls, to carry the knob
     inner_half_width: 0.14
