@@ -37,7 +37,9 @@ def _box(xyz: tuple[float, ...], half: tuple[float, ...], rgba: tuple[float, ...
     )
 
 
-def _cylinder(xyz: tuple[float, ...], rpy: tuple[float, ...], radius: float, length: float, rgba: tuple[float, ...]) -> str:
+def _cylinder(
+    xyz: tuple[float, ...], rpy: tuple[float, ...], radius: float, length: float, rgba: tuple[float, ...]
+) -> str:
     origin = f'<origin xyz="{" ".join(f"{v:.5f}" for v in xyz)}" rpy="{" ".join(f"{v:.5f}" for v in rpy)}"/>'
     color = " ".join(f"{c:.3f}" for c in rgba)
     geom = f'<geometry><cylinder radius="{radius:.5f}" length="{length:.5f}"/></geometry>'
@@ -52,8 +54,17 @@ def _link(name: str, shapes: list[str], mass: float = 0.0) -> str:
     return f'<link name="{name}"><inertial><mass value="{mass}"/>{inertia}</inertial>{"".join(shapes)}</link>'
 
 
-def _joint(name: str, kind: str, parent: str, child: str, xyz: tuple[float, ...], axis: tuple[float, ...] = (1, 0, 0),
-           limits: tuple[float, float] = (0.0, 0.0), damping: float = 0.0, friction: float = 0.0) -> str:
+def _joint(
+    name: str,
+    kind: str,
+    parent: str,
+    child: str,
+    xyz: tuple[float, ...],
+    axis: tuple[float, ...] = (1, 0, 0),
+    limits: tuple[float, float] = (0.0, 0.0),
+    damping: float = 0.0,
+    friction: float = 0.0,
+) -> str:
     origin = f'<origin xyz="{" ".join(f"{v:.5f}" for v in xyz)}" rpy="0 0 0"/>'
     extra = ""
     if kind != "fixed":
@@ -100,8 +111,19 @@ def furniture_urdf(cfg: SceneConfig) -> str:
             _box((idp / 2, -iw - w / 2, (bz + ih) / 2), (idp / 2, w / 2, (bz + ih) / 2), dr.rgba),
         ]
         links.append(_link(name, shapes, mass=1.0))
-        joints.append(_joint(f"{name}-slide", "prismatic", "desk", name, (ch.front_x, y, 0.0), axis=(-1, 0, 0),
-                             limits=(0.0, dr.travel), damping=dr.damping, friction=dr.friction))
+        joints.append(
+            _joint(
+                f"{name}-slide",
+                "prismatic",
+                "desk",
+                name,
+                (ch.front_x, y, 0.0),
+                axis=(-1, 0, 0),
+                limits=(0.0, dr.travel),
+                damping=dr.damping,
+                friction=dr.friction,
+            )
+        )
         knob_x = -w - h.knob_standoff
         handle = [
             _cylinder((knob_x, 0, h.knob_height), (0, 0, 0), h.radius, h.knob_length, h.rgba),
@@ -113,8 +135,19 @@ def furniture_urdf(cfg: SceneConfig) -> str:
     # Cabinet door: a lid hinged along the back (+y) edge; positive angles lift its front edge.
     door = [_box((0, -hy, w / 2), (hx, hy, w / 2), cab.door.rgba)]
     links.append(_link("cabinet", door, mass=0.6))
-    joints.append(_joint("cabinet-hinge", "revolute", "desk", "cabinet", (kx, ky + hy, cab.height), axis=(-1, 0, 0),
-                         limits=(0.0, cab.door.max_angle), damping=cab.door.damping, friction=cab.door.friction))
+    joints.append(
+        _joint(
+            "cabinet-hinge",
+            "revolute",
+            "desk",
+            "cabinet",
+            (kx, ky + hy, cab.height),
+            axis=(-1, 0, 0),
+            limits=(0.0, cab.door.max_angle),
+            damping=cab.door.damping,
+            friction=cab.door.friction,
+        )
+    )
     fy = -2 * hy + 0.02
     handle = [
         _cylinder((0, fy, w + h.standoff), (0, np.pi / 2, 0), h.radius, h.length, h.rgba),
@@ -149,12 +182,14 @@ def panda_urdf(low_poly: bool) -> Path:
         return stock
     text = stock.read_text()
     meshes = DATA / "franka_panda" / "meshes"
-    text = re.sub(r"package://meshes/visual/(\w+)\.(obj|dae|stl)", lambda m: str(meshes / "collision" / f"{m.group(1)}.obj"), text)
+    text = re.sub(
+        r"package://meshes/visual/(\w+)\.(obj|dae|stl)", lambda m: str(meshes / "collision" / f"{m.group(1)}.obj"), text
+    )
     text = text.replace("package://meshes/", f"{meshes}/")
     return write_urdf("panda-low-poly", text)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _raw_vertices(model: int) -> np.ndarray:
     obj = DATA / "random_urdfs" / f"{model:03d}" / f"{model:03d}.obj"
     vertices = [line.split()[1:4] for line in obj.read_text().splitlines() if line.startswith("v ")]
@@ -162,7 +197,7 @@ def _raw_vertices(model: int) -> np.ndarray:
 
 
 def object_scale(model: int, max_extent: float) -> float:
-    """globalScaling that makes random_urdfs model ``model`` at most ``max_extent`` across."""
+    """GlobalScaling that makes random_urdfs model ``model`` at most ``max_extent`` across."""
     v = _raw_vertices(model)
     return max_extent / float((v.max(0) - v.min(0)).max())
 

@@ -21,9 +21,18 @@ SEED = 2021
 
 PATTERNS = ("solid", "stripes", "rings", "checker", "dots")
 PALETTE = {
-    "red": (0.85, 0.10, 0.10), "blue": (0.10, 0.25, 0.85), "green": (0.10, 0.65, 0.20), "black": (0.08, 0.08, 0.08),
-    "orange": (0.95, 0.55, 0.05), "purple": (0.55, 0.15, 0.70), "yellow": (0.95, 0.85, 0.10), "teal": (0.05, 0.60, 0.60),
-    "brown": (0.45, 0.28, 0.12), "grey": (0.55, 0.55, 0.55), "white": (0.95, 0.95, 0.95), "navy": (0.05, 0.08, 0.40),
+    "red": (0.85, 0.10, 0.10),
+    "blue": (0.10, 0.25, 0.85),
+    "green": (0.10, 0.65, 0.20),
+    "black": (0.08, 0.08, 0.08),
+    "orange": (0.95, 0.55, 0.05),
+    "purple": (0.55, 0.15, 0.70),
+    "yellow": (0.95, 0.85, 0.10),
+    "teal": (0.05, 0.60, 0.60),
+    "brown": (0.45, 0.28, 0.12),
+    "grey": (0.55, 0.55, 0.55),
+    "white": (0.95, 0.95, 0.95),
+    "navy": (0.05, 0.08, 0.40),
 }
 
 
@@ -42,11 +51,18 @@ def main() -> None:
     rng = np.random.default_rng(SEED)
     order = [int(m) for m in rng.permutation(keep)]
     n_val = n_test = len(order) // 7
-    objects = {"train": sorted(order[n_val + n_test :]), "val": sorted(order[:n_val]), "test": sorted(order[n_val : n_val + n_test])}
+    objects = {
+        "train": sorted(order[n_val + n_test :]),
+        "val": sorted(order[:n_val]),
+        "test": sorted(order[n_val : n_val + n_test]),
+    }
 
     markers = [
         {"body": body, "accent": accent, "pattern": pattern}
-        for body in PALETTE for accent in PALETTE for pattern in PATTERNS if body != accent or pattern == "solid"
+        for body in PALETTE
+        for accent in PALETTE
+        for pattern in PATTERNS
+        if body != accent or pattern == "solid"
     ]
     picks = [markers[i] for i in rng.permutation(len(markers))]
     marker_split = {"train": picks[:120], "val": picks[120:150], "test": picks[150:180]}

@@ -31,8 +31,15 @@ def _action(scene: DeskScene, target: np.ndarray, yaw: float, grip: float) -> np
     return np.array([*delta, dyaw, grip])
 
 
-def go(scene: DeskScene, target: np.ndarray | tuple[float, ...], yaw: float, grip: float, tol: float = 0.01,
-       max_steps: int = 30, speed_cm: float | None = None) -> Controller:
+def go(
+    scene: DeskScene,
+    target: np.ndarray | tuple[float, ...],
+    yaw: float,
+    grip: float,
+    tol: float = 0.01,
+    max_steps: int = 30,
+    speed_cm: float | None = None,
+) -> Controller:
     """Move the end-effector to ``target`` (and ``yaw``), holding the gripper command.
 
     Ends when the hand is there, or when it has stopped moving short of it (blocked).
@@ -81,8 +88,10 @@ def _shape(scene: DeskScene, name: str) -> np.ndarray:
         m = scene.cfg.marker
         ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
         ring = np.stack([m.radius * np.cos(ang), m.radius * np.sin(ang), np.zeros_like(ang)], 1)
-        local = np.concatenate([ring + [0, 0, m.length / 2], ring - [0, 0, m.length / 2]])
-    return local @ rot.T + pos
+        half = np.array([0.0, 0.0, m.length / 2])
+        local = np.concatenate([ring + half, ring - half])
+    world: np.ndarray = local @ rot.T + pos
+    return world
 
 
 HAND_HALF = (0.035, 0.105)  # the hand's footprint: half its thickness, half its length (finger axis)
@@ -116,8 +125,9 @@ def _footprint_clear(center: np.ndarray, yaw: float, boxes: list[tuple[np.ndarra
     return gap
 
 
-def _pinch(points: np.ndarray, yaws: np.ndarray,
-           keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None) -> tuple[float, np.ndarray]:
+def _pinch(
+    points: np.ndarray, yaws: np.ndarray, keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None
+) -> tuple[float, np.ndarray]:
     """The yaw whose finger-closing axis spans the least of the points, and the centre there.
 
     With ``keep_out``, yaws whose hand footprint comes within 1 cm of a box lose to any that do not.
@@ -183,11 +193,14 @@ def _free_spot(scene: DeskScene, location: str, held: str) -> np.ndarray:
     others = [scene.pose(i.body)[0][:2] for n, i in scene.items.items() if n != held]
     if location == "desk":
         r = cfg.desk.region
-        grid = [np.array([x, y]) for x in np.linspace(r.low[0] + 0.03, r.high[0] - 0.03, 5)
-                for y in np.linspace(r.low[1] + 0.03, r.high[1] - 0.03, 7)]
+        grid = [
+            np.array([x, y])
+            for x in np.linspace(r.low[0] + 0.03, r.high[0] - 0.03, 5)
+            for y in np.linspace(r.low[1] + 0.03, r.high[1] - 0.03, 7)
+        ]
         z = 0.0
     elif location == "cabinet":
-        (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
+        kx, ky = cfg.cabinet.center
         grid = [np.array([kx + dx, ky + dy]) for dx in (-0.06, 0.0, 0.06) for dy in (-0.05, 0.0, 0.05)]
         z = 0.0
     else:
@@ -205,7 +218,7 @@ def place(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Con
         return
     held = scene.grasp.item
     spot = _free_spot(scene, location, held)
-    lo, hi = scene.aabb(scene.items[held].body)
+    lo, _ = scene.aabb(scene.items[held].body)
     ee, _ = scene.ee_pose()
     below = ee[2] - lo[2]  # how far the item hangs below the fingertips
     release_z = spot[2] + below + 0.015
@@ -267,7 +280,9 @@ def _door_handle(scene: DeskScene, angle: float) -> np.ndarray:
     cab, h = scene.cfg.cabinet, scene.cfg.handle
     (kx, ky), (_, hy) = cab.center, cab.half_size
     y, z = -2 * hy + 0.02, cab.wall + h.standoff
-    return np.array([kx, ky + hy + y * np.cos(angle) + z * np.sin(angle), cab.height - y * np.sin(angle) + z * np.cos(angle)])
+    return np.array(
+        [kx, ky + hy + y * np.cos(angle) + z * np.sin(angle), cab.height - y * np.sin(angle) + z * np.cos(angle)]
+    )
 
 
 def _turn(scene: DeskScene, start: float, end: float, steps: int) -> Controller:
@@ -374,6 +389,13 @@ def _upright(scene: DeskScene, name: str, degrees: float = 15) -> bool:
     return bool(abs(axis[2]) > np.cos(np.radians(degrees)))
 
 
+def go_home(scene: DeskScene) -> Controller:
+    """The arm reset after a skill: up to a safe height, then to the home pose, holding on."""
+    grip = scene.gripper
+    yield from go(scene, _above(scene.target_pos, max(scene.target_pos[2], SAFE_Z)), scene.target_yaw, grip, tol=0.03)
+    yield from go(scene, scene.cfg.robot.home_ee, 0.0, grip, tol=0.01)
+
+
 # -- registry ---------------------------------------------------------------------------------
 
 ORACLES: dict[str, Callable[[DeskScene, tuple[str, ...]], Controller]] = {
@@ -395,8 +417,9 @@ ORACLES: dict[str, Callable[[DeskScene, tuple[str, ...]], Controller]] = {
 """One oracle controller per PDDL action of domain/ember.pddl."""
 
 
-def run(scene: DeskScene, controller: Controller, max_steps: int = 100,
-        on_step: Callable[[np.ndarray], None] | None = None) -> int:
+def run(
+    scene: DeskScene, controller: Controller, max_steps: int = 100, on_step: Callable[[np.ndarray], None] | None = None
+) -> int:
     """Step the scene with a controller's actions until it ends or ``max_steps``; return steps."""
     steps = 0
     for action in controller:

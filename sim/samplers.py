@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pybullet as p
@@ -25,8 +26,9 @@ MIN_GAP = {"desk": 0.075, "cabinet": 0.07, "left-drawer": 0.055, "right-drawer":
 
 
 @functools.lru_cache(maxsize=1)
-def _splits() -> dict[str, dict[str, list]]:
-    return yaml.safe_load(SCENE_YAML.with_name("objects.yaml").read_text())
+def _splits() -> dict[str, Any]:
+    doc: dict[str, Any] = yaml.safe_load(SCENE_YAML.with_name("objects.yaml").read_text())
+    return doc
 
 
 def object_models(split: str) -> list[int]:
@@ -54,6 +56,7 @@ class Start:
         name: the skill row (``grasp-from-desk/clutter``) or task (``rearrange``).
         action: the PDDL action, for skill starts.
         targets: items the skill may act on (any one of them, for a clutter grasp).
+
     """
 
     name: str
@@ -79,7 +82,7 @@ class Placer:
                 return xy
         raise RuntimeError(f"no free spot left in {where}")
 
-    def new_item(self, name: str, pos: Sequence[float], yaw: float) -> str:
+    def new_item(self, name: str, pos: Sequence[float] | np.ndarray, yaw: float) -> str:
         if name.startswith("marker"):
             look = self.looks[int(self.rng.integers(len(self.looks)))]
             orn = p.getQuaternionFromEuler((np.pi / 2, 0, yaw))  # lying down
@@ -144,12 +147,22 @@ def settle(scene: DeskScene, substeps: int = SETTLE_SUBSTEPS) -> None:
 
 SKILL_ROWS: tuple[str, ...] = (
     "insert-marker",
-    "grasp-from-left-drawer/single", "grasp-from-left-drawer/clutter",
-    "grasp-from-right-drawer/single", "grasp-from-right-drawer/clutter",
-    "grasp-from-desk/single", "grasp-from-desk/clutter",
-    "open-right-drawer", "open-left-drawer", "open-cabinet",
-    "place-on-desk", "place-in-cabinet", "place-in-left-drawer", "place-in-right-drawer",
-    "close-right-drawer", "close-left-drawer", "close-cabinet",
+    "grasp-from-left-drawer/single",
+    "grasp-from-left-drawer/clutter",
+    "grasp-from-right-drawer/single",
+    "grasp-from-right-drawer/clutter",
+    "grasp-from-desk/single",
+    "grasp-from-desk/clutter",
+    "open-right-drawer",
+    "open-left-drawer",
+    "open-cabinet",
+    "place-on-desk",
+    "place-in-cabinet",
+    "place-in-left-drawer",
+    "place-in-right-drawer",
+    "close-right-drawer",
+    "close-left-drawer",
+    "close-cabinet",
 )
 """The rows of the paper's Table 1: one per skill, two (single, clutter) for each grasp."""
 
@@ -210,7 +223,11 @@ def sample_task(scene: DeskScene, task: str, rng: np.random.Generator, split: st
     elif task == "organize-markers":
         items = (place.on_desk("marker1"), place.on_desk("marker2"), place.in_drawer("marker3", "right-drawer"))
     elif task == "rearrange":
-        items = (place.on_desk("object1"), place.in_drawer("object2", "left-drawer"), place.in_drawer("object3", "right-drawer"))
+        items = (
+            place.on_desk("object1"),
+            place.in_drawer("object2", "left-drawer"),
+            place.in_drawer("object3", "right-drawer"),
+        )
     else:
         from ember_tamp.errors import closest
 

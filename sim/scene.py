@@ -72,6 +72,7 @@ class DeskScene:
         gui: open PyBullet's window instead of running headless.
         low_poly: draw the Panda with its collision meshes (7× faster rendering, same shape).
         cameras: which of the five cameras make an observation (default: the config's four).
+
     """
 
     def __init__(
@@ -99,10 +100,16 @@ class DeskScene:
             for link in range(-1, p.getNumJoints(self.robot, physicsClientId=c)):
                 grey = (0.92, 0.92, 0.92, 1) if link < 7 else (0.25, 0.25, 0.28, 1)
                 p.changeVisualShape(self.robot, link, rgbaColor=grey, physicsClientId=c)
-        floor_visual = p.createVisualShape(p.GEOM_BOX, halfExtents=(4, 4, 0.01), rgbaColor=(0.55, 0.55, 0.58, 1),
-                                           physicsClientId=c)
-        self.floor = p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=c), floor_visual,
-                                       basePosition=(0, 0, self.cfg.floor_z), physicsClientId=c)
+        floor_visual = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=(4, 4, 0.01), rgbaColor=(0.55, 0.55, 0.58, 1), physicsClientId=c
+        )
+        self.floor = p.createMultiBody(
+            0,
+            p.createCollisionShape(p.GEOM_PLANE, physicsClientId=c),
+            floor_visual,
+            basePosition=(0, 0, self.cfg.floor_z),
+            physicsClientId=c,
+        )
         urdf = assets.write_urdf("furniture", assets.furniture_urdf(self.cfg))
         self.furniture = p.loadURDF(str(urdf), useFixedBase=True, physicsClientId=c)
         self.links = {
@@ -173,8 +180,9 @@ class DeskScene:
                 p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
                 p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
         friction = self.cfg.cabinet.door.friction if location == "cabinet" else self.cfg.chest.drawer.friction
-        p.setJointMotorControl2(self.furniture, joint, p.VELOCITY_CONTROL, targetVelocity=0, force=friction,
-                                physicsClientId=self.client)
+        p.setJointMotorControl2(
+            self.furniture, joint, p.VELOCITY_CONTROL, targetVelocity=0, force=friction, physicsClientId=self.client
+        )
 
     def _contents(self, drawer: str) -> list[tuple[int, tuple[float, ...], tuple[float, ...]]]:
         """Bodies resting in a drawer, with their poses in the drawer's frame."""
@@ -188,8 +196,11 @@ class DeskScene:
                 continue
             pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=self.client)
             local_pos, local_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
-            if -0.01 <= local_pos[0] <= dr.inner_depth + 0.01 and abs(local_pos[1]) <= dr.inner_half_width + 0.01 \
-                    and local_pos[2] <= dr.bottom_z + dr.inner_height + 0.05:
+            if (
+                -0.01 <= local_pos[0] <= dr.inner_depth + 0.01
+                and abs(local_pos[1]) <= dr.inner_half_width + 0.01
+                and local_pos[2] <= dr.bottom_z + dr.inner_height + 0.05
+            ):
                 out.append((body, local_pos, local_orn))
         return out
 
@@ -213,30 +224,44 @@ class DeskScene:
 
     def drawer_point(self, drawer: str, local: Sequence[float]) -> tuple[float, float, float]:
         """World coordinates of a point given in a drawer's frame (origin at its front face)."""
-        state = p.getLinkState(self.furniture, self.links[drawer], computeForwardKinematics=True, physicsClientId=self.client)
+        state = p.getLinkState(
+            self.furniture, self.links[drawer], computeForwardKinematics=True, physicsClientId=self.client
+        )
         pos, _ = p.multiplyTransforms(state[4], state[5], local, (0, 0, 0, 1))
         return (float(pos[0]), float(pos[1]), float(pos[2]))
 
-    def add_object(self, name: str, model: int, pos: Sequence[float], yaw: float = 0.0) -> Item:
+    def add_object(self, name: str, model: int, pos: Sequence[float] | np.ndarray, yaw: float = 0.0) -> Item:
         """Add a random_urdfs object, scaled to fit the gripper."""
         scale = assets.object_scale(model, self.cfg.items.max_extent)
         orn = p.getQuaternionFromEuler((0, 0, yaw))
         body = p.loadURDF(str(assets.object_urdf(model)), pos, orn, globalScaling=scale, physicsClientId=self.client)
-        p.changeDynamics(body, -1, mass=self.cfg.items.mass, lateralFriction=self.cfg.items.lateral_friction,
-                         rollingFriction=0.001, spinningFriction=0.001, physicsClientId=self.client)
+        p.changeDynamics(
+            body,
+            -1,
+            mass=self.cfg.items.mass,
+            lateralFriction=self.cfg.items.lateral_friction,
+            rollingFriction=0.001,
+            spinningFriction=0.001,
+            physicsClientId=self.client,
+        )
         item = Item(name, "object", body, model=model)
         self.items[name] = item
         return item
 
-    def add_marker(self, name: str, look: dict[str, str], pos: Sequence[float], orn: Sequence[float] = (0, 0, 0, 1)) -> Item:
+    def add_marker(
+        self, name: str, look: dict[str, str], pos: Sequence[float] | np.ndarray, orn: Sequence[float] = (0, 0, 0, 1)
+    ) -> Item:
         """Add a marker: a thin cylinder with a body colour, an accent colour and a pattern."""
         m = self.cfg.marker
         c = self.client
         shape = p.createCollisionShape(p.GEOM_CYLINDER, radius=m.radius, height=m.length, physicsClientId=c)
-        visual = p.createVisualShape(p.GEOM_CYLINDER, radius=m.radius, length=m.length, rgbaColor=(1, 1, 1, 1),
-                                     physicsClientId=c)
+        visual = p.createVisualShape(
+            p.GEOM_CYLINDER, radius=m.radius, length=m.length, rgbaColor=(1, 1, 1, 1), physicsClientId=c
+        )
         body = p.createMultiBody(m.mass, shape, visual, pos, orn, physicsClientId=c)
-        p.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=0.002, spinningFriction=0.002, physicsClientId=c)
+        p.changeDynamics(
+            body, -1, lateralFriction=1.0, rollingFriction=0.002, spinningFriction=0.002, physicsClientId=c
+        )
         p.changeVisualShape(body, -1, textureUniqueId=self._texture(look), physicsClientId=c)
         item = Item(name, "marker", body, look=dict(look))
         self.items[name] = item
@@ -247,7 +272,7 @@ class DeskScene:
         if key not in self._textures:
             from sim.textures import marker_texture
 
-            self._textures[key] = p.loadTexture(str(marker_texture(look)), physicsClientId=self.client)
+            self._textures[key] = int(p.loadTexture(str(marker_texture(look)), physicsClientId=self.client))
         return self._textures[key]
 
     def _make_holder(self) -> int:
@@ -255,19 +280,37 @@ class DeskScene:
         c = self.client
         wall = (h.outer_half - h.inner_half) / 2
         mid = h.inner_half + wall
-        halves = [(h.outer_half, h.outer_half, 0.004), (wall, h.outer_half, h.height / 2), (wall, h.outer_half, h.height / 2),
-                  (h.outer_half, wall, h.height / 2), (h.outer_half, wall, h.height / 2)]
-        centers = [(0, 0, 0.004), (mid, 0, h.height / 2), (-mid, 0, h.height / 2), (0, mid, h.height / 2), (0, -mid, h.height / 2)]
-        col = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=centers, physicsClientId=c)
-        vis = p.createVisualShapeArray([p.GEOM_BOX] * 5, halfExtents=halves, visualFramePositions=centers,
-                                       rgbaColors=[h.rgba] * 5, physicsClientId=c)
+        halves = [
+            (h.outer_half, h.outer_half, 0.004),
+            (wall, h.outer_half, h.height / 2),
+            (wall, h.outer_half, h.height / 2),
+            (h.outer_half, wall, h.height / 2),
+            (h.outer_half, wall, h.height / 2),
+        ]
+        centers = [
+            (0, 0, 0.004),
+            (mid, 0, h.height / 2),
+            (-mid, 0, h.height / 2),
+            (0, mid, h.height / 2),
+            (0, -mid, h.height / 2),
+        ]
+        col = p.createCollisionShapeArray(
+            [p.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=centers, physicsClientId=c
+        )
+        vis = p.createVisualShapeArray(
+            [p.GEOM_BOX] * 5,
+            halfExtents=halves,
+            visualFramePositions=centers,
+            rgbaColors=[h.rgba] * 5,
+            physicsClientId=c,
+        )
         body = p.createMultiBody(h.mass, col, vis, (0, 0, 1), physicsClientId=c)
         p.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=c)
-        return body
+        return int(body)
 
     # -- control --------------------------------------------------------------------------------
 
-    def step(self, action: Sequence[float]) -> None:
+    def step(self, action: Sequence[float] | np.ndarray) -> None:
         """Apply one 5-D action: dx, dy, dz (cm), d-yaw (rad), gripper (0 open, 1 close).
 
         Translations and rotation are clipped to the per-step bounds of ``scene.yaml`` and the
@@ -275,6 +318,7 @@ class DeskScene:
 
         Raises:
             ValueError: the action is not 5 finite numbers.
+
         """
         a = np.asarray(action, dtype=float)
         if a.shape != (5,):
@@ -284,7 +328,9 @@ class DeskScene:
         r = self.cfg.robot
         delta = np.clip(a[:3], -r.max_translation_cm, r.max_translation_cm) / 100.0
         self.target_pos = np.clip(self.target_pos + delta, r.workspace.low, r.workspace.high)
-        self.target_yaw = float(np.clip(self.target_yaw + np.clip(a[3], -r.max_rotation, r.max_rotation), -np.pi / 2, np.pi / 2))
+        self.target_yaw = float(
+            np.clip(self.target_yaw + np.clip(a[3], -r.max_rotation, r.max_rotation), -np.pi / 2, np.pi / 2)
+        )
         self.gripper = 1.0 if a[4] >= 0.5 else 0.0
         if self.gripper == 0.0:
             self.release()
@@ -300,21 +346,46 @@ class DeskScene:
         orn = p.getQuaternionFromEuler((np.pi, 0.0, self.target_yaw))
         ll, ul, jr, rest = self._limits
         q = p.calculateInverseKinematics(
-            self.robot, EE_LINK, self.target_pos.tolist(), orn, lowerLimits=ll, upperLimits=ul, jointRanges=jr,
-            restPoses=rest, maxNumIterations=30, residualThreshold=1e-4, physicsClientId=c,
+            self.robot,
+            EE_LINK,
+            self.target_pos.tolist(),
+            orn,
+            lowerLimits=ll,
+            upperLimits=ul,
+            jointRanges=jr,
+            restPoses=rest,
+            maxNumIterations=30,
+            residualThreshold=1e-4,
+            physicsClientId=c,
         )
         r = self.cfg.robot
-        p.setJointMotorControlArray(self.robot, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q[:7],
-                                    forces=[r.arm_force] * 7, positionGains=[0.3] * 7, physicsClientId=c)
+        p.setJointMotorControlArray(
+            self.robot,
+            ARM_JOINTS,
+            p.POSITION_CONTROL,
+            targetPositions=q[:7],
+            forces=[r.arm_force] * 7,
+            positionGains=[0.3] * 7,
+            physicsClientId=c,
+        )
         finger = 0.0 if self.gripper else r.finger_open
-        p.setJointMotorControlArray(self.robot, FINGER_JOINTS, p.POSITION_CONTROL, targetPositions=[finger] * 2,
-                                    forces=[r.finger_force] * 2, physicsClientId=c)
+        p.setJointMotorControlArray(
+            self.robot,
+            FINGER_JOINTS,
+            p.POSITION_CONTROL,
+            targetPositions=[finger] * 2,
+            forces=[r.finger_force] * 2,
+            physicsClientId=c,
+        )
 
     def _joint_limits(self) -> tuple[list[float], list[float], list[float], list[float]]:
         ll, ul, jr, rest = [], [], [], []
         home = [*self.cfg.robot.home, self.cfg.robot.finger_open, self.cfg.robot.finger_open]
-        movable = [j for j in range(p.getNumJoints(self.robot, physicsClientId=self.client))
-                   if p.getJointInfo(self.robot, j, physicsClientId=self.client)[2] != p.JOINT_FIXED]
+        movable = [
+            j
+            for j in range(p.getNumJoints(self.robot, physicsClientId=self.client))
+            if p.getJointInfo(self.robot, j, physicsClientId=self.client)[2] != p.JOINT_FIXED
+        ]
         for i, j in enumerate(movable):
             info = p.getJointInfo(self.robot, j, physicsClientId=self.client)
             ll.append(info[8])
@@ -342,8 +413,19 @@ class DeskScene:
                 pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
                 inv = p.invertTransform(ee[0], ee[1])
                 rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
-                cid = p.createConstraint(self.robot, EE_LINK, body, -1, p.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0),
-                                         rel_orn, (0, 0, 0, 1), physicsClientId=c)
+                cid = p.createConstraint(
+                    self.robot,
+                    EE_LINK,
+                    body,
+                    -1,
+                    p.JOINT_FIXED,
+                    (0, 0, 0),
+                    rel_pos,
+                    (0, 0, 0),
+                    rel_orn,
+                    (0, 0, 0, 1),
+                    physicsClientId=c,
+                )
                 p.changeConstraint(cid, maxForce=200, physicsClientId=c)
                 self.grasp = Grasp(cid, item=by_body[body].name)
                 return
@@ -351,8 +433,17 @@ class DeskScene:
                 hs = p.getLinkState(self.furniture, link, physicsClientId=c)
                 inv = p.invertTransform(hs[0], hs[1])
                 local, _ = p.multiplyTransforms(inv[0], inv[1], ee[0], (0, 0, 0, 1))
-                cid = p.createConstraint(self.robot, EE_LINK, self.furniture, link, p.JOINT_POINT2POINT, (0, 0, 0),
-                                         (0, 0, 0), local, physicsClientId=c)
+                cid = p.createConstraint(
+                    self.robot,
+                    EE_LINK,
+                    self.furniture,
+                    link,
+                    p.JOINT_POINT2POINT,
+                    (0, 0, 0),
+                    (0, 0, 0),
+                    local,
+                    physicsClientId=c,
+                )
                 p.changeConstraint(cid, maxForce=300, physicsClientId=c)
                 self.grasp = Grasp(cid, handle=self._handle_links[link])
                 return
@@ -372,8 +463,9 @@ class DeskScene:
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
         inv = p.invertTransform(pos, orn)
         local, _ = p.multiplyTransforms(inv[0], inv[1], ee[0], (0, 0, 0, 1))
-        cid = p.createConstraint(self.robot, EE_LINK, body, -1, p.JOINT_POINT2POINT, (0, 0, 0), (0, 0, 0), local,
-                                 physicsClientId=c)
+        cid = p.createConstraint(
+            self.robot, EE_LINK, body, -1, p.JOINT_POINT2POINT, (0, 0, 0), (0, 0, 0), local, physicsClientId=c
+        )
         p.changeConstraint(cid, maxForce=200, physicsClientId=c)
         self.grasp = Grasp(cid, item=self.grasp.item)
         return True
@@ -391,8 +483,19 @@ class DeskScene:
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
         inv = p.invertTransform(ee[0], ee[1])
         rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
-        cid = p.createConstraint(self.robot, EE_LINK, body, -1, p.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0),
-                                 rel_orn, (0, 0, 0, 1), physicsClientId=c)
+        cid = p.createConstraint(
+            self.robot,
+            EE_LINK,
+            body,
+            -1,
+            p.JOINT_FIXED,
+            (0, 0, 0),
+            rel_pos,
+            (0, 0, 0),
+            rel_orn,
+            (0, 0, 0, 1),
+            physicsClientId=c,
+        )
         p.changeConstraint(cid, maxForce=200, physicsClientId=c)
         self.grasp = Grasp(cid, item=item)
 
@@ -408,8 +511,9 @@ class DeskScene:
         body = self.items[item].body
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
         # Hold the item still in the world while the fingers close on it, like a hand passing it.
-        pin = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, (0, 0, 0), (0, 0, 0), pos, (0, 0, 0, 1), orn,
-                                 physicsClientId=c)
+        pin = p.createConstraint(
+            body, -1, -1, -1, p.JOINT_FIXED, (0, 0, 0), (0, 0, 0), pos, (0, 0, 0, 1), orn, physicsClientId=c
+        )
         self.gripper = 1.0
         self._command()
         for _ in range(60):
@@ -435,7 +539,9 @@ class DeskScene:
         return np.array(pos), np.array(orn)
 
     def link_pose(self, link: str) -> tuple[np.ndarray, np.ndarray]:
-        state = p.getLinkState(self.furniture, self.links[link], computeForwardKinematics=True, physicsClientId=self.client)
+        state = p.getLinkState(
+            self.furniture, self.links[link], computeForwardKinematics=True, physicsClientId=self.client
+        )
         return np.array(state[4]), np.array(state[5])
 
     def finger_gap(self) -> float:
@@ -454,8 +560,16 @@ class DeskScene:
         out = np.empty((len(names), cfg.height, cfg.width, 3), dtype=np.uint8)
         for i, name in enumerate(names):
             view = self._wrist_view() if name == "wrist" else self._views[name]
-            img = p.getCameraImage(cfg.width, cfg.height, view, self._proj, renderer=p.ER_TINY_RENDERER, shadow=0,
-                                   flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=self.client)
+            img = p.getCameraImage(
+                cfg.width,
+                cfg.height,
+                view,
+                self._proj,
+                renderer=p.ER_TINY_RENDERER,
+                shadow=0,
+                flags=p.ER_NO_SEGMENTATION_MASK,
+                physicsClientId=self.client,
+            )
             out[i] = np.asarray(img[2], dtype=np.uint8).reshape(cfg.height, cfg.width, 4)[..., :3]
         return out
 
@@ -465,8 +579,16 @@ class DeskScene:
         c = self.client
         view = p.computeViewMatrix(v.eye, v.target, (0, 0, 1), physicsClientId=c)
         proj = p.computeProjectionMatrixFOV(55, v.width / v.height, 0.05, 4.0, physicsClientId=c)
-        img = p.getCameraImage(v.width, v.height, view, proj, renderer=p.ER_TINY_RENDERER, shadow=1,
-                               flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=c)
+        img = p.getCameraImage(
+            v.width,
+            v.height,
+            view,
+            proj,
+            renderer=p.ER_TINY_RENDERER,
+            shadow=1,
+            flags=p.ER_NO_SEGMENTATION_MASK,
+            physicsClientId=c,
+        )
         return np.asarray(img[2], dtype=np.uint8).reshape(v.height, v.width, 4)[..., :3]
 
     def _wrist_view(self) -> list[float]:
@@ -482,8 +604,14 @@ class DeskScene:
 
     def snapshot(self) -> Snapshot:
         held = (self.grasp.item, self.grasp.handle) if self.grasp else None
-        return Snapshot(p.saveState(physicsClientId=self.client), self.target_pos.copy(), self.target_yaw, self.gripper,
-                        held, tuple(self.items))
+        return Snapshot(
+            p.saveState(physicsClientId=self.client),
+            self.target_pos.copy(),
+            self.target_yaw,
+            self.gripper,
+            held,
+            tuple(self.items),
+        )
 
     def restore(self, snap: Snapshot) -> None:
         """Return to a snapshot taken with the same items in the scene."""

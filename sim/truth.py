@@ -41,11 +41,18 @@ def location_of(scene: DeskScene, item: str) -> str | None:
         dpos, dorn = scene.link_pose(drawer)
         inv = p.invertTransform(dpos.tolist(), dorn.tolist())
         local, _ = p.multiplyTransforms(inv[0], inv[1], pos.tolist(), (0, 0, 0, 1))
-        if (0.0 <= local[0] <= dr.inner_depth and abs(local[1]) <= dr.inner_half_width
-                and dr.bottom_z - 0.01 <= local[2] <= dr.bottom_z + dr.inner_height):
+        if (
+            0.0 <= local[0] <= dr.inner_depth
+            and abs(local[1]) <= dr.inner_half_width
+            and dr.bottom_z - 0.01 <= local[2] <= dr.bottom_z + dr.inner_height
+        ):
             return drawer
     (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
-    if abs(pos[0] - kx) <= hx - cfg.cabinet.wall and abs(pos[1] - ky) <= hy - cfg.cabinet.wall and 0 <= pos[2] <= cfg.cabinet.height:
+    if (
+        abs(pos[0] - kx) <= hx - cfg.cabinet.wall
+        and abs(pos[1] - ky) <= hy - cfg.cabinet.wall
+        and 0 <= pos[2] <= cfg.cabinet.height
+    ):
         return "cabinet"
     d = cfg.desk
     on_top = 0.0 <= pos[2] <= 0.12
@@ -70,7 +77,7 @@ def inserted(scene: DeskScene, item: str) -> bool:
     local, _ = p.multiplyTransforms(inv[0], inv[1], pos.tolist(), (0, 0, 0, 1))
     h = scene.cfg.holder
     bottom = local[2] - abs(axis[2]) * scene.cfg.marker.length / 2
-    return abs(local[0]) <= h.inner_half and abs(local[1]) <= h.inner_half and bottom <= h.height * 0.8
+    return bool(abs(local[0]) <= h.inner_half and abs(local[1]) <= h.inner_half and bottom <= h.height * 0.8)
 
 
 def fallen(scene: DeskScene, item: str) -> bool:

@@ -1,0 +1,46 @@
+"""The paper's reset strategies: how the desk is made ready for another try of a skill.
+
+On the real robot a reset is a short scripted motion (push the opened drawer shut again, lift
+the placed object back up). Here each is the corresponding oracle controller, run through the
+same 5-D action interface, followed by the arm's return home; when a reset cannot restore the skill's
+start (an item fell off the desk, say), the start sampler sets the desk again, as the paper's
+person does "once every few hours".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from sim import oracle
+from sim.scene import DeskScene
+
+Reset = Callable[[DeskScene, tuple[str, ...]], oracle.Controller]
+
+RESETS: dict[str, Reset] = {
+    # Opening a drawer or the cabinet: push it closed again.
+    "open-left-drawer": lambda s, t: oracle.close_drawer(s, "left-drawer"),
+    "open-right-drawer": lambda s, t: oracle.close_drawer(s, "right-drawer"),
+    "open-cabinet": lambda s, t: oracle.close_cabinet(s),
+    # Closing: pull the drawer open again; the cabinet is re-opened by the open-cabinet skill.
+    "close-left-drawer": lambda s, t: oracle.open_drawer(s, "left-drawer"),
+    "close-right-drawer": lambda s, t: oracle.open_drawer(s, "right-drawer"),
+    "close-cabinet": lambda s, t: oracle.open_cabinet(s),
+    # Inserting a marker: pull it back out of the holder.
+    "insert-marker": lambda s, t: oracle.grasp(s, "left-drawer", t),
+    # Grasping: open the gripper over the location, dropping the object back.
+    "grasp-from-desk": lambda s, t: oracle.place(s, "desk", t),
+    "grasp-from-left-drawer": lambda s, t: oracle.place(s, "left-drawer", t),
+    "grasp-from-right-drawer": lambda s, t: oracle.place(s, "right-drawer", t),
+    # Placing: close the gripper on the object again and lift it.
+    "place-on-desk": lambda s, t: oracle.grasp(s, "desk", t),
+    "place-in-cabinet": lambda s, t: oracle.grasp(s, "cabinet", t),
+    "place-in-left-drawer": lambda s, t: oracle.grasp(s, "left-drawer", t),
+    "place-in-right-drawer": lambda s, t: oracle.grasp(s, "right-drawer", t),
+}
+"""One reset per PDDL action, as the paper's appendix lists them."""
+
+
+def reset_after(scene: DeskScene, action: str, targets: tuple[str, ...] = (), max_steps: int = 100) -> int:
+    """Run the reset of ``action``; return the steps it took (the arm is homed after it)."""
+    steps = oracle.run(scene, RESETS[action](scene, targets), max_steps)
+    return steps + oracle.run(scene, oracle.go_home(scene), max_steps)
