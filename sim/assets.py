@@ -148,11 +148,13 @@ def furniture_urdf(cfg: SceneConfig) -> str:
             friction=cab.door.friction,
         )
     )
-    fy = -2 * hy + 0.02
+    # The door's bar runs along its front edge, on stand-offs: reachable from above when the
+    # door is shut, and on top of it when the door stands open.
+    fy = -2 * hy - h.standoff
     handle = [
-        _cylinder((0, fy, w + h.standoff), (0, np.pi / 2, 0), h.radius, h.length, h.rgba),
-        _box((0.04, fy, w + h.standoff / 2), (0.005, 0.005, h.standoff / 2), h.rgba),
-        _box((-0.04, fy, w + h.standoff / 2), (0.005, 0.005, h.standoff / 2), h.rgba),
+        _cylinder((0, fy, w / 2), (0, np.pi / 2, 0), h.radius, h.length, h.rgba),
+        _box((0.04, -2 * hy - h.standoff / 2, w / 2), (0.005, h.standoff / 2, 0.004), h.rgba),
+        _box((-0.04, -2 * hy - h.standoff / 2, w / 2), (0.005, h.standoff / 2, 0.004), h.rgba),
     ]
     links.append(_link("cabinet-handle", handle, mass=0.05))
     joints.append(_joint("cabinet-handle-fix", "fixed", "cabinet", "cabinet-handle", (0, 0, 0)))

@@ -279,10 +279,17 @@ def _door_handle(scene: DeskScene, angle: float) -> np.ndarray:
     """Where the door's handle bar is when the door stands at ``angle``."""
     cab, h = scene.cfg.cabinet, scene.cfg.handle
     (kx, ky), (_, hy) = cab.center, cab.half_size
-    y, z = -2 * hy + 0.02, cab.wall + h.standoff
+    y, z = -2 * hy - h.standoff, cab.wall / 2
     return np.array(
         [kx, ky + hy + y * np.cos(angle) + z * np.sin(angle), cab.height - y * np.sin(angle) + z * np.cos(angle)]
     )
+
+
+def handle_point(scene: DeskScene, location: str) -> np.ndarray:
+    """Where the gripper holds a location's handle now (privileged)."""
+    if location == "cabinet":
+        return _door_handle(scene, scene.location_q("cabinet"))
+    return _handle(scene, location)
 
 
 def _turn(scene: DeskScene, start: float, end: float, steps: int) -> Controller:
@@ -306,17 +313,16 @@ def open_cabinet(scene: DeskScene) -> Controller:
 
 
 def close_cabinet(scene: DeskScene) -> Controller:
-    """Grasp the open door's handle and lower it along its arc."""
+    """Grasp the open door's handle (on top of it now) and lower it along its arc."""
     angle = scene.location_q("cabinet")
     handle = _door_handle(scene, angle)
-    yield from go(scene, handle + np.array([0, -0.06, 0.05]), 0.0, OPEN)
-    yield from go(scene, handle + np.array([0, 0, 0.05]), 0.0, OPEN, tol=0.006)
+    yield from go(scene, handle + np.array([0, 0, 0.06]), 0.0, OPEN)
     yield from go(scene, handle, 0.0, OPEN, tol=0.004, speed_cm=2.0)
     for a in wait(scene, 6, CLOSE):
         yield a
         if scene.grasp is not None:
             break
-    yield from _turn(scene, angle, 0.15, 12)
+    yield from _turn(scene, angle, 0.12, 12)
     yield from wait(scene, 3, OPEN)
     yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.06), 0.0, OPEN, tol=0.03)
 

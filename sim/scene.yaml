@@ -16,7 +16,7 @@ robot:
   max_rotation: 0.3                # |d yaw| per control step
   workspace:                       # end-effector targets are clipped to this box
     low: [0.15, -0.45, 0.012]
-    high: [0.75, 0.66, 0.50]
+    high: [0.75, 0.66, 0.56]
   finger_open: 0.04
   finger_force: 40.0
   arm_force: 240.0
@@ -75,7 +75,7 @@ handle:
   rgba: [1.0, 0.35, 0.72, 1.0]
   radius: 0.008
   length: 0.10           # the door's bar
-  standoff: 0.075        # the door's bar above the door
+  standoff: 0.06         # the door's bar in front of its front edge
   knob_length: 0.04      # the drawers' knobs, upright
   knob_standoff: 0.05    # from the front panel
   knob_height: 0.075     # of the knobs' centres above the desk

@@ -1,0 +1,83 @@
+"""Example images of success for each stage of a skill, rendered from the simulator.
+
+The paper's person photographs 100-200 successes per stage. Here the simulator stands in: the
+skill's oracle runs from seeded starts (the skill's rows), and a frame becomes an example of a
+stage when that stage's ``when`` conditions hold (privileged sampling). Frames are the camera
+observation tiled side by side, as ``ember-tamp render`` writes it, so a folder of a user's own
+photographs in that layout is read the same way.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from ember_tamp.observation import tile, write_image
+from ember_tamp.skillspec import SkillSpec
+from sim import oracle, samplers, stages
+from sim.scene import DeskScene
+
+PER_EPISODE = 2  # at most this many frames of one stage from one episode, for variety
+
+
+def generate(
+    spec: SkillSpec,
+    count: int,
+    scene: DeskScene,
+    split: str = "train",
+    seed: int = 0,
+    progress: Callable[[dict[str, int]], None] | None = None,
+    max_episodes: int | None = None,
+) -> dict[str, int]:
+    """Write ``count`` examples per stage of ``spec``; return how many each stage got."""
+    rng = np.random.default_rng(seed)
+    frames: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
+    episodes = 0
+    limit = max_episodes if max_episodes is not None else 20 * count
+    while any(len(v) < count for v in frames.values()) and episodes < limit:
+        row = spec.rows[episodes % len(spec.rows)]
+        start = samplers.sample_skill(scene, row, rng, split)
+        seen: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
+
+        def look(_: np.ndarray) -> None:
+            for stage in spec.stages:
+                if len(frames[stage.name]) < count and stages.stage_holds(scene, stage.when):
+                    seen[stage.name].append(scene.render())
+
+        oracle.run(scene, oracle.ORACLES[spec.action](scene, start.targets), 100, on_step=look)
+        for name, candidates in seen.items():
+            if candidates:
+                picks = rng.choice(len(candidates), size=min(PER_EPISODE, len(candidates)), replace=False)
+                frames[name].extend(candidates[int(i)] for i in sorted(picks))
+        episodes += 1
+        if progress is not None:
+            progress({k: min(len(v), count) for k, v in frames.items()})
+    counts = {}
+    for stage in spec.stages:
+        out = spec.examples_dir(stage.name)
+        out.mkdir(parents=True, exist_ok=True)
+        for old in out.glob("*.png"):
+            old.unlink()
+        kept = frames[stage.name][:count]
+        for i, obs in enumerate(kept):
+            write_image(out / f"{i:04d}.png", tile(obs))
+        (out / "cameras.json").write_text(json.dumps({"cameras": list(scene.cameras), "split": split, "seed": seed}))
+        counts[stage.name] = len(kept)
+    return counts
+
+
+def load_examples(folder: Path, n_cameras: int) -> np.ndarray:
+    """Every example image of one stage folder, as (N, n_cameras, 64, 64, 3) uint8."""
+    from ember_tamp.observation import read_frame
+
+    images = [read_frame(p, n_cameras)[0] for p in sorted(folder.glob("*.png"))]
+    if not images:
+        return np.zeros((0, n_cameras, 64, 64, 3), np.uint8)
+    return np.stack(images)
+
+
+def example_dir(spec: SkillSpec, stage: str) -> Path:
+    return spec.examples_dir(stage)

@@ -1,0 +1,96 @@
+"""When a stage of a skill holds, in terms of the simulator's privileged state.
+
+The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all lines must hold:
+
+- ``holds (ATOM)`` / ``not (ATOM)``: a ground-truth atom holds (or not); ``?`` matches any
+  argument, as in ``holds (in ? robot)``.
+- ``near-handle LOC``: the fingertips within 3 cm of the location's handle, nothing held.
+- ``holding-handle LOC``: the gripper holds that handle.
+- ``around-item LOC``: the open gripper straddles an item resting at LOC, at grasping height.
+- ``over LOC`` / ``over holder``: an item held, the hand above the location's (or holder's)
+  opening.
+- ``lifted``: the held item is at least 5 cm above the surface it was taken from.
+
+This module serves ``ember-tamp examples`` alone: it is how the simulator stands in for the
+person who photographs successes. Nothing learned reads it.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from sim import oracle, truth
+from sim.scene import DeskScene
+
+CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted")
+
+
+def check_when(line: str) -> str | None:
+    """A message if ``line`` is not in the vocabulary, else None."""
+    head = line.split(" ", 1)[0]
+    if head not in CONDITIONS:
+        return f"unknown stage condition {head!r}; conditions are {', '.join(CONDITIONS)}"
+    if head in {"holds", "not"} and not re.fullmatch(r"(holds|not) \([a-z-]+( [a-z0-9?-]+)*\)", line):
+        return f"expected '{head} (predicate arg ...)', got {line!r}"
+    return None
+
+
+def _atom_matches(pattern: str, atoms: frozenset[str]) -> bool:
+    regex = "^" + re.escape(pattern).replace(r"\?", r"[a-z0-9-]+") + "$"
+    return any(re.match(regex, a) for a in atoms)
+
+
+def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> bool:
+    """Whether one ``when`` line holds in the scene now."""
+    head, _, arg = line.partition(" ")
+    if head in {"holds", "not"}:
+        atoms = truth.ground_truth(scene) if atoms is None else atoms
+        return _atom_matches(arg, atoms) == (head == "holds")
+    ee, _ = scene.ee_pose()
+    if head == "near-handle":
+        return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, arg))) < 0.03
+    if head == "holding-handle":
+        return scene.grasp is not None and scene.grasp.handle == arg
+    if head == "around-item":
+        if scene.grasp is not None or scene.gripper > 0.5:
+            return False
+        for name in scene.items:
+            if truth.location_of(scene, name) == arg:
+                pos, _ = scene.pose(scene.items[name].body)
+                lo, _ = scene.aabb(scene.items[name].body)
+                if np.linalg.norm((ee - pos)[:2]) < 0.025 and ee[2] < lo[2] + 0.05:
+                    return True
+        return False
+    if head == "over":
+        if scene.grasp is None or scene.grasp.item is None:
+            return False
+        return _over(scene, arg, ee)
+    if head == "lifted":
+        if scene.grasp is None or scene.grasp.item is None:
+            return False
+        lo, _ = scene.aabb(scene.items[scene.grasp.item].body)
+        return bool(lo[2] > 0.05)
+    raise ValueError(check_when(line) or line)
+
+
+def _over(scene: DeskScene, where: str, ee: np.ndarray) -> bool:
+    cfg = scene.cfg
+    if where == "holder":
+        hpos, _ = scene.pose(scene.holder)
+        return bool(np.linalg.norm((ee - hpos)[:2]) < 0.015)
+    if where == "desk":
+        r = cfg.desk.region
+        return bool(np.all(ee[:2] >= r.low) and np.all(ee[:2] <= r.high) and ee[2] < 0.12)
+    if where == "cabinet":
+        (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
+        return bool(abs(ee[0] - kx) < hx - 0.03 and abs(ee[1] - ky) < hy - 0.03 and ee[2] < cfg.cabinet.height + 0.1)
+    dpos = np.array(scene.drawer_point(where, (cfg.chest.drawer.travel / 2, 0, 0)))
+    return bool(abs(ee[0] - dpos[0]) < 0.06 and abs(ee[1] - dpos[1]) < 0.08 and ee[2] < 0.18)
+
+
+def stage_holds(scene: DeskScene, when: tuple[str, ...]) -> bool:
+    """Whether every line of a stage's ``when`` holds."""
+    atoms = truth.ground_truth(scene)
+    return all(holds(scene, line, atoms) for line in when)
