@@ -22,7 +22,7 @@ import typer
 from rich.console import Console
 
 from ember_tamp import paths
-from ember_tamp.errors import BadInput, EmberError, ExitCode, Unsolvable
+from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvable
 
 app = typer.Typer(
     name="ember-tamp",
@@ -33,6 +33,8 @@ app = typer.Typer(
 )
 bench_app = typer.Typer(help="Benchmarks: each measures a naive baseline in the same run.", no_args_is_help=True)
 app.add_typer(bench_app, name="bench")
+eval_app = typer.Typer(help="Evaluations, judged by the simulator's ground truth.", no_args_is_help=True)
+app.add_typer(eval_app, name="eval")
 
 out = Console(highlight=False)
 err = Console(stderr=True, highlight=False)
@@ -144,6 +146,193 @@ def bench_plan(
         return
     for key, value in report.items():
         out.print(f"{key:>28}: {value}")
+
+
+ObjectsOpt = Annotated[str, typer.Option("--objects", help="Object split: train, val or test (novel).")]
+SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of the start state.")]
+
+
+def _check_split(split: str) -> None:
+    from ember_tamp.errors import closest
+
+    if split not in ("train", "val", "test"):
+        raise BadInput(
+            Problem(
+                f"unknown object split {split!r}; splits are train, val, test",
+                hint=closest(split, ("train", "val", "test")),
+            )
+        )
+
+
+@app.command()
+@handles_errors
+def render(
+    task: Annotated[
+        str, typer.Option("--task", "-t", help="A task (rearrange, ...) or a skill row (open-cabinet, ...).")
+    ],
+    out_path: Annotated[Path, typer.Option("--out", "-o", help="PNG of the cameras side by side.")] = Path("frame.png"),
+    seed: SeedOpt = 0,
+    objects: ObjectsOpt = "test",
+    view: Annotated[
+        Path | None, typer.Option("--view", help="Also write a larger view of the scene, for people.")
+    ] = None,
+    cameras: Annotated[
+        str | None, typer.Option("--cameras", help="Comma-separated cameras (default: the scene's four).")
+    ] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Render the observation a user would ground, from a seeded start of a task or skill."""
+    import numpy as np
+
+    from ember_tamp.observation import tile, write_image
+    from sim import samplers, truth
+    from sim.scene import DeskScene
+
+    _check_split(objects)
+    names = samplers.TASKS + samplers.SKILL_ROWS
+    if task not in names:
+        from ember_tamp.errors import closest
+
+        raise BadInput(
+            Problem(
+                f"unknown task or skill row {task!r}; tasks are {', '.join(samplers.TASKS)}", hint=closest(task, names)
+            )
+        )
+    cams = tuple(c.strip() for c in cameras.split(",")) if cameras else None
+    _check_cameras(cams)
+    with DeskScene(cameras=cams) as scene:
+        rng = np.random.default_rng(seed)
+        if task in samplers.TASKS:
+            samplers.sample_task(scene, task, rng, objects)
+        else:
+            samplers.sample_skill(scene, task, rng, objects)
+        write_image(out_path, tile(scene.render()))
+        if view is not None:
+            write_image(view, scene.render_view())
+        atoms = sorted(truth.ground_truth(scene))
+        used = list(scene.cameras)
+    if as_json:
+        payload = {"image": str(out_path), "cameras": used, "ground_truth": {"atoms": atoms}}
+        if view is not None:
+            payload["view"] = str(view)
+        print(json.dumps(payload))
+        return
+    out.print(f"wrote {out_path} ({', '.join(used)})" + (f" and {view}" if view else ""))
+    out.print("true atoms: " + (" ".join(atoms) if atoms else "(none)"))
+
+
+def _check_cameras(cams: tuple[str, ...] | None) -> None:
+    from ember_tamp.errors import closest
+    from sim.config import CAMERAS
+
+    for c in cams or ():
+        if c not in CAMERAS:
+            raise BadInput(Problem(f"unknown camera {c!r}; cameras are {', '.join(CAMERAS)}", hint=closest(c, CAMERAS)))
+
+
+@app.command()
+@handles_errors
+def examples(
+    skill: Annotated[str, typer.Option("--skill", "-s", help="Skill name (skills/<name>.yaml).")],
+    count: Annotated[int, typer.Option("--count", "-n", help="Examples per stage.", min=1)] = 100,
+    objects: ObjectsOpt = "train",
+    seed: SeedOpt = 0,
+    as_json: JsonOpt = False,
+) -> None:
+    """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
+    from rich.progress import Progress
+
+    from ember_tamp.skillspec import find_skill
+    from sim.examples import generate
+    from sim.scene import DeskScene
+
+    _check_split(objects)
+    spec = find_skill(skill)
+    with DeskScene() as scene, Progress(console=err, transient=True) as bar:
+        tasks = {s.name: bar.add_task(s.name, total=count) for s in spec.stages}
+
+        def show(counts: dict[str, int]) -> None:
+            for name, n in counts.items():
+                bar.update(tasks[name], completed=n)
+
+        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show)
+    dirs = {s.name: str(spec.examples_dir(s.name)) for s in spec.stages}
+    if as_json:
+        print(json.dumps({"skill": spec.name, "examples": counts, "folders": dirs}))
+        return
+    for name, n in counts.items():
+        out.print(f"{name:>16}: {n} examples in {dirs[name]}")
+
+
+@eval_app.command("skills")
+@handles_errors
+def eval_skills(
+    executor: Annotated[
+        str, typer.Option("--executor", "-e", help="Who acts: oracle (privileged reference).")
+    ] = "oracle",
+    trials: Annotated[int, typer.Option("--trials", help="Trials per row.", min=1)] = 20,
+    objects: ObjectsOpt = "test",
+    seed: SeedOpt = 0,
+    rows: Annotated[
+        str | None, typer.Option("--rows", help="Comma-separated rows (default: all 17 of Table 1).")
+    ] = None,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Table 1: successes per skill row from seeded starts, by the simulator's ground truth."""
+    from rich.progress import Progress
+
+    from ember_tamp.errors import closest
+    from ember_tamp.evaluation import evaluate_skills
+    from ember_tamp.planning.domain import load_domain
+    from sim.samplers import SKILL_ROWS
+
+    _check_split(objects)
+    chosen = tuple(r.strip() for r in rows.split(",")) if rows else SKILL_ROWS
+    for wanted in chosen:
+        if wanted not in SKILL_ROWS:
+            raise BadInput(Problem(f"unknown skill row {wanted!r}", hint=closest(wanted, SKILL_ROWS)))
+    spec = load_domain(paths.resolve(domain))
+    with Progress(console=err, transient=True) as bar:
+        job = bar.add_task("trials", total=len(chosen) * trials)
+        results = evaluate_skills(
+            spec,
+            chosen,
+            trials,
+            objects,
+            seed,
+            executor,
+            progress=lambda row, i, wins: bar.update(job, advance=1, description=f"{row} {wins}/{i}"),
+        )
+    if as_json:
+        print(json.dumps({executor: results}))
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{executor} on {objects} objects, {trials} trials per row (seed {seed})", title_justify="left")
+    table.add_column("skill")
+    table.add_column("successes", justify="right")
+    for name, r in results.items():
+        table.add_row(name, f"{r['successes']}/{r['trials']} ({100 * r['successes'] / r['trials']:.0f}%)")
+    out.print(table)
+
+
+@bench_app.command("sim")
+@handles_errors
+def bench_sim(
+    steps: Annotated[int, typer.Option(help="Control steps to time per configuration.", min=10)] = 200,
+    workers: Annotated[int, typer.Option(help="Worker processes for the parallel figure.", min=1)] = 2,
+    as_json: JsonOpt = False,
+) -> None:
+    """Control steps per second: low-poly visuals against the stock Panda meshes, and with workers."""
+    from ember_tamp.bench.sim import run
+
+    report = run(steps=steps, workers=workers)
+    if as_json:
+        print(json.dumps(report))
+        return
+    for key, value in report.items():
+        out.print(f"{key:>32}: {value}")
 
 
 def main() -> None:

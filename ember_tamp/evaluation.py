@@ -6,8 +6,9 @@ the PDDL action, so a new skill needs no success code of its own.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
+from ember_tamp.errors import BadInput, Problem
 from ember_tamp.planning.domain import ActionSchema, DomainSpec
 
 ROBOT = "robot"
@@ -34,3 +35,47 @@ def skill_success(domain: DomainSpec, action: str, targets: Iterable[str], atoms
     if len(others) != 1:
         raise ValueError(f"{action}: success is defined for at most one non-robot parameter")
     return any(effects_hold(schema, {**base, others[0]: t}, atoms) for t in targets)
+
+
+def evaluate_skills(
+    domain: DomainSpec,
+    rows: Iterable[str],
+    trials: int,
+    split: str,
+    seed: int,
+    executor: str = "oracle",
+    max_steps: int = 100,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> dict[str, dict[str, int]]:
+    """Run each skill row ``trials`` times from seeded starts; count successes by ground truth.
+
+    Returns ``{row: {"successes": k, "trials": n}}``. Trial ``i`` of row ``r`` starts from the
+    seed ``(seed, r, i)``, so a row's starts do not depend on which other rows run.
+    """
+    import numpy as np
+
+    from sim import oracle, samplers, truth
+    from sim.scene import DeskScene
+
+    if executor != "oracle":
+        raise BadInput(
+            Problem(
+                f"unknown executor {executor!r}; available now: oracle (learned skills come with training)",
+                hint="oracle",
+            )
+        )
+    results: dict[str, dict[str, int]] = {}
+    with DeskScene() as scene:
+        for row in rows:
+            index = samplers.SKILL_ROWS.index(row)
+            wins = 0
+            for i in range(trials):
+                rng = np.random.default_rng([seed, index, i])
+                start = samplers.sample_skill(scene, row, rng, split)
+                assert start.action is not None
+                oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
+                wins += skill_success(domain, start.action, start.targets, truth.ground_truth(scene))
+                if progress is not None:
+                    progress(row, i + 1, wins)
+            results[row] = {"successes": wins, "trials": trials}
+    return results

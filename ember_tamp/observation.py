@@ -49,23 +49,32 @@ def read_frame(path: Path, n_cameras: int, size: int = 64) -> tuple[np.ndarray, 
     Raises:
         BadInput: the file is missing, empty, truncated or not an image, has an unsupported
             mode, or is not ``size`` × ``n_cameras · size`` pixels.
+
     """
     from PIL import Image, UnidentifiedImageError
 
     if not path.exists():
         raise BadInput(Problem("no such image file", path))
     if path.is_dir() or path.stat().st_size == 0:
-        raise BadInput(Problem("expected a PNG image, found an empty file" if not path.is_dir() else "expected a PNG image, found a directory", path))
+        raise BadInput(
+            Problem(
+                "expected a PNG image, found an empty file"
+                if not path.is_dir()
+                else "expected a PNG image, found a directory",
+                path,
+            )
+        )
     notes: list[str] = []
     try:
-        with Image.open(path) as img:
-            img.load()
-            mode = img.mode
+        with Image.open(path) as opened:
+            opened.load()
+            mode = opened.mode
             if mode in {"I;16", "I;16B", "I;16L", "I", "F"}:
                 raise BadInput(Problem(f"unsupported image mode {mode} (16-bit or float); expected 8-bit RGB", path))
+            img: Image.Image = opened
             if mode != "RGB":
                 notes.append(f"converted {mode} to RGB")
-                img = img.convert("RGBA").convert("RGB") if mode in {"P", "LA", "RGBA"} else img.convert("RGB")
+                img = opened.convert("RGBA").convert("RGB") if mode in {"P", "LA", "RGBA"} else opened.convert("RGB")
             array = np.asarray(img, dtype=np.uint8)
     except UnidentifiedImageError:
         raise BadInput(Problem("not an image file: expected a PNG of the cameras side by side", path)) from None

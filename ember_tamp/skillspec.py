@@ -55,7 +55,9 @@ def load_skill(path: Path) -> SkillSpec:
         doc = yaml.safe_load(path.read_text())
     except yaml.YAMLError as e:
         line = getattr(getattr(e, "problem_mark", None), "line", None)
-        raise BadInput(Problem(f"not valid YAML: {getattr(e, 'problem', e)}", path, None if line is None else line + 1)) from None
+        raise BadInput(
+            Problem(f"not valid YAML: {getattr(e, 'problem', e)}", path, None if line is None else line + 1)
+        ) from None
     if not isinstance(doc, dict):
         raise BadInput(Problem("expected a mapping with name, action, description, rows and stages", path))
     try:

@@ -42,7 +42,7 @@ def generate(
         start = samplers.sample_skill(scene, row, rng, split)
         seen: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
 
-        def look(_: np.ndarray) -> None:
+        def look(_: np.ndarray, seen: dict[str, list[np.ndarray]] = seen) -> None:
             for stage in spec.stages:
                 if len(frames[stage.name]) < count and stages.stage_holds(scene, stage.when):
                     seen[stage.name].append(scene.render())

@@ -336,14 +336,17 @@ def insert_marker(scene: DeskScene, targets: tuple[str, ...] = ()) -> Controller
         return
     marker = scene.items[scene.grasp.item]
     hpos, _ = scene.pose(scene.holder)
-    lo, _ = scene.aabb(marker.body)
+    ends = _shape(scene, marker.name)
+    tip = ends[np.argmin(ends[:, 2])]  # the lower end of the marker
     ee, _ = scene.ee_pose()
-    below = ee[2] - lo[2]
+    below = ee[2] - tip[2]
+    offset = np.array([ee[0] - tip[0], ee[1] - tip[1], 0.0])  # aim the tip, not the hand, at the cup
+    aim = hpos + offset
     yaw = scene.target_yaw
     floor = hpos[2] + 0.008
-    yield from go(scene, _above(hpos, max(SAFE_Z, floor + below + 0.08)), yaw, CLOSE, tol=0.01)
-    yield from go(scene, _above(hpos, floor + below + 0.06), yaw, CLOSE, tol=0.004, speed_cm=2.0)
-    yield from go(scene, _above(hpos, floor + below + 0.012), yaw, CLOSE, tol=0.004, speed_cm=1.5)
+    yield from go(scene, _above(aim, max(SAFE_Z, floor + below + 0.08)), yaw, CLOSE, tol=0.01)
+    yield from go(scene, _above(aim, floor + below + 0.06), yaw, CLOSE, tol=0.004, speed_cm=2.0)
+    yield from go(scene, _above(aim, floor + below + 0.012), yaw, CLOSE, tol=0.004, speed_cm=1.5)
     yield from wait(scene, 3, OPEN)
     yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.05), yaw, OPEN, tol=0.03)
 
@@ -380,10 +383,11 @@ def reorient_marker(scene: DeskScene, max_steps: int = 80) -> Controller:
     yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.06), yaw, CLOSE, tol=0.02)
     scene.loosen()
     body = scene.items[name].body
-    p.changeDynamics(body, -1, angularDamping=2.0, physicsClientId=scene.client)
-    for _ in range(12):
+    p.changeDynamics(body, -1, angularDamping=0.6, physicsClientId=scene.client)
+    for _ in range(40):  # let it swing down and settle
         yield np.array([0.0, 0.0, 0.0, 0.0, CLOSE])
-        if _upright(scene, name, degrees=8):
+        spin = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=scene.client)[1])
+        if _upright(scene, name, degrees=4) and spin < 0.3:
             break
     p.changeDynamics(body, -1, angularDamping=0.04, physicsClientId=scene.client)
     scene.tighten()

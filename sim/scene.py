@@ -30,6 +30,7 @@ ARM_JOINTS = tuple(range(7))
 FINGER_JOINTS = (9, 10)
 EE_LINK = 11  # panda_grasptarget: between the fingertips
 HAND_LINK = 8
+FINGER_FRICTION = 1.5
 
 
 @dataclass
@@ -118,10 +119,11 @@ class DeskScene:
         }
         self._handle_links = {self.links[f"{loc}-handle"]: loc for loc in assets.LOCATION_LINKS}
         for finger in FINGER_JOINTS:
-            p.changeDynamics(self.robot, finger, lateralFriction=1.5, physicsClientId=c)
+            p.changeDynamics(self.robot, finger, lateralFriction=FINGER_FRICTION, physicsClientId=c)
         self.holder = self._make_holder()
         self.items: dict[str, Item] = {}
         self.grasp: Grasp | None = None
+        self._finger_hold: float | None = None  # finger target while a grasp is loosened
         self._limits = self._joint_limits()
         self._proj = p.computeProjectionMatrixFOV(
             self.cfg.cameras.fov, 1.0, self.cfg.cameras.near, self.cfg.cameras.far, physicsClientId=c
@@ -368,7 +370,7 @@ class DeskScene:
             positionGains=[0.3] * 7,
             physicsClientId=c,
         )
-        finger = 0.0 if self.gripper else r.finger_open
+        finger = r.finger_open if not self.gripper else (self._finger_hold or 0.0)
         p.setJointMotorControlArray(
             self.robot,
             FINGER_JOINTS,
@@ -468,6 +470,10 @@ class DeskScene:
         )
         p.changeConstraint(cid, maxForce=200, physicsClientId=c)
         self.grasp = Grasp(cid, item=self.grasp.item)
+        # A relaxed pinch: the fingers ease off to just wider than the item, which now turns
+        # about the pinch point between the pads.
+        self._finger_hold = self.finger_gap() / 2 + 0.002
+        self._command()
         return True
 
     def tighten(self) -> None:
@@ -477,6 +483,10 @@ class DeskScene:
         item = self.grasp.item
         p.removeConstraint(self.grasp.constraint, physicsClientId=self.client)
         self.grasp = None
+        self._finger_hold = None
+        self._command()
+        for _ in range(10):  # squeeze again
+            p.stepSimulation(physicsClientId=self.client)
         body = self.items[item].body
         c = self.client
         ee = p.getLinkState(self.robot, EE_LINK, physicsClientId=c)
@@ -504,6 +514,7 @@ class DeskScene:
         if self.grasp is not None:
             p.removeConstraint(self.grasp.constraint, physicsClientId=self.client)
             self.grasp = None
+        self._finger_hold = None
 
     def hold(self, item: str) -> None:
         """Close the fingers on an item already between them and hold it (start-state set-up)."""

@@ -112,8 +112,8 @@ cameras:
   views:
     left-shoulder:  {eye: [0.05, 0.05, 0.65], target: [0.32, 0.42, 0.08]}
     right-shoulder: {eye: [0.05, -0.55, 0.60], target: [0.58, 0.00, 0.05]}
-    left-waist:     {eye: [0.36, 0.02, 0.34], target: [0.56, 0.16, 0.02]}
-    right-waist:    {eye: [0.36, -0.02, 0.34], target: [0.56, -0.16, 0.02]}
+    left-waist:     {eye: [0.60, 0.50, 0.32], target: [0.58, 0.16, 0.02]}
+    right-waist:    {eye: [0.60, -0.50, 0.32], target: [0.58, -0.16, 0.02]}
   wrist:
     offset: [0.06, 0.0, -0.02]   # in the hand frame, beside the fingers
     look: 0.25

@@ -1,0 +1,162 @@
+"""The desk scene: every skill is doable through the 5-D action, ground truth flips as the domain says."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from catalog import DOMAIN
+from gymnasium.utils.env_checker import check_env
+
+from ember_tamp.evaluation import effects_hold, skill_success
+from ember_tamp.planning.domain import load_domain
+from sim import oracle, perturb, samplers, truth
+from sim.env import EmberDeskEnv
+from sim.scene import DeskScene
+
+SPEC = load_domain(DOMAIN)
+
+
+@pytest.fixture(scope="module")
+def scene() -> DeskScene:
+    with DeskScene() as s:
+        yield s
+
+
+def _preconditions_hold(action: str, targets: tuple[str, ...], atoms: frozenset[str]) -> bool:
+    schema = SPEC.actions[action]
+    item = [v for v, t in schema.params if t != "robot"]
+    bindings = [{"?r": "robot", **({item[0]: t} if item else {})} for t in (targets or ("",))]
+    for b in bindings:
+        ok = True
+        for lit in schema.preconditions:
+            atom = "(" + " ".join([lit.predicate, *(b.get(a, a) for a in lit.args)]) + ")"
+            ok &= (atom in atoms) == lit.positive
+        if ok:
+            return True
+    return False
+
+
+@pytest.mark.parametrize("row", samplers.SKILL_ROWS)
+def test_oracle_skill_flips_ground_truth(scene: DeskScene, row: str) -> None:
+    """From seeded test-object starts the preconditions hold; after the oracle the effects do."""
+    for trial in range(3):
+        start = samplers.sample_skill(scene, row, np.random.default_rng([7, trial]), "test")
+        assert start.action is not None
+        before = truth.ground_truth(scene)
+        assert _preconditions_hold(start.action, start.targets, before), (row, sorted(before))
+        assert not skill_success(SPEC, start.action, start.targets, before)
+        steps = oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100)
+        after = truth.ground_truth(scene)
+        assert skill_success(SPEC, start.action, start.targets, after), (row, trial, steps, sorted(after))
+
+
+@pytest.mark.parametrize("task", samplers.TASKS)
+def test_task_starts_match_the_goal_files(scene: DeskScene, task: str) -> None:
+    from ember_tamp.planning.lint import load_problem
+
+    problem = load_problem(DOMAIN.parent.parent / "goals" / f"{task}.pddl", SPEC)
+    samplers.sample_task(scene, task, np.random.default_rng(0), "test")
+    assert truth.ground_truth(scene) == problem.init
+
+
+def test_scripted_reorientation_then_insertion(scene: DeskScene) -> None:
+    samplers.sample_task(scene, "organize-markers", np.random.default_rng(2), "test")
+    for action in ("open-left-drawer", "grasp-from-desk"):
+        oracle.run(scene, oracle.ORACLES[action](scene, ("marker1",)), 100)
+    assert "(in marker1 robot)" in truth.ground_truth(scene)
+    oracle.run(scene, oracle.reorient_marker(scene), 100)
+    oracle.run(scene, oracle.ORACLES["insert-marker"](scene, ()), 100)
+    assert "(inserted marker1)" in truth.ground_truth(scene)
+
+
+def test_same_seed_same_images_and_states() -> None:
+    actions = np.random.default_rng(0).uniform([-4, -4, -4, -0.3, 0], [4, 4, 4, 0.3, 1], size=(25, 5))
+
+    def rollout() -> tuple[np.ndarray, frozenset[str], np.ndarray]:
+        with DeskScene() as s:
+            samplers.sample_skill(s, "grasp-from-desk/clutter", np.random.default_rng(5), "train")
+            for a in actions:
+                s.step(a)
+            return s.render(), truth.ground_truth(s), s.pose(s.items["object1"].body)[0]
+
+    a, b = rollout(), rollout()
+    assert np.array_equal(a[0], b[0]) and a[1] == b[1] and np.array_equal(a[2], b[2])
+
+
+def test_gymnasium_env_checker() -> None:
+    env = EmberDeskEnv(skill="open-cabinet")
+    try:
+        check_env(env, skip_render_check=True)
+        obs, _ = env.reset(seed=1, options={"task": "rearrange", "objects": "test"})
+        assert obs.shape == (4, 64, 64, 3) and obs.dtype == np.uint8
+        assert env.ground_truth() == frozenset(
+            {"(at object1 desk)", "(at object2 left-drawer)", "(at object3 right-drawer)"}
+        )
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("bad", [[0, 0, 0, 0], [np.nan, 0, 0, 0, 0], [0, 0, np.inf, 0, 1], [[0] * 5]])
+def test_bad_actions_rejected(scene: DeskScene, bad: list[float]) -> None:
+    with pytest.raises(ValueError):
+        scene.step(bad)
+
+
+def test_actions_are_clipped_to_bounds_and_workspace(scene: DeskScene) -> None:
+    samplers.sample_skill(scene, "open-cabinet", np.random.default_rng(0))
+    start = scene.target_pos.copy()
+    scene.step([100, 0, 0, 5, 0])
+    assert scene.target_pos[0] - start[0] == pytest.approx(scene.cfg.robot.max_translation_cm / 100)
+    assert scene.target_yaw == pytest.approx(scene.cfg.robot.max_rotation)
+    for _ in range(40):
+        scene.step([0, 0, -4, 0, 0])
+    assert scene.target_pos[2] == pytest.approx(scene.cfg.robot.workspace.low[2])
+
+
+def test_pixels_only_observation(scene: DeskScene) -> None:
+    obs = scene.render()
+    assert obs.shape == (len(scene.cameras), 64, 64, 3) and obs.dtype == np.uint8
+    assert scene.cameras == ("wrist", "left-shoulder", "right-shoulder", "left-waist")
+
+
+def test_splits_are_disjoint() -> None:
+    splits = {s: set(samplers.object_models(s)) for s in samplers.SPLITS}
+    assert (
+        not (splits["train"] & splits["test"])
+        and not (splits["train"] & splits["val"])
+        and not (splits["val"] & splits["test"])
+    )
+    looks = {s: {tuple(sorted(m.items())) for m in samplers.marker_looks(s)} for s in samplers.SPLITS}
+    assert not (looks["train"] & looks["test"])
+
+
+def test_perturbations(scene: DeskScene) -> None:
+    rng = np.random.default_rng(0)
+    samplers.sample_skill(scene, "place-in-left-drawer", rng)
+    assert perturb.perturb(scene, "drop", rng) == "knocked object1 out of the gripper"
+    for _ in range(10):
+        scene.step([0, 0, 0, 0, 0])
+    atoms = truth.ground_truth(scene)
+    assert "(in object1 robot)" not in atoms and "(grasped robot)" not in atoms
+    assert perturb.perturb(scene, "close", rng) == "closed left-drawer"
+    assert "(opened left-drawer)" not in truth.ground_truth(scene)
+    assert perturb.perturb(scene, "drop", rng) is None
+    samplers.sample_skill(scene, "grasp-from-right-drawer/single", rng)
+    assert perturb.perturb(scene, "move", rng) == "moved object1 to the desk"
+    for _ in range(10):
+        scene.step([0, 0, 0, 0, 0])
+    assert "(at object1 desk)" in truth.ground_truth(scene)
+
+
+def test_drawer_carries_its_contents(scene: DeskScene) -> None:
+    samplers.sample_task(scene, "rearrange", np.random.default_rng(3), "test")
+    scene.set_location("left-drawer", scene.cfg.chest.drawer.travel)
+    scene.step([0, 0, 0, 0, 0])
+    atoms = truth.ground_truth(scene)
+    assert {"(opened left-drawer)", "(at object2 left-drawer)"} <= atoms
+
+
+def test_effects_hold_is_closed_world() -> None:
+    schema = SPEC.actions["close-cabinet"]
+    assert effects_hold(schema, {"?r": "robot"}, frozenset())
+    assert not effects_hold(schema, {"?r": "robot"}, frozenset({"(opened cabinet)"}))
