@@ -237,6 +237,9 @@ def examples(
     count: Annotated[int, typer.Option("--count", "-n", help="Examples per stage.", min=1)] = 100,
     objects: ObjectsOpt = "train",
     seed: SeedOpt = 0,
+    out_dir: Annotated[
+        Path | None, typer.Option("--out", help="Folder for the stage folders (default skills/<name>/examples).")
+    ] = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
@@ -248,6 +251,8 @@ def examples(
 
     _check_split(objects)
     spec = find_skill(skill)
+    if out_dir is not None:
+        spec = spec.model_copy(update={"examples": str(out_dir.resolve())})
     with DeskScene() as scene, Progress(console=err, transient=True) as bar:
         tasks = {s.name: bar.add_task(s.name, total=count) for s in spec.stages}
 

@@ -97,15 +97,19 @@ def _shape(scene: DeskScene, name: str) -> np.ndarray:
 HAND_HALF = (0.035, 0.105)  # the hand's footprint: half its thickness, half its length (finger axis)
 
 
-def _keep_out(scene: DeskScene) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Boxes (x-y) the hand must not cover when it reaches down to the desk."""
+def _keep_out(scene: DeskScene, location: str) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Boxes (x-y) the hand must not cover when it reaches down to grasp at ``location``."""
     cfg = scene.cfg
     ch, dr, h = cfg.chest, cfg.chest.drawer, cfg.handle
     boxes = [(np.array([ch.front_x, -ch.half_width]), np.array([ch.front_x + ch.depth, ch.half_width]))]
     for drawer, y in dr.centers_y.items():
-        front = ch.front_x - scene.location_q(drawer) - ch.wall - h.knob_standoff - h.radius - 0.01
+        panel = ch.front_x - scene.location_q(drawer)
         half = dr.inner_half_width + ch.wall
-        boxes.append((np.array([front, y - half]), np.array([ch.front_x, y + half])))
+        if drawer == location:  # reaching into it: only its tall front panel and knob are in the way
+            boxes.append((np.array([panel - ch.wall - h.knob_standoff - 0.01, y - half]), np.array([panel, y + half])))
+        else:
+            front = panel - ch.wall - h.knob_standoff - h.radius - 0.01
+            boxes.append((np.array([front, y - half]), np.array([ch.front_x, y + half])))
     (kx, ky), (hx, hy) = cfg.cabinet.center, cfg.cabinet.half_size
     boxes.append((np.array([kx - hx, ky - hy]), np.array([kx + hx, ky + hy])))
     return boxes
@@ -126,11 +130,15 @@ def _footprint_clear(center: np.ndarray, yaw: float, boxes: list[tuple[np.ndarra
 
 
 def _pinch(
-    points: np.ndarray, yaws: np.ndarray, keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None
+    points: np.ndarray,
+    yaws: np.ndarray,
+    keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None,
+    others: np.ndarray | None = None,
 ) -> tuple[float, np.ndarray]:
     """The yaw whose finger-closing axis spans the least of the points, and the centre there.
 
-    With ``keep_out``, yaws whose hand footprint comes within 1 cm of a box lose to any that do not.
+    Yaws whose hand footprint comes within 1 cm of a ``keep_out`` box, or whose fingers would
+    come down on one of the ``others`` (points of neighbouring items), lose to any that do not.
     """
     best = None
     for yaw in yaws:
@@ -140,7 +148,12 @@ def _pinch(
         width = a.max() - a.min()
         mid = across * (a.max() + a.min()) / 2 + along * (b.max() + b.min()) / 2
         blocked = keep_out is not None and _footprint_clear(mid, float(yaw), keep_out) < 0.01
-        key = (blocked, round(float(width), 4))
+        crowded = 0
+        if others is not None and len(others):
+            for side in (-1, 1):
+                finger = mid + side * across * 0.045
+                crowded += int(np.min(np.linalg.norm(others[:, :2] - finger, axis=1)) < 0.018)
+        key = (blocked, crowded, round(float(width), 4))
         if best is None or key < best[0]:
             best = (key, float(yaw), mid)
     assert best is not None
@@ -166,11 +179,11 @@ def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Con
 
     name = max(names, key=clearance)
     points = _shape(scene, name)
-    # In a drawer the hand's long side must lie across it (along y), clear of the front panel.
-    if location == "desk":
-        yaw, mid = _pinch(points, np.linspace(-np.pi / 2, np.pi / 2, 25), _keep_out(scene))
-    else:
-        yaw, mid = _pinch(points, np.linspace(-0.35, 0.35, 15))
+    others = [_shape(scene, o) for o in scene.items if o != name]
+    neighbours = np.concatenate(others) if others else None
+    # In a drawer the hand's long side lies across it (along y), clear of the front panel.
+    yaws = np.linspace(-np.pi / 2, np.pi / 2, 25) if location == "desk" else np.linspace(-0.6, 0.6, 13)
+    yaw, mid = _pinch(points, yaws, _keep_out(scene, location), neighbours)
     low, high = points[:, 2].min(), points[:, 2].max()
     grasp_z = max(low + min(0.016, (high - low) / 2), low + 0.008)
     center = np.array([mid[0], mid[1], grasp_z])

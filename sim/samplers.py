@@ -22,7 +22,7 @@ from sim.scene import DeskScene
 SPLITS = ("train", "val", "test")
 DRAWERS = ("left-drawer", "right-drawer")
 SETTLE_SUBSTEPS = 120
-MIN_GAP = {"desk": 0.075, "cabinet": 0.07, "left-drawer": 0.055, "right-drawer": 0.055}  # between item centres
+MIN_GAP = {"desk": 0.075, "cabinet": 0.07, "left-drawer": 0.05, "right-drawer": 0.05}  # between item centres
 
 
 @functools.lru_cache(maxsize=1)
@@ -75,7 +75,7 @@ class Placer:
 
     def _spot(self, where: str, sample: Callable[[], np.ndarray]) -> np.ndarray:
         taken = self.taken.setdefault(where, [])
-        for _ in range(200):
+        for _ in range(2000):
             xy = sample()
             if all(np.linalg.norm(xy - t) >= MIN_GAP[where] for t in taken):
                 taken.append(xy)
@@ -89,8 +89,20 @@ class Placer:
             self.scene.add_marker(name, look, pos, orn)
         else:
             model = self.models[int(self.rng.integers(len(self.models)))]
-            self.scene.add_object(name, model, pos, yaw)
+            item = self.scene.add_object(name, model, pos, yaw)
+            self._center(item.body, model, pos)
         return name
+
+    def _center(self, body: int, model: int, pos: Sequence[float] | np.ndarray) -> None:
+        """Shift an object so the middle of its shape, not its mesh origin, is at ``pos`` (x, y)."""
+        from sim import assets
+
+        origin, orn = self.scene.pose(body)
+        rot = np.array(p.getMatrixFromQuaternion(orn.tolist())).reshape(3, 3)
+        world = assets.object_vertices(model, self.scene.cfg.items.max_extent) @ rot.T + origin
+        middle = (world.min(0) + world.max(0)) / 2
+        shifted = origin + np.array([pos[0] - middle[0], pos[1] - middle[1], 0.0])
+        p.resetBasePositionAndOrientation(body, shifted.tolist(), orn.tolist(), physicsClientId=self.scene.client)
 
     def on_desk(self, name: str) -> str:
         r = self.scene.cfg.desk.region
@@ -100,14 +112,14 @@ class Placer:
     def in_drawer(self, name: str, drawer: str) -> str:
         dr = self.scene.cfg.chest.drawer
         # Not against the walls or in the corners, where the fingers cannot reach around an item.
-        margin_x, margin_y = 0.045, 0.065
+        margin_x, margin_y = 0.06, 0.065
         y_hi = dr.inner_half_width - margin_y
         y_lo = -y_hi
         hpos, _ = self.scene.pose(self.scene.holder)
         if drawer == "left-drawer" and hpos[2] > self.scene.cfg.floor_z + 0.1:  # keep clear of the holder
             hy = self.scene.cfg.holder.drawer_xy[1]
             y_hi = min(y_hi, hy - self.scene.cfg.holder.outer_half - 0.032)
-        x_hi = dr.travel - 0.06  # the part that comes out of the chest, clear of its front
+        x_hi = dr.travel - 0.07  # the part that comes out of the chest, clear of its front
         local = self._spot(drawer, lambda: self.rng.uniform((margin_x, y_lo), (x_hi, y_hi)))
         pos = self.scene.drawer_point(drawer, (local[0], local[1], dr.bottom_z + 0.03))
         return self.new_item(name, pos, self.rng.uniform(-np.pi, np.pi))

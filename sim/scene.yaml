@@ -44,7 +44,7 @@ chest:
     travel: 0.18        # fully open
     opened_above: 0.09  # ground truth: a drawer is open when pulled out further than this
     inner_depth: 0.19
-    inner_height: 0.06
+    inner_height: 0.045
     front_height: 0.10  # the front panel stands taller than the walls, to carry the knob
     inner_half_width: 0.14
     bottom_z: 0.012
@@ -98,7 +98,7 @@ marker:
 items:
   # random_urdfs objects are scaled so that their largest extent is this, to fit the
   # 8 cm Panda gripper as the paper's household objects do.
-  max_extent: 0.055
+  max_extent: 0.045
   mass: 0.08
   lateral_friction: 1.0
 

@@ -1,0 +1,114 @@
+"""`ember-tamp render`, `examples`, `eval skills` and `bench sim`, through typer's CliRunner."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import imageio.v3 as iio
+from typer.testing import CliRunner
+
+from ember_tamp.cli import app
+from ember_tamp.observation import read_frame
+
+runner = CliRunner()
+
+
+def invoke(*args: str) -> tuple[int, str, str]:
+    result = runner.invoke(app, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_render_json(tmp_path: Path) -> None:
+    frame, view = tmp_path / "frame.png", tmp_path / "view.png"
+    code, stdout, stderr = invoke(
+        "render", "--task", "rearrange", "--seed", "3", "--out", str(frame), "--view", str(view), "--json"
+    )
+    assert code == 0, stderr
+    payload = json.loads(stdout)
+    assert payload["cameras"] == ["wrist", "left-shoulder", "right-shoulder", "left-waist"]
+    assert payload["ground_truth"]["atoms"] == [
+        "(at object1 desk)",
+        "(at object2 left-drawer)",
+        "(at object3 right-drawer)",
+    ]
+    assert iio.imread(frame).shape == (64, 256, 3)
+    assert iio.imread(view).shape[2] == 3
+    obs, notes = read_frame(frame, 4)
+    assert obs.shape == (4, 64, 64, 3) and notes == []
+
+
+def test_render_camera_subset(tmp_path: Path) -> None:
+    frame = tmp_path / "f.png"
+    code, stdout, _ = invoke(
+        "render", "--task", "open-cabinet", "--cameras", "left-shoulder,right-waist", "--out", str(frame), "--json"
+    )
+    assert code == 0
+    assert json.loads(stdout)["cameras"] == ["left-shoulder", "right-waist"]
+    assert iio.imread(frame).shape == (64, 128, 3)
+
+
+def test_render_bad_input(tmp_path: Path) -> None:
+    code, _, stderr = invoke("render", "--task", "rearange", "--out", str(tmp_path / "x.png"))
+    assert code == 2 and "did you mean 'rearrange'" in stderr
+    code, _, stderr = invoke(
+        "render", "--task", "rearrange", "--cameras", "wrist,left-sholder", "--out", str(tmp_path / "x.png")
+    )
+    assert code == 2 and "did you mean 'left-shoulder'" in stderr
+    code, _, stderr = invoke("render", "--task", "rearrange", "--objects", "tset", "--out", str(tmp_path / "x.png"))
+    assert code == 2 and "did you mean 'test'" in stderr
+
+
+def test_examples(tmp_path: Path) -> None:
+    code, stdout, stderr = invoke(
+        "examples", "--skill", "close-right-drawer", "--count", "3", "--out", str(tmp_path), "--json"
+    )
+    assert code == 0, stderr
+    payload = json.loads(stdout)
+    assert payload["examples"] == {"at-handle": 3, "closed": 3}
+    for stage in ("at-handle", "closed"):
+        files = sorted((tmp_path / stage).glob("*.png"))
+        assert len(files) == 3
+        assert read_frame(files[0], 4)[0].shape == (4, 64, 64, 3)
+
+
+def test_examples_unknown_skill() -> None:
+    code, _, stderr = invoke("examples", "--skill", "open-drawer")
+    assert code == 2 and "unknown skill" in stderr
+
+
+def test_eval_skills_oracle_json() -> None:
+    code, stdout, stderr = invoke(
+        "eval",
+        "skills",
+        "--executor",
+        "oracle",
+        "--trials",
+        "2",
+        "--rows",
+        "close-right-drawer,grasp-from-desk/single",
+        "--objects",
+        "test",
+        "--seed",
+        "1",
+        "--json",
+    )
+    assert code == 0, stderr
+    payload = json.loads(stdout)
+    assert set(payload["oracle"]) == {"close-right-drawer", "grasp-from-desk/single"}
+    for row in payload["oracle"].values():
+        assert row["trials"] == 2 and 0 <= row["successes"] <= 2
+
+
+def test_eval_skills_bad_input() -> None:
+    code, _, stderr = invoke("eval", "skills", "--executor", "ember", "--trials", "1", "--rows", "open-cabinet")
+    assert code == 2 and "unknown executor" in stderr
+    code, _, stderr = invoke("eval", "skills", "--rows", "grasp-from-desk")
+    assert code == 2 and "did you mean 'grasp-from-desk/" in stderr
+
+
+def test_bench_sim_runs() -> None:
+    code, stdout, stderr = invoke("bench", "sim", "--steps", "10", "--workers", "1", "--json")
+    assert code == 0, stderr
+    report = json.loads(stdout)
+    assert report["control_steps_per_s"] > 0 and report["naive_control_steps_per_s"] > 0
