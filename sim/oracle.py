@@ -129,73 +129,106 @@ def _footprint_clear(center: np.ndarray, yaw: float, boxes: list[tuple[np.ndarra
     return gap
 
 
+def _drawer_walls(scene: DeskScene, drawer: str) -> np.ndarray:
+    """Points along a drawer's inner side walls, where no finger may come down."""
+    dr = scene.cfg.chest.drawer
+    xs = np.linspace(0.0, dr.inner_depth, 20)
+    return np.array([scene.drawer_point(drawer, (x, s * dr.inner_half_width, 0.03)) for x in xs for s in (-1, 1)])
+
+
 def _pinch(
     points: np.ndarray,
     yaws: np.ndarray,
-    keep_out: list[tuple[np.ndarray, np.ndarray]] | None = None,
-    others: np.ndarray | None = None,
-) -> tuple[float, np.ndarray]:
-    """The yaw whose finger-closing axis spans the least of the points, and the centre there.
+    keep_out: list[tuple[np.ndarray, np.ndarray]],
+    obstacles: np.ndarray | None,
+    reach: Callable[[np.ndarray], bool],
+) -> tuple[tuple[int, int, float], float, np.ndarray]:
+    """The best pinch of ``points``: (score, yaw, centre); a lower score is better.
 
-    Yaws whose hand footprint comes within 1 cm of a ``keep_out`` box, or whose fingers would
-    come down on one of the ``others`` (points of neighbouring items), lose to any that do not.
+    The score ranks, in order: the hand's footprint clear of the ``keep_out`` boxes (by 1 cm) and
+    the centre within ``reach``; how many fingers would come down on an obstacle (a neighbouring
+    item, a drawer wall); how wide the pinch is.
     """
     best = None
     for yaw in yaws:
         across = np.array([-np.sin(yaw), np.cos(yaw)])  # the fingers close along the hand's y axis
         along = np.array([np.cos(yaw), np.sin(yaw)])
         a, b = points[:, :2] @ across, points[:, :2] @ along
-        width = a.max() - a.min()
+        width = float(a.max() - a.min())
         mid = across * (a.max() + a.min()) / 2 + along * (b.max() + b.min()) / 2
-        blocked = keep_out is not None and _footprint_clear(mid, float(yaw), keep_out) < 0.01
+        blocked = int(_footprint_clear(mid, float(yaw), keep_out) < 0.01 or not reach(mid))
         crowded = 0
-        if others is not None and len(others):
+        if obstacles is not None and len(obstacles):
             for side in (-1, 1):
-                finger = mid + side * across * 0.045
-                crowded += int(np.min(np.linalg.norm(others[:, :2] - finger, axis=1)) < 0.018)
-        key = (blocked, crowded, round(float(width), 4))
+                finger = mid + side * across * (0.04 + 0.005)
+                crowded += int(np.min(np.linalg.norm(obstacles[:, :2] - finger, axis=1)) < 0.018)
+        key = (blocked, crowded, round(width, 4))
         if best is None or key < best[0]:
             best = (key, float(yaw), mid)
     assert best is not None
-    return best[1], best[2]
+    return best
 
 
 # -- grasp ------------------------------------------------------------------------------------
 
 
-def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Controller:
-    """Pick up one item resting at ``location`` (the first of ``targets`` still there)."""
-    names = [t for t in targets if truth.location_of(scene, t) == location] or [
-        n for n in scene.items if truth.location_of(scene, n) == location
-    ]
-    if not names:
-        return
+def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = (), attempts: int = 3) -> Controller:
+    """Pick up one item resting at ``location`` (one of ``targets``, if any are still there).
 
-    # In clutter, take the item farthest from the others (the easiest to pinch alone).
-    def clearance(n: str) -> float:
-        pos = scene.pose(scene.items[n].body)[0]
-        others = [scene.pose(scene.items[o].body)[0] for o in scene.items if o != n]
-        return min((float(np.linalg.norm((pos - q)[:2])) for q in others), default=1.0)
-
-    name = max(names, key=clearance)
-    points = _shape(scene, name)
-    others = [_shape(scene, o) for o in scene.items if o != name]
-    neighbours = np.concatenate(others) if others else None
-    # In a drawer the hand's long side lies across it (along y), clear of the front panel.
-    yaws = np.linspace(-np.pi / 2, np.pi / 2, 25) if location == "desk" else np.linspace(-0.6, 0.6, 13)
-    yaw, mid = _pinch(points, yaws, _keep_out(scene, location), neighbours)
-    low, high = points[:, 2].min(), points[:, 2].max()
-    grasp_z = max(low + min(0.016, (high - low) / 2), low + 0.008)
-    center = np.array([mid[0], mid[1], grasp_z])
-    yield from go(scene, _above(center, SAFE_Z), yaw, OPEN)
-    yield from go(scene, _above(center, high + 0.05), yaw, OPEN, tol=0.006)
-    yield from go(scene, center, yaw, OPEN, tol=0.004, speed_cm=2.0)
-    for a in wait(scene, 6, CLOSE):
-        yield a
+    In clutter, each candidate item is scored by its best pinch (see :func:`_pinch`) and the
+    easiest is taken: any one counts, as in the paper's clutter rows. A pinch that closes on
+    nothing is lifted clear and tried again, preferring an item not tried yet.
+    """
+    tried: list[str] = []
+    for _ in range(attempts):
+        names = [t for t in targets if truth.location_of(scene, t) == location] or [
+            n for n in scene.items if truth.location_of(scene, n) == location
+        ]
+        if not names:
+            return
+        name, yaw, mid = _plan_grasp(scene, location, names, tried)
+        tried.append(name)
+        points = _shape(scene, name)
+        low, high = points[:, 2].min(), points[:, 2].max()
+        grasp_z = max(low + min(0.016, (high - low) / 2), low + 0.008)
+        center = np.array([mid[0], mid[1], grasp_z])
+        yield from go(scene, _above(center, SAFE_Z), yaw, OPEN)
+        yield from go(scene, _above(center, high + 0.05), yaw, OPEN, tol=0.006)
+        yield from go(scene, center, yaw, OPEN, tol=0.004, speed_cm=2.0)
+        for a in wait(scene, 6, CLOSE):
+            yield a
+            if scene.grasp is not None:
+                break
         if scene.grasp is not None:
-            break
-    yield from wait(scene, 2, CLOSE)
-    yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, CLOSE, tol=0.03)
+            yield from wait(scene, 2, CLOSE)
+            yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, CLOSE, tol=0.03)
+            return
+        yield from go(scene, _above(scene.target_pos, high + 0.06), yaw, OPEN, tol=0.02)
+
+
+def _plan_grasp(
+    scene: DeskScene, location: str, names: list[str], tried: list[str]
+) -> tuple[str, float, np.ndarray]:
+    """Which item to pinch, at which yaw and centre (items tried before rank last)."""
+    cfg = scene.cfg
+    in_drawer = location in cfg.chest.drawer.centers_y
+    keep_out = _keep_out(scene, location)
+    walls = _drawer_walls(scene, location) if in_drawer else np.zeros((0, 3))
+    # In a drawer the hand's long side lies across it (along y), clear of the front panel.
+    yaws = np.linspace(-0.6, 0.6, 13) if in_drawer else np.linspace(-np.pi / 2, np.pi / 2, 25)
+
+    def reach(mid: np.ndarray) -> bool:
+        # Deep under the chest's front the wrist meets it; far left, the elbow meets the cabinet.
+        return bool(mid[0] < cfg.chest.front_x - 0.07 and (not in_drawer or mid[1] < 0.21))
+
+    plans = []
+    for name in names:
+        neighbours = [_shape(scene, o) for o in scene.items if o != name]
+        obstacles = np.concatenate([*neighbours, walls]) if neighbours or len(walls) else None
+        score, yaw, mid = _pinch(_shape(scene, name), yaws, keep_out, obstacles, reach)
+        plans.append(((tried.count(name), *score), name, yaw, mid))
+    _, name, yaw, mid = min(plans, key=lambda plan: plan[0])
+    return name, yaw, mid
 
 
 # -- place ------------------------------------------------------------------------------------
