@@ -206,9 +206,7 @@ def grasp(scene: DeskScene, location: str, targets: tuple[str, ...] = (), attemp
         yield from go(scene, _above(scene.target_pos, high + 0.06), yaw, OPEN, tol=0.02)
 
 
-def _plan_grasp(
-    scene: DeskScene, location: str, names: list[str], tried: list[str]
-) -> tuple[str, float, np.ndarray]:
+def _plan_grasp(scene: DeskScene, location: str, names: list[str], tried: list[str]) -> tuple[str, float, np.ndarray]:
     """Which item to pinch, at which yaw and centre (items tried before rank last)."""
     cfg = scene.cfg
     in_drawer = location in cfg.chest.drawer.centers_y

@@ -160,3 +160,41 @@ def test_effects_hold_is_closed_world() -> None:
     schema = SPEC.actions["close-cabinet"]
     assert effects_hold(schema, {"?r": "robot"}, frozenset())
     assert not effects_hold(schema, {"?r": "robot"}, frozenset({"(opened cabinet)"}))
+
+
+@pytest.mark.parametrize(
+    "row,undone",
+    [
+        ("open-left-drawer", "(opened left-drawer)"),
+        ("close-cabinet", None),
+        ("grasp-from-desk/single", "(in object1 robot)"),
+    ],
+)
+def test_reset_strategies_undo_the_skill(scene: DeskScene, row: str, undone: str | None) -> None:
+    """The paper's resets: after the skill succeeded, its reset restores the skill's start."""
+    from sim import resets
+
+    start = samplers.sample_skill(scene, row, np.random.default_rng(4), "train")
+    assert start.action is not None
+    before = truth.ground_truth(scene)
+    oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100)
+    assert skill_success(SPEC, start.action, start.targets, truth.ground_truth(scene))
+    resets.reset_after(scene, start.action, start.targets)
+    after = truth.ground_truth(scene)
+    if undone is not None:
+        assert undone not in after
+    assert after == before  # the skill can be tried again from the same symbolic state
+    home = np.array(scene.cfg.robot.home_ee)
+    assert np.linalg.norm(scene.ee_pose()[0] - home) < 0.03
+
+
+def test_user_example_folder_is_read_like_generated_ones(tmp_path) -> None:
+    from ember_tamp.observation import tile, write_image
+    from sim.examples import load_examples
+
+    rng = np.random.default_rng(0)
+    frames = rng.integers(0, 255, size=(3, 4, 64, 64, 3), dtype=np.uint8)
+    for i, f in enumerate(frames):
+        write_image(tmp_path / f"photo{i}.png", tile(f))
+    loaded = load_examples(tmp_path, 4)
+    assert loaded.shape == (3, 4, 64, 64, 3) and np.array_equal(loaded, frames)

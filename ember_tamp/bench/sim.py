@@ -44,11 +44,11 @@ def run(steps: int = 200, workers: int = 2) -> dict[str, Any]:
     """Time the three configurations; return the report ``bench sim`` prints."""
     fast = _steps_per_s(True, steps)
     naive = _steps_per_s(False, max(steps // 4, 20))
+    # Each worker times its own stepping while all of them run at once; the throughput is the
+    # sum (process start-up and scene building are not control steps, and are left out).
     ctx = mp.get_context("fork")
-    t0 = time.perf_counter()
     with ctx.Pool(workers) as pool:
-        pool.map(_worker, [(steps, i) for i in range(workers)])
-    parallel = workers * steps / (time.perf_counter() - t0)
+        parallel = sum(pool.map(_worker, [(steps, i) for i in range(workers)]))
     from sim.config import load_config
 
     cfg = load_config()
