@@ -340,6 +340,92 @@ def bench_sim(
         out.print(f"{key:>32}: {value}")
 
 
+@app.command()
+@handles_errors
+def train(
+    skill: Annotated[str | None, typer.Option("--skill", "-s", help="Train one skill (skills/<name>.yaml).")] = None,
+    all_skills: Annotated[bool, typer.Option("--all", help="Train every skill, in the order of skills/.")] = False,
+    config: Annotated[
+        Path | None, typer.Option("--config", "-c", help="LearnerConfig YAML (defaults: the paper's).")
+    ] = None,
+    run_dir: Annotated[Path, typer.Option("--run", help="Run directory: dataset, weights, progress, log.")] = Path(
+        "runs/ember"
+    ),
+    fresh: Annotated[bool, typer.Option("--fresh", help="Start over instead of resuming the run directory.")] = False,
+    objects: ObjectsOpt = "train",
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Algorithm 1: learn skills from the robot's own data and example images (resumes by default)."""
+    import shutil
+
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from ember_tamp.learning.config import LearnerConfig
+    from ember_tamp.learning.trainer import Trainer
+    from ember_tamp.planning.domain import load_domain
+    from ember_tamp.skillspec import find_skill, load_skills
+
+    _check_split(objects)
+    if (skill is None) == (not all_skills):
+        raise BadInput(Problem("say which skills: --skill NAME or --all"))
+    cfg = LearnerConfig.load(config)
+    skills = load_skills()
+    names = list(skills) if all_skills else [find_skill(skill or "").name]
+    if fresh and run_dir.exists():
+        shutil.rmtree(run_dir)
+    trainer = Trainer(cfg, run_dir, load_domain(paths.resolve(domain)), skills, split=objects)
+    for problem in trainer.D.problems:
+        err.print(f"[yellow]dataset:[/] {problem}")
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        TextColumn("{task.completed}/{task.total} trajectories"),
+        TextColumn("{task.fields[rates]}"),
+        TimeElapsedColumn(),
+    )
+    try:
+        with Progress(*columns, console=err) as bar:
+            tasks: dict[str, Any] = {}
+
+            def show(event: dict[str, Any]) -> None:
+                name = event["skill"]
+                if name not in tasks:
+                    tasks[name] = bar.add_task(name, total=cfg.max_trajectories, rates="")
+                rates = f"classifier {event['classifier_rate']:.0%}, ground truth {event['true_rate']:.0%}"
+                bar.update(tasks[name], completed=event["trajectory"], rates=rates)
+
+            progress = trainer.train(names, on_event=show)
+    finally:
+        trainer.close()
+    summary = {n: {k: v for k, v in progress[n].items() if k in ("trajectories", "done", "seconds")} for n in names}
+    for n in names:
+        recent = progress[n]["truth"][-cfg.window :]
+        summary[n]["true_success_recent"] = sum(recent) / max(len(recent), 1)
+    if as_json:
+        print(json.dumps({"run": str(run_dir), "skills": summary}))
+        return
+    for n, s in summary.items():
+        out.print(
+            f"{n}: {s['trajectories']} trajectories, {s['seconds']:.0f} s, "
+            f"ground-truth success over the last {cfg.window}: {s['true_success_recent']:.0%}"
+        )
+
+
+@bench_app.command("mpc")
+@handles_errors
+def bench_mpc(as_json: JsonOpt = False) -> None:
+    """One MPC step at the paper's settings and in the fast mode; VAE updates per second."""
+    from ember_tamp.bench.mpc import run
+
+    report = run()
+    if as_json:
+        print(json.dumps(report))
+        return
+    for key, value in report.items():
+        out.print(f"{key:>32}: {value}")
+
+
 def main() -> None:
     """Console-script entry point."""
     app()

@@ -1,0 +1,104 @@
+"""Weights in safetensors with JSON metadata, written atomically and checked on load.
+
+The metadata says what the weights are (``ember-tamp learner``), the domain they bind to (the
+SHA-256 of domain/ember.pddl), the input (cameras and image size), the stages they have heads
+for, and the configuration that trained them. Loading refuses a mismatch and names it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import torch
+from safetensors.torch import load_file, save_file
+
+from ember_tamp.errors import BadInput, Problem
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.models import EmberModel
+
+KIND = "ember-tamp learner"
+
+
+def save(
+    model: EmberModel, path: Path, domain_sha256: str, extra: dict[str, Any] | None = None, half: bool = False
+) -> None:
+    """Write the model's weights and metadata to ``path`` atomically (fp16 with ``half``)."""
+    tensors = {
+        k: (v.half() if half and v.is_floating_point() else v).contiguous() for k, v in model.state_dict().items()
+    }
+    meta = {
+        "kind": KIND,
+        "domain_sha256": domain_sha256,
+        "cameras": list(model.cfg.cameras),
+        "input_shape": [len(model.cfg.cameras), model.cfg.image_size, model.cfg.image_size, 3],
+        "stages": model.stages,
+        "config": model.cfg.model_dump(mode="json"),
+        **(extra or {}),
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        save_file(tensors, tmp, metadata={"ember": json.dumps(meta)})
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def read_metadata(path: Path) -> dict[str, Any]:
+    from safetensors import safe_open
+
+    if not path.exists():
+        raise BadInput(Problem("no such checkpoint", path))
+    try:
+        with safe_open(str(path), framework="pt") as f:
+            meta = (f.metadata() or {}).get("ember")
+    except Exception as e:  # a file that is not safetensors
+        raise BadInput(Problem(f"not a safetensors checkpoint ({e})", path)) from None
+    if meta is None:
+        raise BadInput(Problem("a safetensors file without ember-tamp metadata", path))
+    data: dict[str, Any] = json.loads(meta)
+    if data.get("kind") != KIND:
+        raise BadInput(Problem(f"expected weights of kind {KIND!r}, found {data.get('kind')!r}", path))
+    return data
+
+
+def load(
+    path: Path, domain_sha256: str | None = None, cameras: tuple[str, ...] | None = None
+) -> tuple[EmberModel, dict[str, Any]]:
+    """The model saved at ``path``; BadInput if it was trained for another domain or cameras."""
+    meta = read_metadata(path)
+    if domain_sha256 is not None and meta["domain_sha256"] != domain_sha256:
+        raise BadInput(
+            Problem(
+                "the weights were trained for another version of the domain file "
+                f"(sha256 {meta['domain_sha256'][:12]}…, this one is {domain_sha256[:12]}…)",
+                path,
+            )
+        )
+    if cameras is not None and tuple(meta["cameras"]) != tuple(cameras):
+        raise BadInput(
+            Problem(
+                f"the weights expect cameras {meta['cameras']}, but the scene is configured for {list(cameras)}", path
+            )
+        )
+    cfg = LearnerConfig.model_validate(meta["config"])
+    model = EmberModel(cfg)
+    for stage in meta["stages"]:
+        model.add_stage(stage)
+    state = {k: v.float() if v.is_floating_point() else v for k, v in load_file(str(path)).items()}
+    model.load_state_dict(state)
+    return model, meta
+
+
+def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
+    """The optimiser's state, for resuming (not shipped; torch's format)."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    torch.save(opt.state_dict(), tmp)
+    os.replace(tmp, path)

@@ -1,0 +1,91 @@
+"""Hyper-parameters of the EMBER learner. Defaults are the paper's where it gives them.
+
+The paper's Table of hyper-parameters: H = 50 (training episodes), H = 100 (test), m0 = 150,
+m1 = 200, gamma = 0.98, L = 5, four cameras; the classifiers and Q-functions are five-layer
+networks. The rest (latent size, widths, learning rate, batch size, J, exploration) are not
+given in the paper and are ours; each says so.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from ember_tamp.errors import BadInput, Problem
+
+METHODS = ("ember", "ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward")
+
+
+class MPCConfig(BaseModel):
+    """Eq. 5: m0 sequences of L actions rolled through f_T, each scored by max over m1 of f_Q."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    m0: int = Field(150, ge=1, description="paper: 150 action sequences")
+    m1: int = Field(200, ge=1, description="paper: 200 sampled actions in the Q maximisation")
+    L: int = Field(5, ge=1, description="paper: rollout horizon 5")
+    fast: bool = Field(
+        False, description="score sequences with the distilled value head V^k instead of max over m1 of Q^k"
+    )
+
+
+class LearnerConfig(BaseModel):
+    """Everything Algorithm 1 needs; ``ember-tamp train --config PATH`` reads it from YAML."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    method: str = Field("ember", description=f"one of {', '.join(METHODS)}")
+    cameras: tuple[str, ...] = ("wrist", "left-shoulder", "right-shoulder", "left-waist")
+    image_size: int = 64
+    # Networks (ours: the paper uses a greedy hierarchical VAE; see docs/learning.md).
+    z_dim: int = 64
+    channels: tuple[int, ...] = (32, 64, 128, 256)
+    hidden: int = 256
+    head_layers: int = Field(5, description="paper: five-layer classifiers and Q-functions")
+    beta: float = Field(1.0, description="weight of the KL term of Eq. 1")
+    # Reinforcement learning.
+    gamma: float = Field(0.98, description="paper: 0.98")
+    H_train: int = Field(50, description="paper: 50-step training episodes")
+    H_test: int = Field(100, description="paper: 100 steps per skill at test time")
+    mpc: MPCConfig = MPCConfig()
+    # Optimisation (ours).
+    lr: float = 3e-4
+    batch_size: int = 32
+    J: int = Field(40, description="gradient steps after each collected trajectory")
+    tau: float = Field(0.01, description="Polyak rate of the Q target networks")
+    # Exploration during training (ours).
+    epsilon: float = Field(0.3, description="probability of a uniformly random action")
+    noise_cm: float = Field(0.5, description="Gaussian noise on MPC's translations, cm")
+    # Stopping (Algorithm 1).
+    target_success: float = Field(0.9, description="stop a skill when its classifier says this rate is reached")
+    window: int = Field(10, description="trajectories over which that rate is measured")
+    min_trajectories: int = 10
+    max_trajectories: int = Field(300, description="issue 7's budget per skill")
+    seed: int = 0
+
+    @classmethod
+    def load(cls, path: Path | None) -> LearnerConfig:
+        """Defaults, overridden by a YAML file if given; BadInput names what is wrong in it."""
+        if path is None:
+            return cls()
+        if not path.exists():
+            raise BadInput(Problem("no such configuration file", path))
+        try:
+            doc = yaml.safe_load(path.read_text()) or {}
+            return cls.model_validate(doc)
+        except yaml.YAMLError as e:
+            raise BadInput(Problem(f"not valid YAML: {e}", path)) from None
+        except ValidationError as e:
+            raise BadInput(
+                Problem(f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}", path) for err in e.errors()
+            ) from None
+
+    def model_post_init(self, _: object) -> None:
+        if self.method not in METHODS:
+            from ember_tamp.errors import closest
+
+            hint = closest(self.method, METHODS)
+            raise ValueError(
+                f"unknown method {self.method!r}; methods are {', '.join(METHODS)}"
+                + (f" (did you mean {hint!r}?)" if hint else "")
+            )

@@ -1,0 +1,101 @@
+"""One function per equation of the paper.
+
+Eq. 1 (the VAE's evidence lower bound) and Eq. 2 (the L-step latent dynamics) are minimised
+jointly; Eq. 3 trains each stage's classifier; Eq. 4 each stage's Q-function.
+
+Eq. 4 as printed multiplies gamma by the reward, r + gamma·r·max Q, which would give no value
+to states short of success. We read it as termination at success: y = r + gamma·(1 − r)·max Q,
+the usual form for success-classifier rewards (docs/learning.md).
+"""
+
+from __future__ import annotations
+
+import torch
+from torch.nn import functional as F
+
+from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
+
+
+def vae_dynamics_loss(
+    model: EmberModel, obs: torch.Tensor, actions: torch.Tensor, beta: float
+) -> dict[str, torch.Tensor]:
+    """Eqs. 1-2 on a batch of L-step windows.
+
+    Args:
+        model: the shared model (f_enc, f_dec, f_T).
+        obs: uint8 (B, L + 1, n_cameras, H, W, 3).
+        actions: normalised (B, L, 5).
+        beta: the weight of the KL term.
+
+    """
+    b, l1 = obs.shape[:2]
+    x = to_input(obs.reshape(b * l1, *obs.shape[2:]))
+    mu, logvar = model.f_enc(x)
+    z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
+    recon = model.f_dec(z)
+    rec = F.mse_loss(recon, x, reduction="none").sum(dim=(1, 2, 3)).mean()
+    kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
+    mu = mu.view(b, l1, -1)
+    predicted = model.f_T.rollout(mu[:, 0], actions)  # f_T(z_t, a_{t:t+l-1}), l = 1..L
+    dyn = (predicted - mu[:, 1:].detach()).pow(2).sum(dim=-1).mean()
+    return {
+        "vae": rec + beta * kl,
+        "recon": rec,
+        "kl": kl,
+        "dynamics": dyn,
+        "total": rec + beta * kl + dyn,
+        "mu": mu.detach(),
+    }
+
+
+def classifier_loss(model: EmberModel, stage: str, z_pos: torch.Tensor, z_neg: torch.Tensor) -> torch.Tensor:
+    """Eq. 3: example images (positives) against robot-collected images (negatives by default)."""
+    head = model.R(stage)
+    logits = torch.cat([head(z_pos), head(z_neg)])
+    labels = torch.cat([torch.ones(len(z_pos)), torch.zeros(len(z_neg))])
+    return F.binary_cross_entropy_with_logits(logits, labels)
+
+
+@torch.no_grad()
+def q_target(
+    model: EmberModel,
+    stage: str,
+    z_next: torch.Tensor,
+    space: ActionSpace,
+    m1: int,
+    gamma: float,
+    generator: torch.Generator | None = None,
+) -> torch.Tensor:
+    """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5}."""
+    r = (model.success_prob(z_next, stage) > 0.5).float()
+    b = len(z_next)
+    a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
+    q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)
+    return r + gamma * (1 - r) * q
+
+
+def _over_actions(model: EmberModel, head: torch.nn.Module, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+    """Q(z_i, a_ij) for b latents (or images) and (b, m, 5) actions."""
+    if model.pixels:
+        return head(z, a)  # the CNN runs once per image
+    return head(z.unsqueeze(1).expand(*a.shape[:2], -1), a)
+
+
+def q_loss(model: EmberModel, stage: str, z: torch.Tensor, a: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+    """Eq. 4: squared error between f_Q^k(z_t, a_t) and its target."""
+    return F.mse_loss(model.Q(stage)(z, a), y)
+
+
+@torch.no_grad()
+def value_target(
+    model: EmberModel,
+    stage: str,
+    z: torch.Tensor,
+    space: ActionSpace,
+    m1: int,
+    generator: torch.Generator | None = None,
+) -> torch.Tensor:
+    """Max over m1 uniform actions of f_Q^k(z, a): what the fast mode's value head learns."""
+    b = len(z)
+    a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
+    return _over_actions(model, model.Q(stage), z, a).amax(dim=1)

@@ -1,0 +1,235 @@
+"""The networks of EMBER, named after the paper's symbols.
+
+- ``f_enc``, ``f_dec``: the VAE over the multi-camera observation (Eq. 1). The cameras are
+  stacked as channels of one 64×64 image. The paper uses a greedy hierarchical VAE with the
+  current frame as context; ours is a plain convolutional VAE (docs/learning.md says why).
+- ``f_T``: the latent dynamics, z_{t+1} = z_t + MLP(z_t, a_t), rolled out L steps (Eq. 2).
+- ``f_R[k]``: one success classifier per stage k (Eq. 3), on the latent.
+- ``f_Q[k]``, ``f_Q_target[k]``: one Q-function per stage (Eq. 4) and its target network.
+- ``f_V[k]``: a value head distilled from max_a f_Q[k] (the fast MPC mode; not in the paper).
+
+Stage keys are ``"<skill>/<stage>"``, as in ``skills/<skill>.yaml``.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Iterable
+
+import numpy as np
+import torch
+from torch import nn
+
+from ember_tamp.learning.config import LearnerConfig
+
+
+class ActionSpace:
+    """The paper's 5-D action: translation (cm), wrist rotation (rad), gripper {0, 1}.
+
+    Networks see actions scaled to [-1, 1] (the gripper as -1 open, +1 closed).
+    """
+
+    def __init__(self, max_translation_cm: float = 4.0, max_rotation: float = 0.3) -> None:
+        self.scale = torch.tensor([max_translation_cm] * 3 + [max_rotation])
+
+    def sample(self, n: int, generator: torch.Generator | None = None) -> torch.Tensor:
+        """``n`` actions drawn uniformly from the box (the gripper uniformly from {0, 1})."""
+        cont = (torch.rand(n, 4, generator=generator) * 2 - 1) * self.scale
+        grip = torch.randint(0, 2, (n, 1), generator=generator).float()
+        return torch.cat([cont, grip], dim=1)
+
+    def normalize(self, a: torch.Tensor) -> torch.Tensor:
+        return torch.cat([a[..., :4] / self.scale, a[..., 4:] * 2 - 1], dim=-1)
+
+
+def mlp(inp: int, hidden: int, out: int, layers: int) -> nn.Sequential:
+    """``layers`` linear layers with ELU between them."""
+    dims = [inp] + [hidden] * (layers - 1) + [out]
+    mods: list[nn.Module] = []
+    for i in range(layers):
+        mods.append(nn.Linear(dims[i], dims[i + 1]))
+        if i < layers - 1:
+            mods.append(nn.ELU())
+    return nn.Sequential(*mods)
+
+
+def to_input(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
+    """uint8 (B, n_cameras, H, W, 3) to float (B, 3·n_cameras, H, W) in [0, 1]."""
+    x = torch.as_tensor(obs)
+    b, n, h, w, c = x.shape
+    return x.permute(0, 1, 4, 2, 3).reshape(b, n * c, h, w).float().div_(255.0)
+
+
+class Encoder(nn.Module):
+    """f_enc: q(z | s), a diagonal Gaussian."""
+
+    def __init__(self, in_channels: int, channels: Iterable[int], z_dim: int, image_size: int) -> None:
+        super().__init__()
+        layers: list[nn.Module] = []
+        c = in_channels
+        size = image_size
+        for out in channels:
+            layers += [nn.Conv2d(c, out, 4, stride=2, padding=1), nn.ELU()]
+            c, size = out, size // 2
+        self.conv = nn.Sequential(*layers, nn.Flatten())
+        self.head = nn.Linear(c * size * size, 2 * z_dim)
+
+    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mu, logvar = self.head(self.conv(x)).chunk(2, dim=-1)
+        return mu, logvar.clamp(-10, 5)
+
+
+class Decoder(nn.Module):
+    """f_dec: p(s | z), pixel means in [0, 1]."""
+
+    def __init__(self, out_channels: int, channels: Iterable[int], z_dim: int, image_size: int) -> None:
+        super().__init__()
+        chans = list(channels)[::-1]
+        self.size = image_size // 2 ** len(chans)
+        self.first = chans[0]
+        self.head = nn.Linear(z_dim, chans[0] * self.size * self.size)
+        layers: list[nn.Module] = []
+        for i, c in enumerate(chans):
+            out = chans[i + 1] if i + 1 < len(chans) else out_channels
+            layers.append(nn.ConvTranspose2d(c, out, 4, stride=2, padding=1))
+            if i + 1 < len(chans):
+                layers.append(nn.ELU())
+        self.deconv = nn.Sequential(*layers)
+
+    def forward(self, z: torch.Tensor) -> torch.Tensor:
+        h = self.head(z).view(-1, self.first, self.size, self.size)
+        return torch.sigmoid(self.deconv(nn.functional.elu(h)))
+
+
+class Dynamics(nn.Module):
+    """f_T: the latent dynamics model, trained on L-step rollouts (Eq. 2)."""
+
+    def __init__(self, z_dim: int, hidden: int) -> None:
+        super().__init__()
+        self.net = mlp(z_dim + 5, hidden, z_dim, 3)
+
+    def forward(self, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+        return z + self.net(torch.cat([z, a], dim=-1))
+
+    def rollout(self, z: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """Z (B, z_dim), normalised actions (B, L, 5) to the predicted (B, L, z_dim)."""
+        out = []
+        for t in range(actions.shape[1]):
+            z = self(z, actions[:, t])
+            out.append(z)
+        return torch.stack(out, dim=1)
+
+
+class LatentHead(nn.Module):
+    """A five-layer network on the latent (f_R) or on the latent and an action (f_Q, f_V)."""
+
+    def __init__(self, z_dim: int, hidden: int, layers: int, with_action: bool) -> None:
+        super().__init__()
+        self.with_action = with_action
+        self.net = mlp(z_dim + (5 if with_action else 0), hidden, 1, layers)
+
+    def forward(self, z: torch.Tensor, a: torch.Tensor | None = None) -> torch.Tensor:
+        x = torch.cat([z, a], dim=-1) if self.with_action and a is not None else z
+        return self.net(x).squeeze(-1)
+
+
+class PixelHead(nn.Module):
+    """A CNN on the pixels, optionally with an action: the heads of ``ember-no-vae`` (Qt-Opt-like)."""
+
+    def __init__(
+        self, in_channels: int, channels: Iterable[int], image_size: int, hidden: int, with_action: bool
+    ) -> None:
+        super().__init__()
+        self.with_action = with_action
+        layers: list[nn.Module] = []
+        c, size = in_channels, image_size
+        for out in channels:
+            layers += [nn.Conv2d(c, out, 4, stride=2, padding=1), nn.ELU()]
+            c, size = out, size // 2
+        self.trunk = nn.Sequential(*layers, nn.Flatten(), nn.Linear(c * size * size, hidden), nn.ELU())
+        self.net = mlp(hidden + (5 if with_action else 0), hidden, 1, 3)
+
+    def forward(self, x: torch.Tensor, a: torch.Tensor | None = None) -> torch.Tensor:
+        feature = self.trunk(x)
+        if self.with_action and a is not None:
+            # One trunk pass per image, shared by all the actions scored against it.
+            feature = feature.view(*feature.shape[:1], *([1] * (a.dim() - 2)), -1).expand(*a.shape[:-1], -1)
+            return self.net(torch.cat([feature, a], dim=-1)).squeeze(-1)
+        return self.net(feature).squeeze(-1)
+
+
+def _key(stage: str) -> str:
+    return stage.replace("/", "__")  # ModuleDict keys may not contain dots; slashes are fine but explicit
+
+
+class EmberModel(nn.Module):
+    """All of f: one VAE and one dynamics model shared by every skill, heads per stage."""
+
+    def __init__(self, cfg: LearnerConfig) -> None:
+        super().__init__()
+        channels = 3 * len(cfg.cameras)
+        self.cfg = cfg
+        self.f_enc = Encoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
+        self.f_dec = Decoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
+        self.f_T = Dynamics(cfg.z_dim, cfg.hidden)
+        #: ``ember-no-vae``: the heads work on pixels through CNNs; there is no latent and no f_T.
+        self.pixels = cfg.method == "ember-no-vae"
+        self.f_R = nn.ModuleDict()
+        self.f_Q = nn.ModuleDict()
+        self.f_Q_target = nn.ModuleDict()
+        self.f_V = nn.ModuleDict()
+
+    # -- heads ----------------------------------------------------------------------------------
+
+    @property
+    def stages(self) -> list[str]:
+        return [k.replace("__", "/") for k in self.f_R]
+
+    def add_stage(self, stage: str) -> None:
+        """Give a stage its classifier, Q-function (with target) and value head."""
+        k = _key(stage)
+        if k in self.f_R:
+            return
+        c = self.cfg
+        if self.pixels:
+            n = 3 * len(c.cameras)
+            self.f_R[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=False)
+            self.f_Q[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=True)
+        else:
+            self.f_R[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=False)
+            self.f_Q[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=True)
+        self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
+        self.f_V[k] = LatentHead(c.z_dim, c.hidden, 3, with_action=False)
+
+    def R(self, stage: str) -> LatentHead | PixelHead:
+        return self.f_R[_key(stage)]  # type: ignore[return-value]
+
+    def Q(self, stage: str, target: bool = False) -> LatentHead | PixelHead:
+        return (self.f_Q_target if target else self.f_Q)[_key(stage)]  # type: ignore[return-value]
+
+    def V(self, stage: str) -> LatentHead:
+        return self.f_V[_key(stage)]  # type: ignore[return-value]
+
+    # -- the latent -----------------------------------------------------------------------------
+
+    @torch.no_grad()
+    def encode(self, obs: torch.Tensor | np.ndarray) -> torch.Tensor:
+        """z_t: the posterior mean of f_enc for uint8 observations (B, n_cameras, H, W, 3).
+
+        For ``ember-no-vae`` there is no latent: the scaled pixels themselves are returned.
+        """
+        if self.pixels:
+            return to_input(obs)
+        mu, _ = self.f_enc(to_input(obs))
+        return mu
+
+    @torch.no_grad()
+    def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:
+        """f_R^k(z) as a probability."""
+        return torch.sigmoid(self.R(stage)(z))
+
+    @torch.no_grad()
+    def update_targets(self, tau: float) -> None:
+        for k, q in self.f_Q.items():
+            for p_t, p in zip(self.f_Q_target[k].parameters(), q.parameters(), strict=True):
+                p_t.mul_(1 - tau).add_(p, alpha=tau)

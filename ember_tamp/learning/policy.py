@@ -1,0 +1,66 @@
+"""A learned skill as an executor: pixels in, actions out, its stage tracked by its classifiers.
+
+This is all a learned skill ever sees of the world: the camera observation. It encodes it with
+f_enc, advances to the next stage when the current stage's classifier fires (f_R^k > 0.5), and
+picks its action by latent MPC (Eq. 5) with that stage's Q-function.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.models import ActionSpace, EmberModel
+from ember_tamp.learning.mpc import select_action
+
+
+class EmberPolicy:
+    """One skill's stages, run in order on a shared model."""
+
+    def __init__(
+        self,
+        model: EmberModel,
+        stages: list[str],
+        cfg: LearnerConfig,
+        space: ActionSpace,
+        seed: int = 0,
+        explore: bool = False,
+    ) -> None:
+        if not stages:
+            raise ValueError("a skill needs at least one stage")
+        self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
+        self.generator = torch.Generator().manual_seed(seed)
+        self.rng = np.random.default_rng(seed)
+        self.reset()
+
+    def reset(self) -> None:
+        self.k = 0
+        self.probs: list[float] = [0.0] * len(self.stages)
+        self.succeeded = False
+
+    @property
+    def stage(self) -> str:
+        return self.stages[self.k]
+
+    def observe(self, obs: np.ndarray) -> torch.Tensor:
+        """Encode an observation and move through the stages its classifiers say are done."""
+        z = self.model.encode(obs[None])  # (1, z_dim), or (1, C, H, W) for ember-no-vae
+        with torch.no_grad():
+            self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
+        while self.k < len(self.stages) - 1 and self.probs[self.k] > 0.5:
+            self.k += 1
+        self.succeeded = self.probs[-1] > 0.5
+        return z
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        """The next action for an uint8 observation (n_cameras, H, W, 3)."""
+        z = self.observe(obs)
+        if self.explore and self.rng.random() < self.cfg.epsilon:
+            random: np.ndarray = self.space.sample(1, self.generator)[0].numpy()
+            return random
+        chosen = select_action(self.model, z, self.stage, self.cfg.mpc, self.space, self.cfg.method, self.generator)
+        action: np.ndarray = chosen.numpy().copy()
+        if self.explore and self.cfg.noise_cm > 0:
+            action[:3] += self.rng.normal(0.0, self.cfg.noise_cm, size=3)
+        return action

@@ -1,0 +1,270 @@
+"""Algorithm 1: learn the skills one after another, from the robot's own data and examples.
+
+For each skill: collect a trajectory (H steps) with latent MPC plus exploration noise, append
+it to the shared dataset D, take J gradient steps on the VAE and dynamics (Eqs. 1-2), every
+stage's classifier (Eq. 3) and Q-function (Eq. 4); stop when the skill's own final-stage
+classifier says the target success rate is reached over the last trajectories (or at the
+trajectory budget). The simulator's ground-truth success is logged beside it, never used.
+
+D holds only what the learner itself collected, exploration included: no oracle or scripted
+trajectory enters it. Everything is resumable: the run directory holds the dataset, the weights
+(safetensors), the optimiser, the per-skill progress and a JSONL log.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ember_tamp.errors import BadInput, Problem
+from ember_tamp.evaluation import skill_success
+from ember_tamp.learning import checkpoint, losses
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.dataset import Episode, EpisodeStore
+from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
+from ember_tamp.learning.policy import EmberPolicy
+from ember_tamp.planning.domain import DomainSpec
+from ember_tamp.skillspec import SkillSpec
+
+Event = dict[str, Any]
+
+
+def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
+    """The stage keys a skill trains: all its stages, or only the last for ``ember-skill-reward``."""
+    names = [s.name for s in spec.stages]
+    if cfg.method == "ember-skill-reward":
+        names = names[-1:]
+    return [f"{spec.name}/{n}" for n in names]
+
+
+def _write_json(path: Path, data: Any) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "w") as fh:
+        json.dump(data, fh, indent=1)
+    os.replace(tmp, path)
+
+
+class Trainer:
+    """Runs Algorithm 1 in a run directory, resuming whatever it finds there."""
+
+    def __init__(
+        self, cfg: LearnerConfig, run: Path, domain: DomainSpec, skills: dict[str, SkillSpec], split: str = "train"
+    ) -> None:
+        self.cfg, self.run, self.domain, self.skills, self.split = cfg, run, domain, skills, split
+        run.mkdir(parents=True, exist_ok=True)
+        self.weights = run / "model.safetensors"
+        torch.manual_seed(cfg.seed)
+        self.rng = np.random.default_rng(cfg.seed)
+        self.generator = torch.Generator().manual_seed(cfg.seed)
+        self.D = EpisodeStore(run / "data")
+        self.space = ActionSpace()
+        self.progress: dict[str, dict[str, Any]] = {}
+        if (run / "progress.json").exists():
+            self.progress = json.loads((run / "progress.json").read_text())
+        if self.weights.exists():
+            self.model, meta = checkpoint.load(self.weights, domain.sha256, cfg.cameras)
+            if meta["config"] != cfg.model_dump(mode="json"):
+                raise BadInput(
+                    Problem(
+                        "the run was started with another configuration; use --fresh or the same --config", self.weights
+                    )
+                )
+        else:
+            self.model = EmberModel(cfg)
+        # One parameter group for the shared model, then one per stage, in the order stages were
+        # added: the same structure whether the run is fresh or resumed.
+        base = [*self.model.f_enc.parameters(), *self.model.f_dec.parameters(), *self.model.f_T.parameters()]
+        self.opt = torch.optim.Adam([{"params": base}], lr=cfg.lr)
+        for stage in self.model.stages:
+            self.opt.add_param_group({"params": self._head_params(stage)})
+        if (run / "optimizer.pt").exists() and self.weights.exists():
+            self.opt.load_state_dict(torch.load(run / "optimizer.pt", weights_only=True))
+        self._examples: dict[str, torch.Tensor] = {}
+        self._scene: Any = None
+
+    # -- Algorithm 1 ----------------------------------------------------------------------------
+
+    def train(self, names: list[str], on_event: Callable[[Event], None] | None = None) -> dict[str, dict[str, Any]]:
+        """Learn the named skills in order (skipping any already done); return their progress."""
+        for name in names:
+            self._train_skill(self.skills[name], on_event or (lambda e: None))
+        return self.progress
+
+    def _train_skill(self, spec: SkillSpec, emit: Callable[[Event], None]) -> None:
+        state = self.progress.setdefault(
+            spec.name, {"trajectories": 0, "done": False, "classifier": [], "truth": [], "seconds": 0.0}
+        )
+        if state["done"]:
+            return
+        stages = skill_stages(spec, self.cfg)
+        for s in stages:
+            self._add_stage(s)
+        self._load_examples(spec)
+        cfg = self.cfg
+        while not state["done"]:
+            t0 = time.perf_counter()
+            episode, believed, true = self._collect(spec, stages, state["trajectories"])
+            self.D.append(episode)
+            metrics = self._update(cfg.J)
+            state["trajectories"] += 1
+            state["classifier"].append(bool(believed))
+            state["truth"].append(bool(true))
+            state["seconds"] += time.perf_counter() - t0
+            recent = state["classifier"][-cfg.window :]
+            rate = sum(recent) / len(recent)
+            state["done"] = bool(
+                (
+                    state["trajectories"] >= cfg.min_trajectories
+                    and len(recent) >= cfg.window
+                    and rate >= cfg.target_success
+                )
+                or state["trajectories"] >= cfg.max_trajectories
+            )
+            self._checkpoint()
+            event = {
+                "skill": spec.name,
+                "trajectory": state["trajectories"],
+                "classifier_rate": rate,
+                "true_rate": sum(state["truth"][-cfg.window :]) / len(recent),
+                "believed": bool(believed),
+                "true": bool(true),
+                "seconds": round(time.perf_counter() - t0, 2),
+                "done": state["done"],
+                **metrics,
+            }
+            with open(self.run / "metrics.jsonl", "a") as fh:
+                fh.write(json.dumps(event) + "\n")
+            emit(event)
+
+    # -- collection -----------------------------------------------------------------------------
+
+    def scene(self) -> Any:
+        if self._scene is None:
+            from sim.scene import DeskScene
+
+            self._scene = DeskScene(cameras=self.cfg.cameras)
+        return self._scene
+
+    def _collect(self, spec: SkillSpec, stages: list[str], index: int) -> tuple[Episode, bool, bool]:
+        """One trajectory of H steps with MPC and exploration; the policy sees pixels only."""
+        from sim import samplers, truth
+
+        scene = self.scene()
+        row = spec.rows[index % len(spec.rows)]
+        start = samplers.sample_skill(
+            scene, row, np.random.default_rng([self.cfg.seed, index, len(self.D)]), self.split
+        )
+        policy = EmberPolicy(self.model, stages, self.cfg, self.space, seed=self.cfg.seed + len(self.D), explore=True)
+        obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
+        for _ in range(self.cfg.H_train):
+            a = policy.act(obs[-1])
+            stage_ids.append(policy.k)
+            scene.step(a)
+            acts.append(a)
+            obs.append(scene.render())
+            atoms.append(sorted(truth.ground_truth(scene)))  # stored apart, for evaluation only
+        policy.observe(obs[-1])
+        stage_ids.append(policy.k)
+        assert start.action is not None
+        true = skill_success(self.domain, start.action, start.targets, frozenset(atoms[-1]))
+        ep = Episode(
+            spec.name,
+            np.stack(obs),
+            np.asarray(acts, np.float32),
+            np.asarray(stage_ids, np.int16),
+            atoms,
+            {"row": row, "targets": list(start.targets), "believed": policy.succeeded, "true": true},
+        )
+        return ep, policy.succeeded, true
+
+    # -- learning -------------------------------------------------------------------------------
+
+    def _add_stage(self, stage: str) -> None:
+        if stage in self.model.stages:
+            return
+        self.model.add_stage(stage)
+        self.opt.add_param_group({"params": self._head_params(stage)})
+
+    def _head_params(self, stage: str) -> list[torch.nn.Parameter]:
+        return [p for h in (self.model.R(stage), self.model.Q(stage), self.model.V(stage)) for p in h.parameters()]
+
+    def _load_examples(self, spec: SkillSpec) -> None:
+        from sim.examples import load_examples
+
+        for stage in spec.stages:
+            key = f"{spec.name}/{stage.name}"
+            folder = spec.examples_dir(stage.name)
+            images = load_examples(folder, len(self.cfg.cameras)) if folder.exists() else np.zeros((0,))
+            if len(images) == 0:
+                raise BadInput(
+                    Problem(
+                        f"no example images for stage {key} in {folder}; "
+                        f"render them with `ember-tamp examples --skill {spec.name}`"
+                    )
+                )
+            self._examples[key] = torch.as_tensor(images)
+
+    def _update(self, steps: int) -> dict[str, float]:
+        """J gradient steps of Eqs. 1-4 on minibatches of L-step windows from D."""
+        cfg, model = self.cfg, self.model
+        L, B = cfg.mpc.L, cfg.batch_size
+        if not any(e.length >= L for e in self.D.entries):
+            return {}
+        totals: dict[str, float] = {}
+        stages = [s for s in model.stages if s in self._examples]
+        for _ in range(steps):
+            obs, acts = self.D.sample_windows(B, L, self.rng)
+            obs_t = torch.as_tensor(obs)
+            a = self.space.normalize(torch.as_tensor(acts))
+            if model.pixels:  # ember-no-vae: no VAE, no f_T; the heads see the pixels
+                vd = {"vae": torch.zeros(()), "dynamics": torch.zeros(())}
+                loss = torch.zeros(())
+                z = to_input(obs_t.reshape(-1, *obs_t.shape[2:])).view(B, L + 1, -1, *obs_t.shape[-3:-1])
+            else:
+                vd = losses.vae_dynamics_loss(model, obs_t, a, cfg.beta)
+                loss = vd["total"]
+                z = vd["mu"]  # (B, L + 1, z_dim), detached: the heads learn on the latent, not into it
+            feat = z.shape[2:]
+            z_neg = z.reshape(-1, *feat)
+            z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
+            cls = q = v = torch.zeros(())
+            for s in stages:
+                pos = self._examples[s]
+                idx = torch.randint(len(pos), (B,), generator=self.generator)
+                z_pos = model.encode(pos[idx])
+                cls = cls + losses.classifier_loss(model, s, z_pos, z_neg)
+                y = losses.q_target(model, s, z_next, self.space, min(cfg.mpc.m1, 32), cfg.gamma, self.generator)
+                q = q + losses.q_loss(model, s, z_t, a_t, y)
+                if not model.pixels:
+                    target_v = losses.value_target(model, s, z_t, self.space, min(cfg.mpc.m1, 32), self.generator)
+                    v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
+            loss = loss + cls + q + v
+            self.opt.zero_grad(set_to_none=True)
+            loss.backward()
+            self.opt.step()
+            model.update_targets(cfg.tau)
+            for k, val in {"vae": vd["vae"], "dynamics": vd["dynamics"], "classifier": cls, "q": q, "value": v}.items():
+                totals[k] = totals.get(k, 0.0) + float(val.detach()) / steps
+        return {k: round(v, 4) for k, v in totals.items()}
+
+    def _checkpoint(self) -> None:
+        checkpoint.save(
+            self.model,
+            self.weights,
+            self.domain.sha256,
+            {"skills": {k: {"trajectories": v["trajectories"], "done": v["done"]} for k, v in self.progress.items()}},
+        )
+        checkpoint.save_optimizer(self.opt, self.run / "optimizer.pt")
+        _write_json(self.run / "progress.json", self.progress)
+
+    def close(self) -> None:
+        if self._scene is not None:
+            self._scene.close()

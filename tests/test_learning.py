@@ -1,0 +1,282 @@
+"""The EMBER learner: losses, Q-learning, MPC, Algorithm 1 end to end, resume, pixels only."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from catalog import DOMAIN
+
+from ember_tamp.errors import BadInput
+from ember_tamp.learning import checkpoint, losses
+from ember_tamp.learning.config import LearnerConfig, MPCConfig
+from ember_tamp.learning.dataset import Episode, EpisodeStore
+from ember_tamp.learning.models import ActionSpace, EmberModel
+from ember_tamp.learning.mpc import select_action
+from ember_tamp.learning.policy import EmberPolicy
+from ember_tamp.learning.trainer import Trainer
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import find_skill
+
+TINY = LearnerConfig(
+    cameras=("wrist", "left-shoulder"),
+    z_dim=8,
+    channels=(8, 16, 16, 16),
+    hidden=32,
+    head_layers=3,
+    H_train=6,
+    J=2,
+    batch_size=4,
+    mpc=MPCConfig(m0=6, m1=6, L=2),
+    min_trajectories=2,
+    window=2,
+    max_trajectories=3,
+)
+SPACE = ActionSpace()
+
+
+def test_paper_defaults() -> None:
+    cfg = LearnerConfig()
+    assert (cfg.mpc.m0, cfg.mpc.m1, cfg.mpc.L, cfg.gamma, cfg.H_train, cfg.H_test, cfg.head_layers) == (
+        150,
+        200,
+        5,
+        0.98,
+        50,
+        100,
+        5,
+    )
+    assert len(cfg.cameras) == 4
+
+
+def test_bad_config_is_bad_input(tmp_path: Path) -> None:
+    path = tmp_path / "c.yaml"
+    path.write_text("method: emberr\n")
+    with pytest.raises(BadInput, match="did you mean 'ember'"):
+        LearnerConfig.load(path)
+    path.write_text("mpc: {m0: -1}\n")
+    with pytest.raises(BadInput, match=r"mpc\.m0"):
+        LearnerConfig.load(path)
+
+
+def _toy_batch(b: int = 8) -> tuple[torch.Tensor, torch.Tensor]:
+    g = torch.Generator().manual_seed(0)
+    obs = torch.randint(0, 255, (b, TINY.mpc.L + 1, 2, 64, 64, 3), generator=g, dtype=torch.uint8)
+    return obs, SPACE.normalize(SPACE.sample(b * TINY.mpc.L, g)).view(b, TINY.mpc.L, 5)
+
+
+def test_every_loss_decreases_on_a_toy_batch() -> None:
+    torch.manual_seed(0)
+    model = EmberModel(TINY)
+    model.add_stage("s/a")
+    opt = torch.optim.Adam(model.parameters(), lr=1e-3)
+    obs, a = _toy_batch()
+    pos = torch.randint(0, 255, (8, 2, 64, 64, 3), dtype=torch.uint8)
+    first: dict[str, float] = {}
+    last: dict[str, float] = {}
+    for step in range(60):
+        vd = losses.vae_dynamics_loss(model, obs, a, 1.0)
+        z = vd["mu"]
+        cls = losses.classifier_loss(model, "s/a", model.encode(pos), z.reshape(-1, TINY.z_dim))
+        y = torch.zeros(8 * TINY.mpc.L)
+        q = losses.q_loss(model, "s/a", z[:, :-1].reshape(-1, TINY.z_dim), a.reshape(-1, 5), y + 0.5)
+        total = vd["vae"] + vd["dynamics"] + cls + q
+        opt.zero_grad()
+        total.backward()
+        opt.step()
+        now = {
+            k: float(v.detach())
+            for k, v in {"vae": vd["vae"], "dynamics": vd["dynamics"], "classifier": cls, "q": q}.items()
+        }
+        if step == 0:
+            first = now
+        last = now
+    for k in first:
+        assert last[k] < first[k], (k, first[k], last[k])
+
+
+def test_q_learning_solves_a_latent_toy_problem() -> None:
+    """A 1-D corridor in the latent: success at z0 > 0.5; actions' dx move z0. Q must prefer +dx."""
+    torch.manual_seed(0)
+    cfg = TINY.model_copy(update={"z_dim": 2})
+    model = EmberModel(cfg)
+    stage = "toy/goal"
+    model.add_stage(stage)
+    with torch.no_grad():  # a classifier that knows the goal: f_R(z) = 20 (z0 - 0.5)
+        head = model.R(stage).net
+        for layer in head:
+            if isinstance(layer, torch.nn.Linear):
+                layer.weight.zero_()
+                layer.bias.zero_()
+        head[0].weight[0, 0] = 1.0
+        head[2].weight[0, 0] = 1.0
+        head[-1].weight[0, 0] = 20.0
+        head[-1].bias[0] = -10.0
+    g = torch.Generator().manual_seed(1)
+    opt = torch.optim.Adam(model.Q(stage).parameters(), lr=3e-3)
+    for _ in range(600):
+        z = torch.rand(128, 2) * 2 - 1
+        a_real = SPACE.sample(128, g)
+        a = SPACE.normalize(a_real)
+        z_next = z.clone()
+        z_next[:, 0] = (z[:, 0] + a_real[:, 0] / 40).clamp(-1, 1)
+        y = losses.q_target(model, stage, z_next, SPACE, 16, 0.9, g)
+        loss = losses.q_loss(model, stage, z, a, y)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        model.update_targets(0.05)
+    z = torch.tensor([[0.3, 0.0]]).expand(2, 2)
+    forward = SPACE.normalize(torch.tensor([[4.0, 0, 0, 0, 0], [-4.0, 0, 0, 0, 0]]))
+    q = model.Q(stage)(z, forward)
+    assert q[0] > q[1] + 0.05
+
+
+def test_mpc_picks_the_better_action() -> None:
+    """f_T moves z by the action's dx; Q rewards large z0: Eq. 5 must choose dx > 0."""
+    cfg = TINY.model_copy(update={"z_dim": 2, "mpc": MPCConfig(m0=64, m1=4, L=2)})
+    model = EmberModel(cfg)
+    stage = "toy/goal"
+    model.add_stage(stage)
+
+    class Shift(torch.nn.Module):
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            out = torch.zeros(len(x), 2)
+            out[:, 0] = x[:, 2]  # the normalised dx
+            return out
+
+    class Value(torch.nn.Module):
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return x[..., :1]
+
+    model.f_T.net = Shift()  # type: ignore[assignment]
+    model.Q(stage).net = Value()  # type: ignore[assignment]
+    model.V(stage).net = Value()  # type: ignore[assignment]
+    for fast in (False, True):
+        mpc = cfg.mpc.model_copy(update={"fast": fast})
+        picks = [
+            float(
+                select_action(model, torch.zeros(1, 2), stage, mpc, SPACE, generator=torch.Generator().manual_seed(i))[
+                    0
+                ]
+            )
+            for i in range(10)
+        ]
+        assert min(picks) > 0
+    bee = [
+        float(
+            select_action(model, torch.zeros(1, 2), stage, cfg.mpc, SPACE, "bee", torch.Generator().manual_seed(i))[0]
+        )
+        for i in range(3)
+    ]
+    assert len(bee) == 3
+
+
+def _examples(tmp_path: Path, skill: str) -> object:
+    from sim.examples import generate
+    from sim.scene import DeskScene
+
+    spec = find_skill(skill).model_copy(update={"examples": str(tmp_path / "examples")})
+    with DeskScene(cameras=TINY.cameras) as scene:
+        generate(spec, 3, scene)
+    return spec
+
+
+def test_algorithm_1_end_to_end_and_resume(tmp_path: Path) -> None:
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    run = tmp_path / "run"
+    trainer = Trainer(TINY, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+
+    class Stop(Exception):
+        pass
+
+    def interrupt(event: dict[str, object]) -> None:
+        if event["trajectory"] == 1:
+            raise Stop
+
+    with pytest.raises(Stop):
+        trainer.train([spec.name], on_event=interrupt)  # type: ignore[attr-defined]
+    trainer.close()
+    progress = json.loads((run / "progress.json").read_text())
+    assert progress["close-right-drawer"]["trajectories"] == 1
+    # A crash mid-episode leaves a half-written directory: detected, removed, never loaded.
+    (run / "data" / ".000001.tmp").mkdir()
+    resumed = Trainer(TINY, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    assert len(resumed.D) == 1 and any("half-written" in p for p in resumed.D.problems)
+    resumed.train([spec.name])  # type: ignore[attr-defined]
+    resumed.close()
+    state = json.loads((run / "progress.json").read_text())["close-right-drawer"]
+    assert state["trajectories"] >= 2 and state["done"]
+    assert len(EpisodeStore(run / "data")) == state["trajectories"]
+    _, meta = checkpoint.load(run / "model.safetensors", domain.sha256, TINY.cameras)
+    assert set(meta["stages"]) == {"close-right-drawer/at-handle", "close-right-drawer/closed"}
+    lines = (run / "metrics.jsonl").read_text().splitlines()
+    assert {"classifier_rate", "true_rate", "vae", "q"} <= set(json.loads(lines[-1]))
+
+
+def test_checkpoint_mismatch_is_refused(tmp_path: Path) -> None:
+    model = EmberModel(TINY)
+    model.add_stage("open-cabinet/opened")
+    path = tmp_path / "m.safetensors"
+    checkpoint.save(model, path, "a" * 64)
+    loaded, _ = checkpoint.load(path, "a" * 64, TINY.cameras)
+    assert loaded.stages == ["open-cabinet/opened"]
+    with pytest.raises(BadInput, match="another version of the domain"):
+        checkpoint.load(path, "b" * 64)
+    with pytest.raises(BadInput, match="expect cameras"):
+        checkpoint.load(path, None, ("wrist",))
+    junk = tmp_path / "junk.safetensors"
+    junk.write_bytes(b"not a checkpoint")
+    with pytest.raises(BadInput, match="not a safetensors checkpoint"):
+        checkpoint.load(junk)
+
+
+def test_corrupt_episode_is_skipped(tmp_path: Path) -> None:
+    store = EpisodeStore(tmp_path)
+    ep = Episode("s", np.zeros((3, 2, 64, 64, 3), np.uint8), np.zeros((2, 5), np.float32), np.zeros(3, np.int16))
+    store.append(ep)
+    store.append(ep)
+    (tmp_path / "000001" / "obs.npy").write_bytes(b"truncated")
+    again = EpisodeStore(tmp_path)
+    assert len(again) == 1 and any("do not match" in p for p in again.problems)
+
+
+def test_a_learned_skill_sees_pixels_only() -> None:
+    """While a learned skill decides, every privileged accessor of the simulator raises."""
+    from sim import samplers, truth
+    from sim.scene import DeskScene
+
+    def forbidden(*_: object, **__: object) -> None:
+        raise AssertionError("a learned skill read the simulator's privileged state")
+
+    privileged = ("pose", "link_pose", "ee_pose", "location_q", "aabb", "finger_gap", "snapshot", "drawer_point")
+    with DeskScene(cameras=TINY.cameras) as scene:
+        samplers.sample_skill(scene, "open-cabinet", np.random.default_rng(0))
+        model = EmberModel(TINY)
+        model.add_stage("open-cabinet/opened")
+        policy = EmberPolicy(model, ["open-cabinet/opened"], TINY, SPACE)
+        for _ in range(5):
+            obs = scene.render()
+            with pytest.MonkeyPatch.context() as mp:  # the world may read itself; the skill may not
+                for name in privileged:
+                    mp.setattr(DeskScene, name, forbidden)
+                mp.setattr(truth, "ground_truth", forbidden)
+                action = policy.act(obs)
+            scene.step(action)
+
+
+@pytest.mark.parametrize("method", ["ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward"])
+def test_comparison_methods_train_and_act(tmp_path: Path, method: str) -> None:
+    """Each comparison method is a configuration of the same code: it trains and it acts."""
+    spec = _examples(tmp_path, "open-cabinet")
+    cfg = TINY.model_copy(update={"method": method, "max_trajectories": 2, "min_trajectories": 1, "window": 1})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    _, meta = checkpoint.load(tmp_path / "run" / "model.safetensors")
+    expected = 1 if method == "ember-skill-reward" else 3
+    assert len(meta["stages"]) == expected and meta["config"]["method"] == method
