@@ -164,6 +164,110 @@ def _check_split(split: str) -> None:
         )
 
 
+@app.command("check")
+@handles_errors
+def check_command(domain: DomainOpt = Path("domain/ember.pddl"), as_json: JsonOpt = False) -> None:
+    """Hold the domain against the grounding registry and the skills; exit 2 on any mismatch."""
+    _require_clean(paths.resolve(domain), as_json, report_clean=True)
+
+
+def _require_clean(domain: Path, as_json: bool, report_clean: bool = False) -> None:
+    from ember_tamp.check import check
+
+    spec, findings = check(domain)
+    if as_json and (findings or report_clean):
+        print(json.dumps({"domain": spec.name, "problems": [f.__dict__ for f in findings]}))
+    if findings:
+        from rich.table import Table
+
+        table = Table(title=f"{len(findings)} problem(s) with domain {spec.name} ({domain})", title_justify="left")
+        for col in ("registry", "name", "problem", "closest valid"):
+            table.add_column(col)
+        for f in findings:
+            table.add_row(f.registry, f.name, f.problem, f.hint or "")
+        err.print(table)
+        raise typer.Exit(int(ExitCode.BAD_INPUT))
+    if report_clean and not as_json:
+        out.print(f"domain {spec.name}: every predicate is grounded and every action has a skill")
+
+
+WeightsOpt = Annotated[Path, typer.Option("--weights", "-w", help="Trained weights (safetensors).")]
+DEFAULT_WEIGHTS = Path("weights/ember.safetensors")
+
+
+def _weights(path: Path) -> Path:
+    resolved = paths.resolve(path)
+    if not resolved.exists():
+        raise BadInput(
+            Problem(
+                f"no trained weights at {path}: train them with `ember-tamp train --all` (they land in "
+                "runs/ember/model.safetensors) and pass --weights, or copy them to weights/ember.safetensors"
+            )
+        )
+    return resolved
+
+
+@app.command()
+@handles_errors
+def ground(
+    image: Annotated[Path, typer.Option("--image", "-i", help="PNG of the cameras side by side (as `render` writes).")],
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    unknown: Annotated[str | None, typer.Option("--unknown", help="An unknown band, e.g. 0.35,0.65.")] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Every grounded atom of an observation, with its probability and truth value."""
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import load_registry
+    from ember_tamp.learning.checkpoint import read_metadata
+    from ember_tamp.observation import read_frame
+    from ember_tamp.planning.domain import load_domain
+
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    band = _band(unknown)
+    path = _weights(weights)
+    meta = read_metadata(path)
+    n, size = meta["input_shape"][0], meta["input_shape"][1]
+    obs, notes = read_frame(image, n, size)
+    for note in notes:
+        err.print(f"note: {image}: {note}")
+    grounder = Grounder.from_checkpoint(path, load_domain(domain_path).sha256, load_registry(), unknown=band)
+    readings = grounder.ground(obs)
+    if as_json:
+        print(
+            json.dumps(
+                {
+                    "image": str(image),
+                    "cameras": meta["cameras"],
+                    "notes": notes,
+                    "atoms": [r.to_json() for r in readings],
+                }
+            )
+        )
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{image} ({', '.join(meta['cameras'])})", title_justify="left")
+    for col in ("atom", "p", "holds"):
+        table.add_column(col)
+    for r in readings:
+        table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower())
+    out.print(table)
+
+
+def _band(text: str | None) -> tuple[float, float] | None:
+    if text is None:
+        return None
+    try:
+        lo, hi = (float(x) for x in text.split(","))
+    except ValueError:
+        raise BadInput(Problem(f"--unknown expects two probabilities like 0.35,0.65, got {text!r}")) from None
+    if not 0 <= lo < 0.5 < hi <= 1:
+        raise BadInput(Problem(f"--unknown must straddle 0.5 within [0, 1], got {text!r}"))
+    return lo, hi
+
+
 @app.command()
 @handles_errors
 def render(
@@ -211,8 +315,15 @@ def render(
             write_image(view, scene.render_view())
         atoms = sorted(truth.ground_truth(scene))
         used = list(scene.cameras)
+    from ember_tamp.grounding.registry import load_registry
+
+    observable = sorted({b.atom for b in load_registry() for a in atoms if b.matches(a)})
     if as_json:
-        payload = {"image": str(out_path), "cameras": used, "ground_truth": {"atoms": atoms}}
+        payload = {
+            "image": str(out_path),
+            "cameras": used,
+            "ground_truth": {"atoms": atoms, "location_level": observable},
+        }
         if view is not None:
             payload["view"] = str(view)
         print(json.dumps(payload))
@@ -320,6 +431,61 @@ def eval_skills(
     for name, r in results.items():
         table.add_row(name, f"{r['successes']}/{r['trials']} ({100 * r['successes'] / r['trials']:.0f}%)")
     out.print(table)
+
+
+@eval_app.command("grounding")
+@handles_errors
+def eval_grounding(
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    objects: ObjectsOpt = "test",
+    seed: SeedOpt = 0,
+    trials: Annotated[int, typer.Option("--trials", help="Episodes per skill row and task.", min=1)] = 3,
+    errors: Annotated[Path, typer.Option("--errors", help="Folder for the frames the classifiers misread.")] = Path(
+        "runs/grounding-errors"
+    ),
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
+    from ember_tamp.grounding.audit import audit, collect
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import load_registry
+    from ember_tamp.planning.domain import load_domain
+
+    _check_split(objects)
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
+    report = audit(grounder, collect(grounder, objects, seed, trials), errors)
+    if as_json:
+        print(json.dumps(report))
+        return
+    from rich.table import Table
+
+    table = Table(
+        title=f"grounding on {report['states']} {objects} states; misread frames in {errors}", title_justify="left"
+    )
+    for col in ("atom", "precision", "recall", "F1", "positives", "judged"):
+        table.add_column(col)
+    for atom, r in report["atoms"].items():
+        table.add_row(
+            atom, f"{r['precision']:.3f}", f"{r['recall']:.3f}", f"{r['f1']:.3f}", str(r["positives"]), str(r["judged"])
+        )
+    out.print(table)
+
+
+@bench_app.command("ground")
+@handles_errors
+def bench_ground(as_json: JsonOpt = False) -> None:
+    """Grounding every atom of one observation: encode once, all classifiers, against one at a time."""
+    from ember_tamp.bench.ground import run
+
+    report = run()
+    if as_json:
+        print(json.dumps(report))
+        return
+    for key, value in report.items():
+        out.print(f"{key:>32}: {value}")
 
 
 @bench_app.command("sim")

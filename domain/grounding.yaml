@@ -1,0 +1,35 @@
+# The grounding registry: which learned classifier tells whether an atom of domain/ember.pddl
+# holds, from what the cameras see.
+#
+# The classifiers see locations, not identities: `?` stands for "some item" (or marker), so
+# `(at ? desk)` reads "an item rests on the desk". Which item is where comes from the problem's
+# :init and the planned effects of each skill (docs/grounding.md says how a disagreement revises
+# that belief).
+#
+# `stages` names stage classifiers of the shared model (`<skill>/<stage>` of skills/*.yaml): a
+# skill's post-condition classifier binds the atoms its action adds. With several stages, the
+# atom holds if any of them fires (the three grasp skills all see "something is held").
+# Negated preconditions, like (not (opened left-drawer)), are derived by negation and need no
+# entry. A third-party binding may name `entry_point: "package.module:function"` instead.
+
+bindings:
+  - atom: (opened left-drawer)
+    stages: [open-left-drawer/opened]
+  - atom: (opened right-drawer)
+    stages: [open-right-drawer/opened]
+  - atom: (opened cabinet)
+    stages: [open-cabinet/opened]
+  - atom: (grasped robot)
+    stages: [grasp-from-desk/grasped, grasp-from-left-drawer/grasped, grasp-from-right-drawer/grasped]
+  - atom: (in ? robot)
+    stages: [grasp-from-desk/grasped, grasp-from-left-drawer/grasped, grasp-from-right-drawer/grasped]
+  - atom: (at ? desk)
+    stages: [place-on-desk/placed]
+  - atom: (at ? cabinet)
+    stages: [place-in-cabinet/placed]
+  - atom: (at ? left-drawer)
+    stages: [place-in-left-drawer/placed]
+  - atom: (at ? right-drawer)
+    stages: [place-in-right-drawer/placed]
+  - atom: (inserted ?)
+    stages: [insert-marker/inserted]

@@ -1,0 +1,99 @@
+"""``ember-tamp eval grounding``: the classifiers against the simulator's ground truth.
+
+Held-out states come from every skill row (the start, the middle and the end of an oracle run)
+and every task start, with objects of the chosen split. Each registry atom is judged where the
+cameras can see it: ``(at ? X)`` for a drawer or the cabinet only while it is open, and
+``(inserted ?)`` only while the left drawer (the holder's) is open. Per atom: precision, recall
+and F1 of "holds", and the frames where the classifiers err, saved for a person to look at.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ember_tamp.grounding.grounder import Grounder
+from ember_tamp.observation import tile, write_image
+
+
+def visible(atom: str, truth: frozenset[str]) -> bool:
+    """Whether the cameras can see what decides ``atom`` in a state."""
+    words = atom.strip("()").split()
+    if words[0] == "at" and words[-1] in ("left-drawer", "right-drawer", "cabinet"):
+        return f"(opened {words[-1]})" in truth
+    if words[0] == "inserted":
+        return "(opened left-drawer)" in truth
+    return True
+
+
+def collect(grounder: Grounder, split: str, seed: int, trials: int) -> list[tuple[np.ndarray, frozenset[str], str]]:
+    """(observation, true atoms, where it came from) for held-out states of every row and task."""
+    from sim import oracle, samplers, truth
+    from sim.scene import DeskScene
+
+    states: list[tuple[np.ndarray, frozenset[str], str]] = []
+    with DeskScene(cameras=grounder.cameras) as scene:
+        for r, row in enumerate(samplers.SKILL_ROWS):
+            for i in range(trials):
+                start = samplers.sample_skill(scene, row, np.random.default_rng([seed, 1000 + r, i]), split)
+                assert start.action is not None
+                frames = [(scene.render(), truth.ground_truth(scene), f"{row} #{i} start")]
+                log: list[tuple[np.ndarray, frozenset[str]]] = []
+
+                def record(_: np.ndarray, log: list[tuple[np.ndarray, frozenset[str]]] = log) -> None:
+                    log.append((scene.render(), truth.ground_truth(scene)))
+
+                oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100, on_step=record)
+                if log:
+                    frames.append((*log[len(log) // 2], f"{row} #{i} middle"))
+                    frames.append((*log[-1], f"{row} #{i} end"))
+                states.extend(frames)
+        for t, task in enumerate(samplers.TASKS):
+            for i in range(trials):
+                samplers.sample_task(scene, task, np.random.default_rng([seed, 2000 + t, i]), split)
+                states.append((scene.render(), truth.ground_truth(scene), f"{task} #{i} start"))
+    return states
+
+
+def audit(
+    grounder: Grounder,
+    states: list[tuple[np.ndarray, frozenset[str], str]],
+    errors_dir: Path | None = None,
+    batch: int = 64,
+) -> dict[str, Any]:
+    """Per-atom precision, recall, F1 over the states; the misread frames written to ``errors_dir``."""
+    counts = {b.atom: {"tp": 0, "fp": 0, "fn": 0, "tn": 0} for b in grounder.bindings}
+    errors: list[dict[str, Any]] = []
+    for start in range(0, len(states), batch):
+        chunk = states[start : start + batch]
+        readings = grounder.read(np.stack([s[0] for s in chunk]))
+        for (obs, true_atoms, where), row in zip(chunk, readings, strict=True):
+            for b, r in zip(grounder.bindings, row, strict=True):
+                if not visible(b.atom, true_atoms):
+                    continue
+                truth_holds = any(b.matches(a) for a in true_atoms)
+                said = bool(r.holds)
+                key = ("t" if said == truth_holds else "f") + ("p" if said else "n")
+                counts[b.atom][key] += 1
+                if said != truth_holds:
+                    entry = {"state": where, "atom": b.atom, "p": round(r.p, 3), "truth": truth_holds}
+                    if errors_dir is not None:
+                        name = f"{len(errors):04d}.png"
+                        write_image(errors_dir / name, tile(obs))
+                        entry["frame"] = str(errors_dir / name)
+                    errors.append(entry)
+    atoms = {}
+    for atom, c in counts.items():
+        precision = c["tp"] / (c["tp"] + c["fp"]) if c["tp"] + c["fp"] else 1.0
+        recall = c["tp"] / (c["tp"] + c["fn"]) if c["tp"] + c["fn"] else 1.0
+        f1 = 2 * precision * recall / (precision + recall) if precision + recall else 0.0
+        atoms[atom] = {
+            "precision": round(precision, 4),
+            "recall": round(recall, 4),
+            "f1": round(f1, 4),
+            "positives": c["tp"] + c["fn"],
+            "judged": sum(c.values()),
+        }
+    return {"states": len(states), "atoms": atoms, "errors": errors}

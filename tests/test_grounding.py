@@ -1,0 +1,222 @@
+"""Grounding: the registry covers the domain, check reports every mismatch, ground reads images."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from catalog import DOMAIN, ROOT
+from PIL import Image
+from typer.testing import CliRunner
+
+from ember_tamp.check import check
+from ember_tamp.cli import app
+from ember_tamp.grounding.belief import revise
+from ember_tamp.grounding.grounder import Grounder, Reading, literal_probability
+from ember_tamp.grounding.registry import load_registry, stage_keys
+from ember_tamp.learning import checkpoint
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.models import EmberModel
+from ember_tamp.planning.domain import load_domain
+
+runner = CliRunner()
+SPEC = load_domain(DOMAIN)
+TINY = LearnerConfig(z_dim=8, channels=(8, 16, 16, 16), hidden=32, head_layers=3)
+
+
+@pytest.fixture(scope="module")
+def weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    model = EmberModel(TINY)
+    for s in stage_keys(load_registry()):
+        model.add_stage(s)
+    path = tmp_path_factory.mktemp("w") / "tiny.safetensors"
+    checkpoint.save(model, path, SPEC.sha256)
+    return path
+
+
+def invoke(*args: str) -> tuple[int, str, str]:
+    r = runner.invoke(app, list(args))
+    return r.exit_code, r.stdout, r.stderr
+
+
+def test_shipped_domain_is_fully_bound() -> None:
+    domain, findings = check()
+    assert findings == []
+    bound = {b.predicate for b in load_registry()}
+    assert bound == set(domain.predicates)
+    code, stdout, _ = invoke("check", "--json")
+    assert code == 0 and json.loads(stdout)["problems"] == []
+
+
+def test_check_reports_every_problem_at_once(tmp_path: Path) -> None:
+    text = DOMAIN.read_text()
+    text = text.replace("(inserted ?m - marker))", "(inserted ?m - marker)\n    (charged ?r - robot))")
+    text = text.replace(
+        "  ; Skill 1 of the paper's",
+        """  (:action wipe-desk :parameters (?r - robot) :precondition (and) :effect (and (charged ?r)))
+  ; Skill 1 of the paper's""",
+    )
+    domain = tmp_path / "ember.pddl"
+    domain.write_text(text)
+    registry = tmp_path / "grounding.yaml"
+    registry.write_text(
+        (ROOT / "domain" / "grounding.yaml").read_text()
+        + """
+  - atom: (openned cabinet)
+    stages: [open-cabinet/opened]
+  - atom: (at ? cabinet desk)
+    stages: [place-in-cabinet/placed]
+  - atom: (opened robot)
+    stages: [open-cabinet/opend]
+"""
+    )
+    _, findings = check(domain, registry)
+    problems = {(f.name, f.problem.split(",")[0].split(":")[0]) for f in findings}
+    text_all = " | ".join(f"{f.name}: {f.problem} ({f.hint})" for f in findings)
+    assert "charged" in text_all and "predicate with no binding" in text_all
+    assert "wipe-desk" in text_all and "action with no skill" in text_all
+    assert "'openned'" in text_all and "(opened)" in text_all
+    assert "has 3 argument(s)" in text_all
+    assert "robot is a robot; opened expects a location" in text_all
+    assert "'open-cabinet/opend'" in text_all and "open-cabinet/opened" in text_all
+    assert len(problems) >= 6
+    code, _, stderr = invoke("check", "--domain", str(domain))
+    assert code == 2 and "wipe-desk" in stderr and "charged" in stderr
+
+
+def test_negated_preconditions_are_derived() -> None:
+    readings = [Reading("(opened left-drawer)", 0.9, True), Reading("(grasped robot)", 0.2, False)]
+    assert literal_probability("(not (opened left-drawer))", readings) == pytest.approx(0.1)
+    assert literal_probability("(not (grasped robot))", readings) == pytest.approx(0.8)
+    assert literal_probability("(opened left-drawer)", readings) == pytest.approx(0.9)
+    # every negative precondition of the domain has a positive binding to derive it from
+    bindings = load_registry()
+    for action in SPEC.actions.values():
+        for lit in action.preconditions:
+            if not lit.positive:
+                atom = (
+                    "("
+                    + " ".join(
+                        [lit.predicate, *("robot" if a == "?r" else "?" if a.startswith("?") else a for a in lit.args)]
+                    )
+                    + ")"
+                )
+                assert any(b.atom == atom or b.matches(atom) for b in bindings), atom
+
+
+def test_belief_revision_on_a_drop_and_a_drawer_that_closed() -> None:
+    belief = {
+        "(in object1 robot)",
+        "(grasped robot)",
+        "(opened left-drawer)",
+        "(at object2 left-drawer)",
+        "(at object3 right-drawer)",
+    }
+    readings = {"(grasped robot)": False, "(in ? robot)": False, "(at ? desk)": True, "(opened left-drawer)": False}
+    new, notes = revise(belief, readings)
+    assert "(at object1 desk)" in new and "(in object1 robot)" not in new and "(grasped robot)" not in new
+    assert "(opened left-drawer)" not in new
+    assert "(at object2 left-drawer)" in new  # closed now: not observable, the belief stays
+    assert "(at object3 right-drawer)" in new
+    assert any("object1" in n for n in notes) and any("closed" in n for n in notes)
+
+
+def test_belief_revision_when_an_item_moved_and_unknowns_change_nothing() -> None:
+    belief = {"(at object1 desk)", "(opened cabinet)", "(at object2 cabinet)"}
+    moved, notes = revise(belief, {"(at ? cabinet)": False, "(at ? desk)": True, "(in ? robot)": False})
+    assert "(at object2 desk)" in moved and notes
+    same, none = revise(belief, {"(at ? cabinet)": None, "(opened cabinet)": None})
+    assert same == frozenset(belief) and none == []
+
+
+def _frame(tmp_path: Path) -> Path:
+    path = tmp_path / "frame.png"
+    code, _, stderr = invoke("render", "--task", "organize-desk", "--out", str(path), "--json")
+    assert code == 0, stderr
+    return path
+
+
+def test_ground_json(weights: Path, tmp_path: Path) -> None:
+    frame = tmp_path / "frame.png"
+    code, stdout, _ = invoke("render", "--task", "rearrange", "--out", str(frame), "--json")
+    truth = json.loads(stdout)["ground_truth"]
+    code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(weights), "--json")
+    assert code == 0, stderr
+    atoms = json.loads(stdout)["atoms"]
+    names = [a["atom"] for a in atoms]
+    assert names == [b.atom for b in load_registry()]
+    assert set(truth["location_level"]) <= set(names)
+    for a in atoms:
+        assert 0 <= a["p"] <= 1 and a["holds"] == (a["p"] > 0.5)
+    code, stdout, _ = invoke(
+        "ground", "--image", str(frame), "--weights", str(weights), "--unknown", "0.0,1.0", "--json"
+    )
+    assert all(a["holds"] is None for a in json.loads(stdout)["atoms"])
+
+
+def test_ground_bad_images(weights: Path, tmp_path: Path) -> None:
+    frame = _frame(tmp_path)
+    img = Image.open(frame)
+    cases: dict[str, tuple[Path, str]] = {}
+    cases["missing"] = (tmp_path / "none.png", "no such image file")
+    (tmp_path / "empty.png").write_bytes(b"")
+    cases["empty"] = (tmp_path / "empty.png", "empty file")
+    (tmp_path / "trunc.png").write_bytes(frame.read_bytes()[:200])
+    cases["truncated"] = (tmp_path / "trunc.png", "truncated or corrupt")
+    (tmp_path / "text.png").write_text("hello")
+    cases["not an image"] = (tmp_path / "text.png", "not an image file")
+    img.crop((0, 0, 192, 64)).save(tmp_path / "small.png")
+    cases["wrong size"] = (tmp_path / "small.png", "expected 256×64")
+    Image.fromarray(np.zeros((64, 256), np.uint16)).save(tmp_path / "grey16.png")
+    cases["16-bit"] = (tmp_path / "grey16.png", "unsupported image mode")
+    for name, (path, message) in cases.items():
+        code, stdout, stderr = invoke("ground", "--image", str(path), "--weights", str(weights))
+        assert code == 2, name
+        assert message in " ".join(stderr.split()), (name, stderr)
+        assert "Traceback" not in stdout + stderr
+    img.convert("RGBA").save(tmp_path / "rgba.png")
+    code, stdout, stderr = invoke("ground", "--image", str(tmp_path / "rgba.png"), "--weights", str(weights), "--json")
+    assert code == 0 and "converted RGBA to RGB" in " ".join(stderr.split())
+    assert json.loads(stdout)["notes"] == ["converted RGBA to RGB"]
+
+
+def test_mismatched_checkpoints_are_refused(tmp_path: Path) -> None:
+    frame = _frame(tmp_path)
+    model = EmberModel(TINY)
+    for s in stage_keys(load_registry()):
+        model.add_stage(s)
+    other_domain = tmp_path / "other.safetensors"
+    checkpoint.save(model, other_domain, "0" * 64)
+    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(other_domain))
+    assert code == 2 and "another version of the domain" in " ".join(stderr.split())
+    few = EmberModel(TINY)
+    few.add_stage("open-cabinet/opened")
+    partial = tmp_path / "partial.safetensors"
+    checkpoint.save(few, partial, SPEC.sha256)
+    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(partial))
+    assert code == 2 and "no classifier for stage" in " ".join(stderr.split())
+    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(tmp_path / "nope.safetensors"))
+    assert code == 2 and "no trained weights" in " ".join(stderr.split())
+
+
+def test_grounder_reads_a_batch_like_single_frames(weights: Path) -> None:
+    g = Grounder.from_checkpoint(weights, SPEC.sha256, load_registry())
+    obs = np.random.default_rng(0).integers(0, 255, (3, 4, 64, 64, 3), dtype=np.uint8)
+    batch = g.read(obs)
+    for i in range(3):
+        assert [r.p for r in batch[i]] == pytest.approx([r.p for r in g.ground(obs[i])], abs=1e-5)
+
+
+def test_eval_grounding_runs(weights: Path, tmp_path: Path) -> None:
+    code, stdout, stderr = invoke(
+        "eval", "grounding", "--weights", str(weights), "--trials", "1", "--errors", str(tmp_path / "errors"), "--json"
+    )
+    assert code == 0, stderr
+    report = json.loads(stdout)
+    assert report["states"] > 17 and set(report["atoms"]) == {b.atom for b in load_registry()}
+    for r in report["atoms"].values():
+        assert 0 <= r["f1"] <= 1 and r["judged"] > 0
+    for e in report["errors"][:3]:
+        assert Path(e["frame"]).exists()
