@@ -270,6 +270,147 @@ def _band(text: str | None) -> tuple[float, float] | None:
 
 @app.command()
 @handles_errors
+def run(
+    goal: GoalOpt = Path("goals/rearrange.pddl"),
+    seed: SeedOpt = 0,
+    objects: ObjectsOpt = "test",
+    executor: Annotated[
+        str, typer.Option("--executor", "-e", help="ember (learned), a comparison method, or oracle.")
+    ] = "ember",
+    grounding: Annotated[
+        str | None,
+        typer.Option(
+            "--grounding",
+            help="classifiers or truth (default: classifiers for learned executors, truth for the oracle).",
+        ),
+    ] = None,
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    perturb: Annotated[str | None, typer.Option("--perturb", help="drop, close or move, applied mid-task.")] = None,
+    no_replan: Annotated[
+        bool,
+        typer.Option("--no-replan", help="The paper's Ablation 2: each skill runs 100 steps, no success detection."),
+    ] = False,
+    video: Annotated[
+        Path | None, typer.Option("--video", help="Write a video (MP4 with imageio-ffmpeg, else GIF).")
+    ] = None,
+    trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Algorithm 2: ground, plan, run a skill, ground again, replan when the world surprises, until the goal holds."""
+    import numpy as np
+
+    from ember_tamp.errors import closest
+    from ember_tamp.execution.executive import Executive
+    from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
+    from ember_tamp.planning.service import PlanningService
+    from ember_tamp.skillspec import load_skills
+    from sim import samplers
+    from sim.config import load_config
+    from sim.scene import DeskScene
+
+    _check_split(objects)
+    if perturb is not None and perturb not in ("drop", "close", "move"):
+        raise BadInput(
+            Problem(
+                f"unknown perturbation {perturb!r}; perturbations are drop, close, move",
+                hint=closest(perturb, ("drop", "close", "move")),
+            )
+        )
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    service = PlanningService(domain_path, paths.resolve(goal))
+    cls = executor_class(executor)
+    learned = executor in LEARNED_METHODS
+    grounding = grounding or ("classifiers" if learned else "truth")
+    cameras = load_config().cameras.default
+    grounder = None
+    if learned or grounding == "classifiers":
+        from ember_tamp.grounding.grounder import Grounder
+        from ember_tamp.grounding.registry import load_registry
+
+        path = _weights(weights)
+        grounder = Grounder.from_checkpoint(path, service.domain.sha256, load_registry())
+        cameras = grounder.cameras
+    ex = cls(_weights(weights), service.domain.sha256, method=executor, seed=seed) if learned else cls()
+    records: list[dict[str, Any]] = []
+    with DeskScene(cameras=cameras) as scene:
+        types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+        samplers.sample_init(scene, service.problem.init, types, np.random.default_rng(seed), objects)
+        writer = None
+        if video is not None:
+            from ember_tamp.execution.video import VideoWriter
+
+            writer = VideoWriter(video)
+        trace_fh = open(trace, "w") if trace is not None else None  # noqa: SIM115 (closed below)
+        if trace_fh is not None:
+            trace_fh.write(
+                json.dumps(
+                    {
+                        "kind": "header",
+                        "goal": str(goal),
+                        "domain": str(domain),
+                        "seed": seed,
+                        "objects": objects,
+                        "executor": executor,
+                        "grounding": grounding,
+                        "perturb": perturb,
+                        "replan": not no_replan,
+                        "cameras": list(cameras),
+                    }
+                )
+                + "\n"
+            )
+        done = {"skills": 0}
+
+        def on_record(rec: dict[str, Any]) -> None:
+            if trace_fh is not None:
+                trace_fh.write(json.dumps(rec) + "\n")
+            if writer is not None and rec["kind"] == "step":
+                writer.add(scene, rec, f"skills run: {done['skills']}")
+
+        def on_event(text: str) -> None:
+            if text.startswith("(") or ": succeeded" in text or ": failed" in text:
+                done["skills"] += 1
+            (err if as_json else out).print(text, markup=False, soft_wrap=True)
+
+        executive = Executive(
+            scene,
+            service,
+            load_skills(),
+            ex,
+            grounding=grounding,
+            grounder=grounder,
+            replan=not no_replan,
+            perturb=perturb,
+            seed=seed,
+            on_record=on_record,
+            on_event=on_event,
+        )
+        try:
+            result = executive.run()
+        finally:
+            if trace_fh is not None:
+                trace_fh.close()
+        written = writer.close() if writer is not None else None
+    payload = result.to_json()
+    if written is not None:
+        payload["video"] = str(written)
+    if as_json:
+        print(json.dumps(payload))
+        return
+    out.print(
+        f"goal {'reached' if result.success else 'NOT reached'} by ground truth; "
+        f"{'believed reached' if result.believed_success else 'not believed reached'} by the {grounding} grounding; "
+        f"{result.skills_executed} skills, {result.replans} replans, {result.steps}/{result.budget} steps, "
+        f"{result.seconds:.1f} s" + (f"; video {written}" if written else "")
+    )
+    if records:
+        pass
+
+
+@app.command()
+@handles_errors
 def render(
     task: Annotated[
         str, typer.Option("--task", "-t", help="A task (rearrange, ...) or a skill row (open-cabinet, ...).")

@@ -74,7 +74,10 @@ def evaluate_skills(
                 start = samplers.sample_skill(scene, row, rng, split)
                 assert start.action is not None
                 oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
-                wins += skill_success(domain, start.action, start.targets, truth.ground_truth(scene))
+                ok = skill_success(domain, start.action, start.targets, truth.ground_truth(scene))
+                if start.action.startswith("close-"):  # closed means shut, not merely ajar
+                    ok = ok and start.action.removeprefix("close-") not in truth.ajar(scene)
+                wins += ok
                 if progress is not None:
                     progress(row, i + 1, wins)
             results[row] = {"successes": wins, "trials": trials}

@@ -37,6 +37,8 @@ class SkillSpec(BaseModel):
     rows: tuple[str, ...] = Field(min_length=1, description="start samplers (rows of the paper's Table 1)")
     stages: tuple[StageSpec, ...] = Field(min_length=1)
     examples: str | None = Field(default=None, description="folder of example images (default skills/<name>/examples)")
+    executor: str | None = Field(default=None, description="executor for this skill (default: the run's --executor)")
+    prelude: str | None = Field(default=None, description="a scripted controller run first (e.g. reorient-marker)")
     path: Path | None = Field(default=None, exclude=True)
 
     def examples_dir(self, stage: str) -> Path:

@@ -62,6 +62,7 @@ class Desk(_Model):
 class Drawer(_Model):
     travel: float
     opened_above: float
+    shut_below: float
     inner_depth: float
     inner_height: float
     front_height: float
@@ -86,6 +87,7 @@ class Chest(_Model):
 class Door(_Model):
     max_angle: float
     opened_above: float
+    shut_below: float
     damping: float
     friction: float
     rgba: tuple[float, float, float, float]

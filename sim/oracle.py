@@ -366,7 +366,7 @@ def close_cabinet(scene: DeskScene) -> Controller:
         yield a
         if scene.grasp is not None:
             break
-    yield from _turn(scene, angle, 0.12, 12)
+    yield from _turn(scene, angle, 0.0, 12)
     yield from wait(scene, 3, OPEN)
     yield from go(scene, _above(scene.target_pos, SAFE_Z + 0.06), 0.0, OPEN, tol=0.03)
 

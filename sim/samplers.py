@@ -82,8 +82,9 @@ class Placer:
                 return xy
         raise RuntimeError(f"no free spot left in {where}")
 
-    def new_item(self, name: str, pos: Sequence[float] | np.ndarray, yaw: float) -> str:
-        if name.startswith("marker"):
+    def new_item(self, name: str, pos: Sequence[float] | np.ndarray, yaw: float, kind: str | None = None) -> str:
+        """Add an item at ``pos``; ``kind`` is ``marker`` or ``object`` (default: from the name)."""
+        if (kind or ("marker" if name.startswith("marker") else "object")) == "marker":
             look = self.looks[int(self.rng.integers(len(self.looks)))]
             orn = p.getQuaternionFromEuler((np.pi / 2, 0, yaw))  # lying down
             self.scene.add_marker(name, look, pos, orn)
@@ -104,12 +105,12 @@ class Placer:
         shifted = origin + np.array([pos[0] - middle[0], pos[1] - middle[1], 0.0])
         p.resetBasePositionAndOrientation(body, shifted.tolist(), orn.tolist(), physicsClientId=self.scene.client)
 
-    def on_desk(self, name: str) -> str:
+    def on_desk(self, name: str, kind: str | None = None) -> str:
         r = self.scene.cfg.desk.region
         xy = self._spot("desk", lambda: self.rng.uniform(r.low, r.high))
-        return self.new_item(name, (xy[0], xy[1], 0.035), self.rng.uniform(-np.pi, np.pi))
+        return self.new_item(name, (xy[0], xy[1], 0.035), self.rng.uniform(-np.pi, np.pi), kind=kind)
 
-    def in_drawer(self, name: str, drawer: str) -> str:
+    def in_drawer(self, name: str, drawer: str, kind: str | None = None) -> str:
         dr = self.scene.cfg.chest.drawer
         # Not against the walls or in the corners, where the fingers cannot reach around an item.
         margin_x, margin_y = 0.06, 0.065
@@ -122,19 +123,27 @@ class Placer:
         x_hi = dr.travel - 0.07  # the part that comes out of the chest, clear of its front
         local = self._spot(drawer, lambda: self.rng.uniform((margin_x, y_lo), (x_hi, y_hi)))
         pos = self.scene.drawer_point(drawer, (local[0], local[1], dr.bottom_z + 0.03))
-        return self.new_item(name, pos, self.rng.uniform(-np.pi, np.pi))
+        return self.new_item(name, pos, self.rng.uniform(-np.pi, np.pi), kind=kind)
 
-    def in_cabinet(self, name: str) -> str:
+    def in_cabinet(self, name: str, kind: str | None = None) -> str:
         cab = self.scene.cfg.cabinet
         half = np.array(cab.half_size) - cab.wall - 0.04
         xy = self._spot("cabinet", lambda: np.array(cab.center) + self.rng.uniform(-half, half))
-        return self.new_item(name, (xy[0], xy[1], 0.035), self.rng.uniform(-np.pi, np.pi))
+        return self.new_item(name, (xy[0], xy[1], 0.035), self.rng.uniform(-np.pi, np.pi), kind=kind)
 
-    def in_gripper(self, name: str, vertical: bool = False) -> str:
+    def in_holder(self, name: str) -> str:
+        """A marker standing in the holder."""
+        look = self.looks[int(self.rng.integers(len(self.looks)))]
+        hpos, _ = self.scene.pose(self.scene.holder)
+        pos = hpos + np.array([0.0, 0.0, self.scene.cfg.marker.length / 2 + 0.01])
+        self.scene.add_marker(name, look, pos, (0, 0, 0, 1))
+        return name
+
+    def in_gripper(self, name: str, vertical: bool = False, kind: str | None = None) -> str:
         """An item held between the fingers at the arm's home pose (markers at their upper end)."""
         scene = self.scene
         ee, _ = scene.ee_pose()
-        if name.startswith("marker"):
+        if (kind or ("marker" if name.startswith("marker") else "object")) == "marker":
             look = self.looks[int(self.rng.integers(len(self.looks)))]
             if vertical:
                 pos = ee - np.array([0, 0, scene.cfg.marker.length / 2 - 0.02])
@@ -226,24 +235,66 @@ def sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: st
 TASKS = ("organize-desk", "organize-markers", "rearrange")
 
 
-def sample_task(scene: DeskScene, task: str, rng: np.random.Generator, split: str = "test") -> Start:
-    """Set the scene to a start of one of the paper's tasks; everything closed, as in goals/."""
+def sample_init(
+    scene: DeskScene,
+    init: frozenset[str],
+    types: dict[str, str],
+    rng: np.random.Generator,
+    split: str = "test",
+    name: str = "problem",
+) -> Start:
+    """Set the scene to a start in which exactly the atoms of a problem's ``:init`` hold.
+
+    Args:
+        scene: the scene to set.
+        init: true atoms such as ``(at object1 desk)``, ``(opened left-drawer)``, ``(in marker1 robot)``.
+        types: each object's type (``marker`` items become markers, other items objects).
+        rng: where positions, orientations and models come from.
+        split: the object split.
+        name: what the start is called.
+
+    """
     scene.reset_world()
     place = Placer(scene, rng, split)
-    if task == "organize-desk":
-        items = tuple(place.on_desk(f"object{i}") for i in (1, 2, 3))
-    elif task == "organize-markers":
-        items = (place.on_desk("marker1"), place.on_desk("marker2"), place.in_drawer("marker3", "right-drawer"))
-    elif task == "rearrange":
-        items = (
-            place.on_desk("object1"),
-            place.in_drawer("object2", "left-drawer"),
-            place.in_drawer("object3", "right-drawer"),
-        )
-    else:
+    for atom in sorted(init):
+        words = atom.strip("()").split()
+        if words[0] == "opened":
+            q = scene.cfg.cabinet.door.max_angle if words[1] == "cabinet" else scene.cfg.chest.drawer.travel
+            scene.set_location(words[1], q)
+    items: list[str] = []
+    for atom in sorted(init):
+        words = atom.strip("()").split()
+        if words[0] == "at":
+            item, loc = words[1], words[2]
+            kind = "marker" if types.get(item) == "marker" else "object"
+            if loc == "desk":
+                items.append(place.on_desk(item, kind))
+            elif loc == "cabinet":
+                items.append(place.in_cabinet(item, kind))
+            else:
+                items.append(place.in_drawer(item, loc, kind))
+        elif words[0] == "inserted":
+            items.append(place.in_holder(words[1]))
+    for atom in sorted(init):
+        words = atom.strip("()").split()
+        if words[0] == "in":
+            settle(scene)
+            items.append(place.in_gripper(words[1], kind="marker" if types.get(words[1]) == "marker" else "object"))
+    settle(scene)
+    return Start(name, None, tuple(items))
+
+
+def sample_task(scene: DeskScene, task: str, rng: np.random.Generator, split: str = "test") -> Start:
+    """Set the scene to a start of one of the paper's tasks: the ``:init`` of ``goals/<task>.pddl``."""
+    if task not in TASKS:
         from ember_tamp.errors import closest
 
         hint = closest(task, TASKS)
         raise ValueError(f"unknown task {task!r}" + (f" (did you mean {hint!r}?)" if hint else ""))
-    settle(scene)
-    return Start(task, None, items)
+    from ember_tamp import paths
+    from ember_tamp.planning.domain import load_domain
+    from ember_tamp.planning.lint import load_problem
+
+    problem = load_problem(paths.GOALS / f"{task}.pddl", load_domain(paths.DOMAIN))
+    types = {o: t for o, t in problem.objects.items() if t in ("item", "marker")}
+    return sample_init(scene, problem.init, types, rng, split, name=task)

@@ -118,6 +118,10 @@ class DeskScene:
             for j in range(p.getNumJoints(self.furniture, physicsClientId=c))
         }
         self._handle_links = {self.links[f"{loc}-handle"]: loc for loc in assets.LOCATION_LINKS}
+        for link in range(-1, len(self.links)):  # a released door must fall, not fall asleep mid-air
+            p.changeDynamics(
+                self.furniture, link, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=c
+            )
         for finger in FINGER_JOINTS:
             p.changeDynamics(self.robot, finger, lateralFriction=FINGER_FRICTION, physicsClientId=c)
         self.holder = self._make_holder()

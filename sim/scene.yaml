@@ -42,7 +42,8 @@ chest:
   rgba: [0.85, 0.85, 0.88, 1.0]
   drawer:
     travel: 0.18        # fully open
-    opened_above: 0.09  # ground truth: a drawer is open when pulled out further than this
+    opened_above: 0.165 # ground truth: open (usable) when pulled out further than this
+    shut_below: 0.015   # ground truth: shut when pushed in closer than this; in between it is ajar
     inner_depth: 0.19
     inner_height: 0.045
     front_height: 0.10  # the front panel stands taller than the walls, to carry the knob
@@ -63,7 +64,8 @@ cabinet:
   rgba: [0.62, 0.70, 0.80, 1.0]
   door:
     max_angle: 1.80
-    opened_above: 0.9
+    opened_above: 1.58  # past vertical: the door then stays open by itself
+    shut_below: 0.1
     damping: 0.4
     friction: 0.05
     rgba: [0.55, 0.63, 0.75, 1.0]

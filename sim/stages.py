@@ -10,6 +10,7 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
 - ``over LOC`` / ``over holder``: an item held, the hand above the location's (or holder's)
   opening.
 - ``lifted``: the held item is at least 5 cm above the surface it was taken from.
+- ``shut LOC``: the drawer pushed all the way in, or the door down (not merely ajar).
 
 This module serves ``ember-tamp examples`` alone: it is how the simulator stands in for the
 person who photographs successes. Nothing learned reads it.
@@ -24,7 +25,7 @@ import numpy as np
 from sim import oracle, truth
 from sim.scene import DeskScene
 
-CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted")
+CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut")
 
 
 def check_when(line: str) -> str | None:
@@ -51,6 +52,8 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
     ee, _ = scene.ee_pose()
     if head == "near-handle":
         return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, arg))) < 0.03
+    if head == "shut":
+        return truth.shut(scene, arg)
     if head == "holding-handle":
         return scene.grasp is not None and scene.grasp.handle == arg
     if head == "around-item":

@@ -29,6 +29,24 @@ def opened(scene: DeskScene, location: str) -> bool:
     return q > limit
 
 
+def shut(scene: DeskScene, location: str) -> bool:
+    """A drawer pushed all the way in, or the door down on the cabinet."""
+    q = scene.location_q(location)
+    limit = scene.cfg.cabinet.door.shut_below if location == "cabinet" else scene.cfg.chest.drawer.shut_below
+    return q < limit
+
+
+def ajar(scene: DeskScene) -> list[str]:
+    """Locations neither open nor shut.
+
+    Closed-world atoms read these as not opened; a judge that requires a location closed must
+    also require it not ajar.
+    """
+    return [
+        loc for loc in ("left-drawer", "right-drawer", "cabinet") if not opened(scene, loc) and not shut(scene, loc)
+    ]
+
+
 def location_of(scene: DeskScene, item: str) -> str | None:
     """Where an item rests: one of LOCATIONS, or None (held, inserted, fallen, or in between)."""
     if scene.grasp is not None and scene.grasp.item == item:

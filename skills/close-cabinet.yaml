@@ -12,4 +12,4 @@ stages:
 - name: closed
   description: the cabinet's door shut
   when:
-  - not (opened cabinet)
+  - shut cabinet

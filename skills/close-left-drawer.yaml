@@ -13,4 +13,4 @@ stages:
 - name: closed
   description: the left drawer shut
   when:
-  - not (opened left-drawer)
+  - shut left-drawer

@@ -13,4 +13,4 @@ stages:
 - name: closed
   description: the right drawer shut
   when:
-  - not (opened right-drawer)
+  - shut right-drawer

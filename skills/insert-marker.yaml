@@ -14,3 +14,5 @@ stages:
   description: the marker standing in the holder
   when:
   - holds (inserted ?)
+# The paper scripts the marker's re-orientation and runs it right before this skill.
+prelude: reorient-marker

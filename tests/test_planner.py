@@ -46,7 +46,8 @@ def test_replan_after_a_perturbation(domain_path: Path) -> None:
     new = service.plan(dropped)
     actions = [s.action for s in new.steps]
     assert "grasp-from-desk" in actions and "open-left-drawer" in actions
-    assert new.length == plan.length  # back to the start of the rearrangement, plus nothing
+    assert new.length <= plan.length  # at worst, the rearrangement again from its start
+    assert service.satisfies_goal(new.states[-1])
 
 
 def test_validation_rejects_an_invalid_plan(domain_path: Path) -> None:

@@ -43,8 +43,11 @@ class GroundTask:
     ) -> None:
         self.facts: tuple[str, ...] = tuple(sorted(facts))
         self.bit: dict[str, int] = {f: 1 << i for i, f in enumerate(self.facts)}
+        # Sorted by name: the grounder's sets iterate in a per-process hash order, and the search
+        # must return the same plan for the same problem in every process.
         self.operators: tuple[Operator, ...] = tuple(
-            Operator(name, self.mask(pre), self.mask(add), self.mask(delete)) for name, pre, add, delete in operators
+            Operator(name, self.mask(pre), self.mask(add), self.mask(delete))
+            for name, pre, add, delete in sorted(operators, key=lambda op: op[0])
         )
         self.goal = self.mask(goal)
         # (bit of "(not_P x)", "(P x)"): the compiled complement facts to derive from a state.

@@ -1,0 +1,363 @@
+"""The executive: Algorithm 2 of the paper, closed-loop over skills.
+
+Ground the state from pixels, plan, run the plan's first skill until its post-condition is seen
+(at most 100 steps, the paper's budget), return the arm home, ground again; replan only when the
+grounded state differs from what the plan predicted; stop when the goal holds by the grounding,
+or when 100 × K* steps are spent (K*: the first plan's length).
+
+Grounding is either the learned classifiers (``classifiers``: the paper's, and the default for
+learned executors) or the simulator's ground truth (``truth``: a privileged reference, for oracle
+runs and tests). Either way, success at the end is judged by ground truth.
+
+The paper's Ablation 2 is ``replan=False``: each skill of the first plan runs its full 100 steps
+with no success detection, and the next follows.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ember_tamp.errors import BadInput, EmberError, Problem
+from ember_tamp.execution.executors import Executor, LearnedExecutor, ScriptedPrelude
+from ember_tamp.planning.service import Plan, PlanningService, Step
+from ember_tamp.skillspec import SkillSpec
+
+SKILL_BUDGET = 100
+
+
+@dataclass
+class SkillResult:
+    """What one skill attempt did: ordinary failure is a result, not an exception."""
+
+    step: str
+    success: bool
+    steps: int
+    why: str
+
+
+@dataclass
+class RunResult:
+    success: bool
+    believed_success: bool
+    skills_executed: int
+    replans: int
+    steps: int
+    seconds: float
+    budget: int
+    first_plan: list[str]
+    skills: list[SkillResult] = field(default_factory=list)
+    events: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "success": self.success,
+            "believed_success": self.believed_success,
+            "skills_executed": self.skills_executed,
+            "replans": self.replans,
+            "steps": self.steps,
+            "seconds": round(self.seconds, 2),
+            "budget": self.budget,
+            "first_plan": self.first_plan,
+            "skills": [s.__dict__ for s in self.skills],
+            "events": self.events,
+        }
+
+
+Observer = Callable[[dict[str, Any]], None]
+
+
+class Executive:
+    """Runs a goal in a scene with an executor, grounding after every skill."""
+
+    def __init__(
+        self,
+        scene: Any,
+        service: PlanningService,
+        skills: dict[str, SkillSpec],
+        executor: Executor,
+        grounding: str = "classifiers",
+        grounder: Any = None,
+        replan: bool = True,
+        perturb: str | None = None,
+        seed: int = 0,
+        on_record: Observer | None = None,
+        on_event: Callable[[str], None] | None = None,
+    ) -> None:
+        if grounding not in ("classifiers", "truth"):
+            raise BadInput(Problem(f"unknown grounding {grounding!r}; groundings are classifiers, truth"))
+        if grounding == "classifiers" and grounder is None:
+            raise BadInput(Problem("grounding by classifiers needs trained weights (--weights)"))
+        self.scene, self.service, self.skills, self.executor = scene, service, skills, executor
+        self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
+        self.rng = np.random.default_rng([seed, 99])
+        self.record = on_record or (lambda r: None)
+        self.say = on_event or (lambda s: None)
+        self.by_action = {s.action: s for s in skills.values()}
+        self.t = 0
+        self._perturbed = False
+        self.readings: dict[str, float] = {}
+
+    # -- grounding ------------------------------------------------------------------------------
+
+    def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
+        """The believed state after a skill, and the sentences explaining any revision."""
+        from sim import truth
+
+        if self.grounding == "truth":
+            return truth.ground_truth(self.scene), []
+        from ember_tamp.grounding.belief import revise
+
+        readings = self.grounder.ground(self.scene.render())
+        self.readings = {r.atom: r.p for r in readings}
+        return revise(predicted, {r.atom: r.holds for r in readings})
+
+    def _effects_seen(self, step: Step) -> bool:
+        """Whether the grounding sees the step's effects (its post-condition) now."""
+        from ember_tamp.evaluation import skill_success
+        from sim import truth
+
+        targets = [a for a in step.args if a != "robot"] or [""]
+        if self.grounding == "truth":
+            ok = skill_success(self.service.domain, step.action, targets, truth.ground_truth(self.scene))
+            if step.action.startswith("close-"):  # closed means shut, not merely ajar
+                ok = ok and step.action.removeprefix("close-") not in truth.ajar(self.scene)
+            return ok
+        return self.executor.believes_done()
+
+    # -- one skill ------------------------------------------------------------------------------
+
+    def _act(self, action: np.ndarray, skill: str, stage: str | None) -> None:
+        from sim import truth
+
+        t0 = time.perf_counter()
+        self.scene.step(action)
+        self.t += 1
+        self.record(
+            {
+                "kind": "step",
+                "t": self.t,
+                "skill": skill,
+                "stage": stage,
+                "action": [float(x) for x in action],
+                "p": {k: round(v, 4) for k, v in self.readings.items()},
+                "truth": sorted(truth.ground_truth(self.scene)),
+                "ms": round((time.perf_counter() - t0) * 1000, 2),
+            }
+        )
+
+    def _diverged(self) -> str | None:
+        """Why the world left what the robot can recover from, if it did (an item fell off, NaN)."""
+        from sim import truth
+
+        for name, item in self.scene.items.items():
+            pos, _ = self.scene.pose(item.body)
+            if not np.all(np.isfinite(pos)):
+                return f"{name}'s pose is not finite"
+            if truth.fallen(self.scene, name):
+                return f"{name} fell off the desk"
+        return None
+
+    def run_skill(self, step: Step, budget: int, detect: bool = True) -> SkillResult:
+        """Run one step of the plan for at most ``budget`` control steps."""
+        spec = self.by_action.get(step.action)
+        if spec is None:
+            raise BadInput(Problem(f"no skill executes action {step.action}: add skills/{step.action}.yaml"))
+        snapshot = self.scene.snapshot()
+        self.record({"kind": "event", "t": self.t, "what": "snapshot"})
+        used = 0
+        if spec.prelude is not None:  # a scripted skill of its own, run first with its own budget
+            prelude = ScriptedPrelude(spec.prelude)
+            prelude.begin(step, spec, self.scene)
+            for _ in range(SKILL_BUDGET):
+                if (a := prelude.act(self.scene.render())) is None:
+                    break
+                self._act(a, f"{spec.prelude} (scripted)", None)
+        self.executor.begin(step, spec, self.scene if self.executor.privileged else None)
+        why = "ran out of its step budget"
+        while used < budget:
+            obs = self.scene.render()
+            action = self.executor.act(obs)
+            if detect and self._effects_seen(step):
+                return SkillResult(str(step), True, used, "its post-condition is seen")
+            if action is None:
+                if detect:
+                    why = "the executor stopped before its post-condition was seen"
+                    break
+                action = np.zeros(5)
+                action[4] = self.scene.gripper
+            stage = self.executor.stage if isinstance(self.executor, LearnedExecutor) else None
+            self._act(action, str(step), stage)
+            used += 1
+            diverged = self._diverged()
+            if diverged is not None:
+                self.scene.restore(snapshot)
+                self.record({"kind": "event", "t": self.t, "what": "restore"})
+                self.say(f"the world diverged ({diverged}): restored the state before {step}")
+                return SkillResult(str(step), False, used, f"the world diverged: {diverged}; restored")
+        success = self._effects_seen(step) if detect else False
+        return SkillResult(str(step), success, used, "its post-condition is seen" if success else why)
+
+    def arm_reset(self) -> None:
+        """The arm back home after a skill (a scripted motion, as on the paper's robot)."""
+        from sim import oracle
+
+        if self.scene.grasp is not None and self.scene.grasp.handle is not None:  # let go of a handle
+            self._act(np.zeros(5), "arm-reset", None)
+        for a in oracle.go_home(self.scene):
+            self._act(a, "arm-reset", None)
+
+    def _maybe_perturb(self, step: Step) -> None:
+        from sim import perturb
+
+        if self.perturb is None or self._perturbed:
+            return
+        trigger = {"drop": "grasp-", "close": "open-", "move": "place-"}[self.perturb]
+        if step.action.startswith(trigger):
+            said = perturb.perturb(self.scene, self.perturb, self.rng)
+            if said is not None:
+                self._perturbed = True
+                self.record({"kind": "event", "t": self.t, "what": "perturb", "perturb": self.perturb})
+                for _ in range(15):  # let it fall, as the world would
+                    self._act(np.array([0, 0, 0, 0, self.scene.gripper], float), "perturbation", None)
+                self.say(f"perturbation: {said}")
+
+    # -- Algorithm 2 ----------------------------------------------------------------------------
+
+    def run(self) -> RunResult:
+        from sim import truth
+
+        t0 = time.perf_counter()
+        believed, _ = self.ground(self.service.initial_state)
+        try:
+            plan = self.service.plan(believed)
+        except EmberError as e:
+            self.say(f"no plan from the grounded start: {e}")
+            return RunResult(False, False, 0, 0, 0, time.perf_counter() - t0, 0, [], events=[str(e)])
+        budget = SKILL_BUDGET * max(plan.length, 1)
+        result = RunResult(False, False, 0, 0, 0, 0.0, budget, [str(s) for s in plan.steps])
+        self.say("plan: " + " ".join(str(s) for s in plan.steps) if plan.steps else "the goal already holds")
+        if not self.replan:
+            self._run_open_loop(plan, result)
+        else:
+            self._run_closed_loop(plan, believed, budget, result)
+        final, _ = self.ground(believed)
+        result.believed_success = self.service.satisfies_goal(final)
+        left_ajar = [
+            loc
+            for loc in truth.ajar(self.scene)
+            if f"(not (opened {loc}))" in {str(g) for g in self.service.problem.goal}
+        ]
+        result.success = self.service.satisfies_goal(truth.ground_truth(self.scene)) and not left_ajar
+        if left_ajar:
+            result.events.append("left ajar: " + ", ".join(left_ajar))
+        result.seconds = time.perf_counter() - t0
+        return result
+
+    def _skill_steps(self, result: RunResult) -> int:
+        return sum(s.steps for s in result.skills)
+
+    def _run_open_loop(self, plan: Plan, result: RunResult) -> None:
+        for step in plan.steps:
+            r = self.run_skill(step, SKILL_BUDGET, detect=False)
+            result.skills.append(r)
+            result.skills_executed += 1
+            self.say(f"{step}: ran {r.steps} steps (no success detection)")
+            self.arm_reset()
+            self._maybe_perturb(step)
+        result.steps = self._skill_steps(result)
+
+    def _run_closed_loop(self, plan: Plan, believed: frozenset[str], budget: int, result: RunResult) -> None:
+        i = 0
+        while not self.service.satisfies_goal(believed):
+            spent = self._skill_steps(result)
+            if spent >= budget:
+                self.say(f"out of the task's budget of {budget} steps")
+                break
+            if i >= plan.length:  # the plan ran out but the goal is not seen: plan again
+                plan, i = self._replan(believed, result, "the plan is done but the goal is not seen")
+                if plan is None:
+                    break
+                continue
+            step = plan.steps[i]
+            r = self.run_skill(step, min(SKILL_BUDGET, budget - spent))
+            result.skills.append(r)
+            result.skills_executed += 1
+            self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
+            self.arm_reset()
+            self._maybe_perturb(step)
+            predicted = plan.states[i + 1]
+            believed, notes = self.ground(predicted)
+            for note in notes:
+                self.say(f"belief: {note}")
+            if believed == predicted and r.success:
+                i += 1
+                continue
+            if believed == predicted:  # nothing looks different, but the skill did not see success
+                plan, i = self._replan(believed, result, f"{step} did not see its post-condition ({r.why})")
+                if plan is None:
+                    break
+                continue
+            missing = sorted(predicted - believed)
+            extra = sorted(believed - predicted)
+            why = "the grounded state differs from the plan's prediction: " + ", ".join(
+                [*(f"expected {a}" for a in missing), *(f"unexpected {a}" for a in extra)]
+            )
+            plan, i = self._replan(believed, result, why)
+            if plan is None:
+                break
+        result.steps = self._skill_steps(result)
+
+    def _replan(self, believed: frozenset[str], result: RunResult, why: str) -> tuple[Any, int]:
+        result.replans += 1
+        self.say(f"replan: {why}")
+        self.record({"kind": "event", "t": self.t, "what": "replan", "why": why})
+        try:
+            plan = self.service.plan(believed)
+        except EmberError as e:
+            self.say(f"the planner gives up: {e}")
+            result.events.append(str(e))
+            return None, 0
+        self.say("plan: " + " ".join(str(s) for s in plan.steps))
+        return plan, 0
+
+
+def replay(trace: Path) -> list[tuple[int, bool]]:
+    """Re-run a trace's recorded actions from its seeded start; (t, same ground truth) per step."""
+    import json
+
+    from ember_tamp import paths
+    from ember_tamp.planning.domain import load_domain
+    from ember_tamp.planning.lint import load_problem
+    from sim import samplers, truth
+    from sim.scene import DeskScene
+
+    lines = [json.loads(line) for line in trace.read_text().splitlines() if line.strip()]
+    header = lines[0]
+    domain = load_domain(paths.resolve(Path(header["domain"])))
+    problem = load_problem(paths.resolve(Path(header["goal"])), domain)
+    out: list[tuple[int, bool]] = []
+    with DeskScene(cameras=tuple(header["cameras"])) as scene:
+        types = {o: t for o, t in problem.objects.items() if t in ("item", "marker")}
+        samplers.sample_init(scene, problem.init, types, np.random.default_rng(header["seed"]), header["objects"])
+        snapshots: list[Any] = []
+        rng = np.random.default_rng([header["seed"], 99])
+        from sim import perturb
+
+        for rec in lines[1:]:
+            if rec["kind"] == "event":
+                if rec["what"] == "snapshot":
+                    snapshots.append(scene.snapshot())
+                elif rec["what"] == "restore":
+                    scene.restore(snapshots[-1])
+                elif rec["what"] == "perturb":
+                    perturb.perturb(scene, rec["perturb"], rng)
+            elif rec["kind"] == "step":
+                scene.step(rec["action"])
+                out.append((rec["t"], sorted(truth.ground_truth(scene)) == rec["truth"]))
+    return out

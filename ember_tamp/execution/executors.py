@@ -1,0 +1,129 @@
+"""Skill executors: what runs one PDDL action in the world, one 5-D action at a time.
+
+An executor is given the step to run and then asked for an action per observation; it returns
+None when it has nothing more to do. Ordinary failure is a result the executive observes (the
+success classifiers, or the judge in reference runs), never an exception. Only executors that
+declare themselves ``privileged`` (the oracle, scripted preludes) are handed the simulator;
+learned executors see the observation alone.
+
+A class fails when it is defined without a ``name`` (checked in ``__init_subclass__``), not when
+it is first run.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+
+from ember_tamp.errors import BadInput, Problem
+from ember_tamp.planning.service import Step
+from ember_tamp.skillspec import SkillSpec
+
+
+class Executor(ABC):
+    """Runs skills. Subclasses set ``name`` (and ``privileged`` if they read the simulator)."""
+
+    name: ClassVar[str]
+    privileged: ClassVar[bool] = False
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if not getattr(cls, "__abstractmethods__", None) and not isinstance(cls.__dict__.get("name"), str):
+            raise TypeError(f"executor {cls.__qualname__} must set a class attribute `name`")
+
+    @abstractmethod
+    def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
+        """Start running ``step``; ``scene`` is the simulator only for privileged executors."""
+
+    @abstractmethod
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        """The next 5-D action for an observation, or None when the executor is done."""
+
+    def believes_done(self) -> bool:
+        """Whether the executor's own success detection fired (learned: the last stage's classifier)."""
+        return False
+
+
+class OracleExecutor(Executor):
+    """The privileged oracle controllers of ``sim/oracle.py``: a reference, never a learned skill."""
+
+    name = "oracle"
+    privileged = True
+
+    def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
+        from sim import oracle
+
+        assert scene is not None, "the oracle reads the simulator"
+        targets = tuple(a for a in step.args if a != "robot")
+        self._controller = oracle.ORACLES[spec.action](scene, targets)
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        return next(self._controller, None)
+
+
+class LearnedExecutor(Executor):
+    """EMBER's learned skills (or a comparison method's): latent MPC from pixels, stages tracked."""
+
+    name = "ember"
+
+    def __init__(self, weights: Path, domain_sha256: str, method: str | None = None, seed: int = 0) -> None:
+        from ember_tamp.learning import checkpoint
+        from ember_tamp.learning.models import ActionSpace
+
+        self.model, _ = checkpoint.load(weights, domain_sha256)
+        self.cfg = self.model.cfg if method is None else self.model.cfg.model_copy(update={"method": method})
+        self.space = ActionSpace()
+        self.seed = seed
+        self._policy: Any = None
+
+    def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
+        from ember_tamp.learning.policy import EmberPolicy
+        from ember_tamp.learning.trainer import skill_stages
+
+        stages = skill_stages(spec, self.cfg)
+        missing = [s for s in stages if s not in self.model.stages]
+        if missing:
+            raise BadInput(
+                Problem(
+                    f"the weights have no heads for {', '.join(missing)}: "
+                    f"train them with `ember-tamp train --skill {spec.name}`"
+                )
+            )
+        self._policy = EmberPolicy(self.model, stages, self.cfg, self.space, seed=self.seed)
+        self.seed += 1
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        action: np.ndarray = self._policy.act(obs)
+        return action
+
+    def believes_done(self) -> bool:
+        return bool(self._policy is not None and self._policy.succeeded)
+
+    @property
+    def stage(self) -> str | None:
+        return None if self._policy is None else self._policy.stage
+
+
+class ScriptedPrelude(Executor):
+    """A scripted controller that runs before a skill (the marker re-orientation)."""
+
+    name = "scripted"
+    privileged = True
+    CONTROLLERS: ClassVar[tuple[str, ...]] = ("reorient-marker",)
+
+    def __init__(self, which: str) -> None:
+        if which not in self.CONTROLLERS:
+            raise BadInput(Problem(f"unknown scripted prelude {which!r}; known: {', '.join(self.CONTROLLERS)}"))
+        self.which = which
+
+    def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
+        from sim import oracle
+
+        assert scene is not None
+        self._controller = oracle.reorient_marker(scene)
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        return next(self._controller, None)
