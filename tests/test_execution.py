@@ -1,0 +1,146 @@
+"""The executive (Algorithm 2), the skill registry, executors' conformance, `ember-tamp run`."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from catalog import DOMAIN, ROOT
+from typer.testing import CliRunner
+
+from ember_tamp.cli import app
+from ember_tamp.execution.executive import Executive, RunResult, replay
+from ember_tamp.execution.executors import Executor, LearnedExecutor, OracleExecutor
+from ember_tamp.execution.registry import EXECUTORS, executor_class
+from ember_tamp.learning import checkpoint
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.models import EmberModel
+from ember_tamp.learning.trainer import skill_stages
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.planning.service import PlanningService, Step
+from ember_tamp.skillspec import load_skills
+from sim import samplers
+from sim.scene import DeskScene
+
+SKILLS = load_skills()
+SPEC = load_domain(DOMAIN)
+
+
+def run_goal(task: str, seed: int, perturb: str | None = None, replan: bool = True,
+             on_record: object = None) -> RunResult:
+    service = PlanningService(DOMAIN, ROOT / "goals" / f"{task}.pddl")
+    with DeskScene() as scene:
+        types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+        samplers.sample_init(scene, service.problem.init, types, np.random.default_rng(seed), "test")
+        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounding="truth", replan=replan,
+                              perturb=perturb, seed=seed, on_record=on_record)  # type: ignore[arg-type]
+        return executive.run()
+
+
+# Seeds whose oracle runs succeed (docs/execution.md reports the rate over seeds).
+@pytest.mark.parametrize("task,seed", [("organize-desk", 0), ("organize-markers", 1), ("rearrange", 1)])
+def test_oracle_reaches_the_paper_goals(task: str, seed: int) -> None:
+    result = run_goal(task, seed)
+    assert result.success and result.believed_success, result.to_json()
+    assert result.steps <= result.budget
+
+
+def test_a_drop_is_recovered_by_replanning() -> None:
+    result = run_goal("organize-desk", 0, perturb="drop")
+    assert result.success, result.to_json()
+    assert result.replans >= 1 and result.skills_executed > 8
+
+
+def test_without_replanning_a_drop_is_not_recovered() -> None:
+    result = run_goal("organize-desk", 0, perturb="drop", replan=False)
+    assert not result.success
+    assert result.replans == 0 and result.skills_executed == 8
+
+
+def test_the_trace_replays_to_the_same_ground_truth(tmp_path: Path) -> None:
+    records: list[dict[str, object]] = []
+    header = {"kind": "header", "goal": "goals/organize-desk.pddl", "domain": "domain/ember.pddl", "seed": 0,
+              "objects": "test", "cameras": ["wrist", "left-shoulder", "right-shoulder", "left-waist"]}
+    result = run_goal("organize-desk", 0, perturb="drop", on_record=records.append)
+    assert result.success
+    path = tmp_path / "trace.jsonl"
+    path.write_text("\n".join(json.dumps(r) for r in [header, *records]) + "\n")
+    same = replay(path)
+    assert len(same) == sum(1 for r in records if r["kind"] == "step")
+    assert all(ok for _, ok in same)
+
+
+def test_executor_classes_need_a_name() -> None:
+    with pytest.raises(TypeError, match="must set a class attribute `name`"):
+
+        class Nameless(Executor):  # noqa: F841
+            def begin(self, step: Step, spec: object, scene: object) -> None: ...
+
+            def act(self, obs: np.ndarray) -> np.ndarray | None:
+                return None
+
+
+@pytest.fixture(scope="module")
+def tiny_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    cfg = LearnerConfig(z_dim=8, channels=(8, 16, 16, 16), hidden=32, head_layers=3)
+    model = EmberModel(cfg)
+    for spec in SKILLS.values():
+        for stage in skill_stages(spec, cfg):
+            model.add_stage(stage)
+    path = tmp_path_factory.mktemp("w") / "tiny.safetensors"
+    checkpoint.save(model, path, SPEC.sha256)
+    return path
+
+
+@pytest.mark.parametrize("name", list(EXECUTORS))
+def test_every_registered_executor_conforms(name: str, tiny_weights: Path) -> None:
+    """Every executor runs a skill through the 5-D action and reports through the same interface."""
+    cls = executor_class(name)
+    executor = cls(tiny_weights, SPEC.sha256, method=name) if issubclass(cls, LearnedExecutor) else cls()
+    assert isinstance(executor, Executor)
+    with DeskScene() as scene:
+        for row in ("open-cabinet", "grasp-from-desk/single"):
+            start = samplers.sample_skill(scene, row, np.random.default_rng(0), "test")
+            assert start.action is not None
+            step = Step(start.action, ("robot", *start.targets))
+            executor.begin(step, SKILLS[start.action], scene if executor.privileged else None)
+            for _ in range(8):
+                a = executor.act(scene.render())
+                if a is None:
+                    break
+                a = np.asarray(a, float)
+                assert a.shape == (5,) and np.all(np.isfinite(a))
+                scene.step(a)
+            assert isinstance(executor.believes_done(), bool)
+
+
+runner = CliRunner()
+
+
+def test_run_json_with_the_oracle(tmp_path: Path) -> None:
+    trace = tmp_path / "t.jsonl"
+    video = tmp_path / "v.gif"
+    r = runner.invoke(app, ["run", "--goal", "goals/organize-desk.pddl", "--executor", "oracle", "--seed", "0",
+                            "--trace", str(trace), "--video", str(video), "--json"])
+    assert r.exit_code == 0, r.stderr
+    payload = json.loads(r.stdout)
+    assert {"success", "believed_success", "skills_executed", "replans", "steps", "seconds"} <= set(payload)
+    assert payload["success"] is True
+    lines = [json.loads(x) for x in trace.read_text().splitlines()]
+    assert lines[0]["kind"] == "header" and any(x["kind"] == "step" for x in lines)
+    assert Path(payload["video"]).exists()
+
+
+def test_run_without_weights_says_how_to_train(tmp_path: Path) -> None:
+    r = runner.invoke(app, ["run", "--goal", "goals/rearrange.pddl", "--weights", str(tmp_path / "none.safetensors")])
+    assert r.exit_code == 2
+    assert "ember-tamp train" in " ".join(r.stderr.split())
+
+
+def test_run_bad_input() -> None:
+    r = runner.invoke(app, ["run", "--goal", "goals/rearrange.pddl", "--executor", "orcale"])
+    assert r.exit_code == 2 and "did you mean 'oracle'" in r.stderr
+    r = runner.invoke(app, ["run", "--goal", "goals/rearrange.pddl", "--executor", "oracle", "--perturb", "dorp"])
+    assert r.exit_code == 2 and "did you mean 'drop'" in r.stderr
