@@ -141,11 +141,7 @@ def bench_plan(
     from ember_tamp.bench.plan import run
 
     report = run(paths.resolve(domain), paths.resolve(goal), repeats=repeats)
-    if as_json:
-        print(json.dumps(report))
-        return
-    for key, value in report.items():
-        out.print(f"{key:>28}: {value}")
+    _report(report, as_json)
 
 
 ObjectsOpt = Annotated[str, typer.Option("--objects", help="Object split: train, val or test (novel).")]
@@ -622,11 +618,7 @@ def bench_ground(as_json: JsonOpt = False) -> None:
     from ember_tamp.bench.ground import run
 
     report = run()
-    if as_json:
-        print(json.dumps(report))
-        return
-    for key, value in report.items():
-        out.print(f"{key:>32}: {value}")
+    _report(report, as_json)
 
 
 @bench_app.command("sim")
@@ -640,11 +632,7 @@ def bench_sim(
     from ember_tamp.bench.sim import run
 
     report = run(steps=steps, workers=workers)
-    if as_json:
-        print(json.dumps(report))
-        return
-    for key, value in report.items():
-        out.print(f"{key:>32}: {value}")
+    _report(report, as_json)
 
 
 @app.command()
@@ -726,6 +714,11 @@ def bench_mpc(as_json: JsonOpt = False) -> None:
     from ember_tamp.bench.mpc import run
 
     report = run()
+    _report(report, as_json)
+
+
+def _report(report: dict[str, Any], as_json: bool) -> None:
+    """A benchmark's figures: one JSON object, or one line each."""
     if as_json:
         print(json.dumps(report))
         return

@@ -416,24 +416,7 @@ class DeskScene:
         ee = p.getLinkState(self.robot, EE_LINK, physicsClientId=c)
         for body, link in sorted(both):
             if body in by_body:
-                pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
-                inv = p.invertTransform(ee[0], ee[1])
-                rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], pos, orn)
-                cid = p.createConstraint(
-                    self.robot,
-                    EE_LINK,
-                    body,
-                    -1,
-                    p.JOINT_FIXED,
-                    (0, 0, 0),
-                    rel_pos,
-                    (0, 0, 0),
-                    rel_orn,
-                    (0, 0, 0, 1),
-                    physicsClientId=c,
-                )
-                p.changeConstraint(cid, maxForce=200, physicsClientId=c)
-                self.grasp = Grasp(cid, item=by_body[body].name)
+                self._weld(by_body[body].name)
                 return
             if body == self.furniture and link in self._handle_links:
                 hs = p.getLinkState(self.furniture, link, physicsClientId=c)
@@ -491,8 +474,12 @@ class DeskScene:
         self._command()
         for _ in range(10):  # squeeze again
             p.stepSimulation(physicsClientId=self.client)
-        body = self.items[item].body
+        self._weld(item)
+
+    def _weld(self, item: str) -> None:
+        """Join an item to the hand in its current pose relative to the fingertips."""
         c = self.client
+        body = self.items[item].body
         ee = p.getLinkState(self.robot, EE_LINK, physicsClientId=c)
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
         inv = p.invertTransform(ee[0], ee[1])

@@ -28,14 +28,24 @@ SKILLS = load_skills()
 SPEC = load_domain(DOMAIN)
 
 
-def run_goal(task: str, seed: int, perturb: str | None = None, replan: bool = True,
-             on_record: object = None) -> RunResult:
+def run_goal(
+    task: str, seed: int, perturb: str | None = None, replan: bool = True, on_record: object = None
+) -> RunResult:
     service = PlanningService(DOMAIN, ROOT / "goals" / f"{task}.pddl")
     with DeskScene() as scene:
         types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
         samplers.sample_init(scene, service.problem.init, types, np.random.default_rng(seed), "test")
-        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounding="truth", replan=replan,
-                              perturb=perturb, seed=seed, on_record=on_record)  # type: ignore[arg-type]
+        executive = Executive(
+            scene,
+            service,
+            SKILLS,
+            OracleExecutor(),
+            grounding="truth",
+            replan=replan,
+            perturb=perturb,
+            seed=seed,
+            on_record=on_record,
+        )  # type: ignore[arg-type]
         return executive.run()
 
 
@@ -61,8 +71,14 @@ def test_without_replanning_a_drop_is_not_recovered() -> None:
 
 def test_the_trace_replays_to_the_same_ground_truth(tmp_path: Path) -> None:
     records: list[dict[str, object]] = []
-    header = {"kind": "header", "goal": "goals/organize-desk.pddl", "domain": "domain/ember.pddl", "seed": 0,
-              "objects": "test", "cameras": ["wrist", "left-shoulder", "right-shoulder", "left-waist"]}
+    header = {
+        "kind": "header",
+        "goal": "goals/organize-desk.pddl",
+        "domain": "domain/ember.pddl",
+        "seed": 0,
+        "objects": "test",
+        "cameras": ["wrist", "left-shoulder", "right-shoulder", "left-waist"],
+    }
     result = run_goal("organize-desk", 0, perturb="drop", on_record=records.append)
     assert result.success
     path = tmp_path / "trace.jsonl"
@@ -75,7 +91,7 @@ def test_the_trace_replays_to_the_same_ground_truth(tmp_path: Path) -> None:
 def test_executor_classes_need_a_name() -> None:
     with pytest.raises(TypeError, match="must set a class attribute `name`"):
 
-        class Nameless(Executor):  # noqa: F841
+        class Nameless(Executor):
             def begin(self, step: Step, spec: object, scene: object) -> None: ...
 
             def act(self, obs: np.ndarray) -> np.ndarray | None:
@@ -122,8 +138,23 @@ runner = CliRunner()
 def test_run_json_with_the_oracle(tmp_path: Path) -> None:
     trace = tmp_path / "t.jsonl"
     video = tmp_path / "v.gif"
-    r = runner.invoke(app, ["run", "--goal", "goals/organize-desk.pddl", "--executor", "oracle", "--seed", "0",
-                            "--trace", str(trace), "--video", str(video), "--json"])
+    r = runner.invoke(
+        app,
+        [
+            "run",
+            "--goal",
+            "goals/organize-desk.pddl",
+            "--executor",
+            "oracle",
+            "--seed",
+            "0",
+            "--trace",
+            str(trace),
+            "--video",
+            str(video),
+            "--json",
+        ],
+    )
     assert r.exit_code == 0, r.stderr
     payload = json.loads(r.stdout)
     assert {"success", "believed_success", "skills_executed", "replans", "steps", "seconds"} <= set(payload)

@@ -8,27 +8,16 @@ them), the registry's bindings, the default four cameras.
 
 from __future__ import annotations
 
-import statistics
-import time
 from typing import Any
 
 import numpy as np
 import torch
 
+from ember_tamp.bench import median_ms
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import load_registry, stage_keys
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import EmberModel
-
-
-def _median_ms(fn: Any, repeats: int = 30) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append((time.perf_counter() - t0) * 1000)
-    return statistics.median(times)
 
 
 def run() -> dict[str, Any]:
@@ -43,8 +32,8 @@ def run() -> dict[str, Any]:
     def naive() -> list[float]:
         return [max(float(model.success_prob(model.encode(obs[None]), s)[0]) for s in b.stages) for b in bindings]
 
-    fast = _median_ms(lambda: grounder.ground(obs))
-    slow = _median_ms(naive)
+    fast = median_ms(lambda: grounder.ground(obs))
+    slow = median_ms(naive)
     return {
         "ground_ms": round(fast, 2),
         "naive_ground_ms": round(slow, 2),

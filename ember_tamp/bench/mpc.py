@@ -9,26 +9,16 @@ distilled value head V^k (m0 evaluations). VAE updates per second (Eqs. 1-2, on 
 
 from __future__ import annotations
 
-import statistics
 import time
 from typing import Any
 
 import torch
 
+from ember_tamp.bench import median_ms
 from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.losses import vae_dynamics_loss
 from ember_tamp.learning.models import ActionSpace, EmberModel
 from ember_tamp.learning.mpc import select_action
-
-
-def _median_ms(fn: Any, repeats: int) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append((time.perf_counter() - t0) * 1000)
-    return statistics.median(times)
 
 
 @torch.no_grad()
@@ -76,9 +66,9 @@ def run(repeats: int = 10) -> dict[str, Any]:
     def step(mpc: MPCConfig) -> Any:
         return lambda: select_action(model, model.encode(obs), stage, mpc, space)
 
-    paper_ms = _median_ms(step(paper), repeats)
-    fast_ms = _median_ms(step(fast), repeats)
-    naive_ms = _median_ms(lambda: _naive_step(model, obs, stage, paper, space), max(2, repeats // 4))
+    paper_ms = median_ms(step(paper), repeats)
+    fast_ms = median_ms(step(fast), repeats)
+    naive_ms = median_ms(lambda: _naive_step(model, obs, stage, paper, space), max(2, repeats // 4))
     ours = _updates_per_s(EmberModel(cfg), 64)
     big = EmberModel(cfg.model_copy(update={"channels": (48, 96, 192, 352)}))
     naive_vae = _updates_per_s(big, 64)
