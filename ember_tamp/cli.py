@@ -329,7 +329,6 @@ def run(
         grounder = Grounder.from_checkpoint(path, service.domain.sha256, load_registry())
         cameras = grounder.cameras
     ex = cls(_weights(weights), service.domain.sha256, method=executor, seed=seed) if learned else cls()
-    records: list[dict[str, Any]] = []
     with DeskScene(cameras=cameras) as scene:
         types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
         samplers.sample_init(scene, service.problem.init, types, np.random.default_rng(seed), objects)
@@ -401,8 +400,6 @@ def run(
         f"{result.skills_executed} skills, {result.replans} replans, {result.steps}/{result.budget} steps, "
         f"{result.seconds:.1f} s" + (f"; video {written}" if written else "")
     )
-    if records:
-        pass
 
 
 @app.command()

@@ -7,9 +7,10 @@ the PDDL action, so a new skill needs no success code of its own.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
+from typing import Any
 
 from ember_tamp.errors import BadInput, Problem
-from ember_tamp.planning.domain import ActionSchema, DomainSpec
+from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
 
 ROBOT = "robot"
 
@@ -37,6 +38,35 @@ def skill_success(domain: DomainSpec, action: str, targets: Iterable[str], atoms
     return any(effects_hold(schema, {**base, others[0]: t}, atoms) for t in targets)
 
 
+def _closed_but_ajar(literals: Iterable[Literal], ajar: Iterable[str]) -> bool:
+    """Whether a literal requires a location closed that is only ajar (neither open nor shut)."""
+    ajar = set(ajar)
+    return any(not lit.positive and lit.predicate == "opened" and lit.args[0] in ajar for lit in literals)
+
+
+def judge_skill(domain: DomainSpec, action: str, targets: Iterable[str], scene: Any) -> bool:
+    """Success of a skill by the simulator's ground truth (privileged: the judge, never a sense).
+
+    Its effects hold, and a location they require closed is shut, not merely ajar.
+    """
+    from sim import truth
+
+    if not skill_success(domain, action, targets, truth.ground_truth(scene)):
+        return False
+    return not _closed_but_ajar(domain.actions[action].effects, truth.ajar(scene))
+
+
+def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
+    """Whether a goal holds by ground truth (closed means shut), and what it leaves ajar."""
+    from sim import truth
+
+    atoms, ajar = truth.ground_truth(scene), truth.ajar(scene)
+    goal = list(goal)
+    holds = all((f"({' '.join((g.predicate, *g.args))})" in atoms) == g.positive for g in goal)
+    left = [loc for loc in ajar if _closed_but_ajar([g for g in goal if g.args[:1] == (loc,)], [loc])]
+    return holds and not left, left
+
+
 def evaluate_skills(
     domain: DomainSpec,
     rows: Iterable[str],
@@ -54,7 +84,7 @@ def evaluate_skills(
     """
     import numpy as np
 
-    from sim import oracle, samplers, truth
+    from sim import oracle, samplers
     from sim.scene import DeskScene
 
     if executor != "oracle":
@@ -74,10 +104,7 @@ def evaluate_skills(
                 start = samplers.sample_skill(scene, row, rng, split)
                 assert start.action is not None
                 oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
-                ok = skill_success(domain, start.action, start.targets, truth.ground_truth(scene))
-                if start.action.startswith("close-"):  # closed means shut, not merely ajar
-                    ok = ok and start.action.removeprefix("close-") not in truth.ajar(scene)
-                wins += ok
+                wins += judge_skill(domain, start.action, start.targets, scene)
                 if progress is not None:
                     progress(row, i + 1, wins)
             results[row] = {"successes": wins, "trials": trials}

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ember_tamp.errors import BadInput, EmberError, Problem
+from ember_tamp.evaluation import judge_goal
 from ember_tamp.execution.executors import Executor, LearnedExecutor, ScriptedPrelude
 from ember_tamp.planning.service import Plan, PlanningService, Step
 from ember_tamp.skillspec import SkillSpec
@@ -119,15 +120,11 @@ class Executive:
 
     def _effects_seen(self, step: Step) -> bool:
         """Whether the grounding sees the step's effects (its post-condition) now."""
-        from ember_tamp.evaluation import skill_success
-        from sim import truth
+        from ember_tamp.evaluation import judge_skill
 
         targets = [a for a in step.args if a != "robot"] or [""]
         if self.grounding == "truth":
-            ok = skill_success(self.service.domain, step.action, targets, truth.ground_truth(self.scene))
-            if step.action.startswith("close-"):  # closed means shut, not merely ajar
-                ok = ok and step.action.removeprefix("close-") not in truth.ajar(self.scene)
-            return ok
+            return judge_skill(self.service.domain, step.action, targets, self.scene)
         return self.executor.believes_done()
 
     # -- one skill ------------------------------------------------------------------------------
@@ -230,8 +227,7 @@ class Executive:
     # -- Algorithm 2 ----------------------------------------------------------------------------
 
     def run(self) -> RunResult:
-        from sim import truth
-
+        """Run the goal to the end; judge it by ground truth."""
         t0 = time.perf_counter()
         believed, _ = self.ground(self.service.initial_state)
         try:
@@ -248,12 +244,7 @@ class Executive:
             self._run_closed_loop(plan, believed, budget, result)
         final, _ = self.ground(believed)
         result.believed_success = self.service.satisfies_goal(final)
-        left_ajar = [
-            loc
-            for loc in truth.ajar(self.scene)
-            if f"(not (opened {loc}))" in {str(g) for g in self.service.problem.goal}
-        ]
-        result.success = self.service.satisfies_goal(truth.ground_truth(self.scene)) and not left_ajar
+        result.success, left_ajar = judge_goal(self.service.problem.goal, self.scene)
         if left_ajar:
             result.events.append("left ajar: " + ", ".join(left_ajar))
         result.seconds = time.perf_counter() - t0

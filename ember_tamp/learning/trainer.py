@@ -25,7 +25,7 @@ import numpy as np
 import torch
 
 from ember_tamp.errors import BadInput, Problem
-from ember_tamp.evaluation import skill_success
+from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
@@ -174,7 +174,7 @@ class Trainer:
         policy.observe(obs[-1])
         stage_ids.append(policy.k)
         assert start.action is not None
-        true = skill_success(self.domain, start.action, start.targets, frozenset(atoms[-1]))
+        true = judge_skill(self.domain, start.action, start.targets, scene)
         ep = Episode(
             spec.name,
             np.stack(obs),
