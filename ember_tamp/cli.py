@@ -88,6 +88,7 @@ DomainOpt = Annotated[Path, typer.Option("--domain", "-d", help="PDDL domain fil
 PlannerOpt = Annotated[str, typer.Option("--planner", "-p", help="Search engine: pyperplan or fast-downward.")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of a table.")]
 TimeoutOpt = Annotated[float, typer.Option("--timeout", help="Planner time limit in seconds.", min=0.001)]
+SkillsOpt = Annotated[Path, typer.Option("--skills", help="Folder of skills/<name>.yaml files.")]
 
 
 @app.command()
@@ -162,15 +163,17 @@ def _check_split(split: str) -> None:
 
 @app.command("check")
 @handles_errors
-def check_command(domain: DomainOpt = Path("domain/ember.pddl"), as_json: JsonOpt = False) -> None:
+def check_command(
+    domain: DomainOpt = Path("domain/ember.pddl"), skills: SkillsOpt = Path("skills"), as_json: JsonOpt = False
+) -> None:
     """Hold the domain against the grounding registry and the skills; exit 2 on any mismatch."""
-    _require_clean(paths.resolve(domain), as_json, report_clean=True)
+    _require_clean(paths.resolve(domain), as_json, report_clean=True, skills=paths.resolve(skills))
 
 
-def _require_clean(domain: Path, as_json: bool, report_clean: bool = False) -> None:
+def _require_clean(domain: Path, as_json: bool, report_clean: bool = False, skills: Path = paths.SKILLS) -> None:
     from ember_tamp.check import check
 
-    spec, findings = check(domain)
+    spec, findings = check(domain, skills_dir=skills)
     if as_json and (findings or report_clean):
         print(json.dumps({"domain": spec.name, "problems": [f.__dict__ for f in findings]}))
     if findings:
@@ -466,6 +469,12 @@ def render(
     out.print("true atoms: " + (" ".join(atoms) if atoms else "(none)"))
 
 
+def oracle_actions() -> tuple[str, ...]:
+    from sim.oracle import ORACLES
+
+    return tuple(ORACLES)
+
+
 def _check_cameras(cams: tuple[str, ...] | None) -> None:
     from ember_tamp.errors import closest
     from sim.config import CAMERAS
@@ -485,6 +494,7 @@ def examples(
     out_dir: Annotated[
         Path | None, typer.Option("--out", help="Folder for the stage folders (default skills/<name>/examples).")
     ] = None,
+    skills: SkillsOpt = Path("skills"),
     as_json: JsonOpt = False,
 ) -> None:
     """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
@@ -495,7 +505,14 @@ def examples(
     from sim.scene import DeskScene
 
     _check_split(objects)
-    spec = find_skill(skill)
+    spec = find_skill(skill, paths.resolve(skills))
+    if spec.action not in oracle_actions():
+        raise BadInput(
+            Problem(
+                f"the simulator has no oracle for action {spec.action!r} to render examples with; "
+                f"point `examples:` in {spec.path} at a folder of your own images instead"
+            )
+        )
     if out_dir is not None:
         spec = spec.model_copy(update={"examples": str(out_dir.resolve())})
     with DeskScene() as scene, Progress(console=err, transient=True) as bar:
@@ -646,6 +663,7 @@ def train(
     fresh: Annotated[bool, typer.Option("--fresh", help="Start over instead of resuming the run directory.")] = False,
     objects: ObjectsOpt = "train",
     domain: DomainOpt = Path("domain/ember.pddl"),
+    skills_dir: SkillsOpt = Path("skills"),
     as_json: JsonOpt = False,
 ) -> None:
     """Algorithm 1: learn skills from the robot's own data and example images (resumes by default)."""
@@ -662,8 +680,8 @@ def train(
     if (skill is None) == (not all_skills):
         raise BadInput(Problem("say which skills: --skill NAME or --all"))
     cfg = LearnerConfig.load(config)
-    skills = load_skills()
-    names = list(skills) if all_skills else [find_skill(skill or "").name]
+    skills = load_skills(paths.resolve(skills_dir))
+    names = list(skills) if all_skills else [find_skill(skill or "", paths.resolve(skills_dir)).name]
     if fresh and run_dir.exists():
         shutil.rmtree(run_dir)
     trainer = Trainer(cfg, run_dir, load_domain(paths.resolve(domain)), skills, split=objects)

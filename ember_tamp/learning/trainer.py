@@ -173,8 +173,8 @@ class Trainer:
             atoms.append(sorted(truth.ground_truth(scene)))  # stored apart, for evaluation only
         policy.observe(obs[-1])
         stage_ids.append(policy.k)
-        assert start.action is not None
-        true = judge_skill(self.domain, start.action, start.targets, scene)
+        # Judged by this skill's own action's effects (its start may be another action's row).
+        true = judge_skill(self.domain, spec.action, start.targets, scene)
         ep = Episode(
             spec.name,
             np.stack(obs),

@@ -1,0 +1,112 @@
+"""docs/adding-a-skill.md, end to end: a new PDDL action, its examples, its YAML, check, train, plan."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+from catalog import DOMAIN, ROOT
+from typer.testing import CliRunner
+
+from ember_tamp.cli import app
+from ember_tamp.observation import tile, write_image
+from sim import samplers
+from sim.scene import DeskScene
+
+runner = CliRunner()
+
+NUDGE = """
+  ; A new skill: push the open left drawer shut with the back of the hand.
+  (:action nudge-left-drawer
+    :parameters (?r - robot)
+    :precondition (and (opened left-drawer) (not (grasped ?r)))
+    :effect (not (opened left-drawer)))
+"""
+
+SKILL_YAML = """name: nudge-left-drawer
+action: nudge-left-drawer
+description: Push the open left drawer shut.
+rows: [close-left-drawer]        # start like close-left-drawer: the left drawer open
+examples: {examples}
+stages:
+  - name: shut
+    description: the left drawer shut
+    when: [shut left-drawer]
+"""
+
+TINY = """z_dim: 8
+channels: [8, 16, 16, 16]
+hidden: 32
+head_layers: 3
+H_train: 5
+J: 2
+batch_size: 4
+mpc: {m0: 6, m1: 6, L: 2}
+min_trajectories: 1
+window: 1
+max_trajectories: 2
+"""
+
+
+def test_adding_a_skill_end_to_end(tmp_path: Path) -> None:
+    # 1. The PDDL action, in a copy of the domain (here it replaces close-left-drawer).
+    text = DOMAIN.read_text()
+    start = text.index("  ; Skill 13 of the paper's Table 1")
+    end = text.index("  ; Skill 12 of the paper's Table 1")
+    domain = tmp_path / "domain.pddl"
+    domain.write_text(text[:start] + NUDGE.lstrip("\n") + "\n" + text[end:])
+    # 2. Example images of its one stage, from "the user's camera" (here: rendered shut drawers).
+    examples = tmp_path / "examples" / "shut"
+    with DeskScene() as scene:
+        for i in range(4):
+            samplers.sample_skill(scene, "open-left-drawer", np.random.default_rng(i), "train")  # starts shut
+            write_image(examples / f"{i}.png", tile(scene.render()))
+    # 3. Its skills/<name>.yaml, beside the other skills (without close-left-drawer's).
+    skills = tmp_path / "skills"
+    shutil.copytree(ROOT / "skills", skills, ignore=shutil.ignore_patterns("examples", "close-left-drawer.yaml"))
+    (skills / "nudge-left-drawer.yaml").write_text(SKILL_YAML.format(examples=tmp_path / "examples"))
+    # 4. ember-tamp check: the domain, the grounding registry and the skills agree.
+    r = runner.invoke(app, ["check", "--domain", str(domain), "--skills", str(skills), "--json"])
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert json.loads(r.stdout)["problems"] == []
+    # 5. ember-tamp train --skill nudge-left-drawer (a tiny configuration).
+    config = tmp_path / "tiny.yaml"
+    config.write_text(TINY)
+    r = runner.invoke(
+        app,
+        [
+            "train",
+            "--skill",
+            "nudge-left-drawer",
+            "--config",
+            str(config),
+            "--run",
+            str(tmp_path / "run"),
+            "--skills",
+            str(skills),
+            "--domain",
+            str(domain),
+            "--json",
+        ],
+    )
+    assert r.exit_code == 0, r.stdout + r.stderr
+    summary = json.loads(r.stdout)["skills"]["nudge-left-drawer"]
+    assert summary["trajectories"] >= 1 and summary["done"]
+    # 6. Use it in a goal.
+    goal = tmp_path / "goal.pddl"
+    goal.write_text("""(define (problem shut-it) (:domain ember)
+  (:objects robot - robot) (:init (opened left-drawer)) (:goal (not (opened left-drawer))))""")
+    r = runner.invoke(app, ["plan", "--goal", str(goal), "--domain", str(domain), "--json"])
+    assert r.exit_code == 0, r.stderr
+    assert json.loads(r.stdout)["plan"] == [{"action": "nudge-left-drawer", "args": ["robot"]}]
+
+
+def test_check_names_a_skill_the_domain_lacks(tmp_path: Path) -> None:
+    skills = tmp_path / "skills"
+    shutil.copytree(ROOT / "skills", skills, ignore=shutil.ignore_patterns("examples"))
+    (skills / "nudge-left-drawer.yaml").write_text(SKILL_YAML.format(examples=tmp_path))
+    r = runner.invoke(app, ["check", "--skills", str(skills)])
+    assert r.exit_code == 2
+    assert "nudge-left-drawer" in r.stderr and "does not have" in " ".join(r.stderr.split())
