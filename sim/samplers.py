@@ -123,7 +123,10 @@ class Placer:
         x_hi = dr.travel - 0.07  # the part that comes out of the chest, clear of its front
         local = self._spot(drawer, lambda: self.rng.uniform((margin_x, y_lo), (x_hi, y_hi)))
         pos = self.scene.drawer_point(drawer, (local[0], local[1], dr.bottom_z + 0.03))
-        return self.new_item(name, pos, self.rng.uniform(-np.pi, np.pi), kind=kind)
+        is_marker = (kind or ("marker" if name.startswith("marker") else "object")) == "marker"
+        # A 10 cm marker lies along the drawer (its axis within 23° of the drawer's depth).
+        yaw = np.pi / 2 + self.rng.uniform(-0.4, 0.4) if is_marker else self.rng.uniform(-np.pi, np.pi)
+        return self.new_item(name, pos, yaw, kind=kind)
 
     def in_cabinet(self, name: str, kind: str | None = None) -> str:
         cab = self.scene.cfg.cabinet
