@@ -324,6 +324,7 @@ def run(
     grounding = grounding or ("classifiers" if learned else "truth")
     cameras = load_config().cameras.default
     grounder = None
+    ex = None if learned else cls()
     if learned or grounding == "classifiers":
         from ember_tamp.grounding.grounder import Grounder
         from ember_tamp.grounding.registry import load_registry
@@ -331,7 +332,9 @@ def run(
         path = _weights(weights)
         grounder = Grounder.from_checkpoint(path, service.domain.sha256, load_registry())
         cameras = grounder.cameras
-    ex = cls(_weights(weights), service.domain.sha256, method=executor, seed=seed) if learned else cls()
+        if learned:  # the same weights hold the skills: load them once
+            ex = cls(path, service.domain.sha256, method=executor, seed=seed, model=grounder.model)
+    assert ex is not None  # learned executors were made with the grounder, from the same weights
     with DeskScene(cameras=cameras) as scene:
         types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
         samplers.sample_init(scene, service.problem.init, types, np.random.default_rng(seed), objects)

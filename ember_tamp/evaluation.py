@@ -38,10 +38,10 @@ def skill_success(domain: DomainSpec, action: str, targets: Iterable[str], atoms
     return any(effects_hold(schema, {**base, others[0]: t}, atoms) for t in targets)
 
 
-def _closed_but_ajar(literals: Iterable[Literal], ajar: Iterable[str]) -> bool:
-    """Whether a literal requires a location closed that is only ajar (neither open nor shut)."""
+def _closed_but_ajar(literals: Iterable[Literal], ajar: Iterable[str]) -> list[str]:
+    """The locations that the literals require closed but are only ajar (neither open nor shut)."""
     ajar = set(ajar)
-    return any(not lit.positive and lit.predicate == "opened" and lit.args[0] in ajar for lit in literals)
+    return [lit.args[0] for lit in literals if not lit.positive and lit.predicate == "opened" and lit.args[0] in ajar]
 
 
 def judge_skill(domain: DomainSpec, action: str, targets: Iterable[str], scene: Any) -> bool:
@@ -63,7 +63,7 @@ def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
     atoms, ajar = truth.ground_truth(scene), truth.ajar(scene)
     goal = list(goal)
     holds = all((f"({' '.join((g.predicate, *g.args))})" in atoms) == g.positive for g in goal)
-    left = [loc for loc in ajar if _closed_but_ajar([g for g in goal if g.args[:1] == (loc,)], [loc])]
+    left = _closed_but_ajar(goal, ajar)
     return holds and not left, left
 
 

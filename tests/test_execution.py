@@ -175,3 +175,15 @@ def test_run_bad_input() -> None:
     assert r.exit_code == 2 and "did you mean 'oracle'" in r.stderr
     r = runner.invoke(app, ["run", "--goal", "goals/rearrange.pddl", "--executor", "oracle", "--perturb", "dorp"])
     assert r.exit_code == 2 and "did you mean 'drop'" in r.stderr
+
+
+def test_run_with_learned_skills_and_classifier_grounding(tiny_weights: Path, tmp_path: Path) -> None:
+    """The default path: learned executor, classifier grounding, one set of weights loaded once."""
+    goal = tmp_path / "shut.pddl"
+    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
+  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    r = runner.invoke(app, ["run", "--goal", str(goal), "--weights", str(tiny_weights), "--seed", "0", "--json"])
+    assert r.exit_code == 0, r.stdout + r.stderr
+    payload = json.loads(r.stdout)
+    # Untrained heads: whatever they decide, the loop runs within its budget and reports it.
+    assert payload["steps"] <= payload["budget"] and isinstance(payload["success"], bool)

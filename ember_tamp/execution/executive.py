@@ -98,6 +98,7 @@ class Executive:
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
+        self._recording = on_record is not None  # the per-step record (ground truth included) costs
         self.say = on_event or (lambda s: None)
         self.by_action = {s.action: s for s in skills.values()}
         self.t = 0
@@ -135,6 +136,8 @@ class Executive:
         t0 = time.perf_counter()
         self.scene.step(action)
         self.t += 1
+        if not self._recording:
+            return
         self.record(
             {
                 "kind": "step",

@@ -69,11 +69,14 @@ class LearnedExecutor(Executor):
 
     name = "ember"
 
-    def __init__(self, weights: Path, domain_sha256: str, method: str | None = None, seed: int = 0) -> None:
+    def __init__(
+        self, weights: Path, domain_sha256: str, method: str | None = None, seed: int = 0, model: Any = None
+    ) -> None:
+        """Load the skills from ``weights``, or use an already loaded ``model`` (read from them)."""
         from ember_tamp.learning import checkpoint
         from ember_tamp.learning.models import ActionSpace
 
-        self.model, _ = checkpoint.load(weights, domain_sha256)
+        self.model = model if model is not None else checkpoint.load(weights, domain_sha256)[0]
         self.cfg = self.model.cfg if method is None else self.model.cfg.model_copy(update={"method": method})
         self.space = ActionSpace()
         self.seed = seed
