@@ -534,18 +534,92 @@ def examples(
         out.print(f"{name:>16}: {n} examples in {dirs[name]}")
 
 
+MethodsOpt = Annotated[
+    str,
+    typer.Option(
+        "--methods",
+        "--executor",
+        "-e",
+        help="Comma-separated: oracle (privileged reference), ember, ember-no-dynamics, ember-no-vae, bee, "
+        "ember-skill-reward.",
+    ),
+]
+MpcOpt = Annotated[
+    str | None,
+    typer.Option("--mpc", help="paper (m0 x m1 Q evaluations) or fast (value head); default: the weights' own."),
+]
+OutOpt = Annotated[
+    Path | None, typer.Option("--out", help="Merge the results into this JSON file (e.g. docs/results/skills.json).")
+]
+
+
+def _methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
+    from ember_tamp.errors import closest
+    from ember_tamp.execution.registry import LEARNED_METHODS
+
+    known = ("oracle", *LEARNED_METHODS, *extra)
+    chosen = [m.strip() for m in text.split(",") if m.strip()]
+    for m in chosen:
+        if m not in known:
+            raise BadInput(Problem(f"unknown executor {m!r}; executors are {', '.join(known)}", hint=closest(m, known)))
+    return chosen
+
+
+def _mpc(mode: str | None) -> dict[str, Any] | None:
+    if mode is None:
+        return None
+    if mode not in ("paper", "fast"):
+        raise BadInput(Problem(f"unknown MPC mode {mode!r}; modes are paper, fast"))
+    return {"fast": mode == "fast"}
+
+
+def _merge_results(path: Path, results: dict[str, Any]) -> None:
+    """Merge ``{method: {row: ...}}`` into a results file, written atomically."""
+    from ember_tamp.atomic import write_text
+
+    doc: dict[str, Any] = json.loads(path.read_text()) if path.exists() else {}
+    for method, rows in results.items():
+        doc.setdefault(method, {}).update(rows)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_text(path, json.dumps(doc, indent=1, sort_keys=True) + "\n")
+
+
+def _advance(bar: Any, job: Any, method: str) -> Callable[[str, int, int], None]:
+    """A progress callback: one trial done, the running tally in the bar's description."""
+
+    def advance(row: str, i: int, wins: int) -> None:
+        bar.update(job, advance=1, description=f"{method} {row} {wins}/{i}")
+
+    return advance
+
+
+def _results_table(title: str, results: dict[str, dict[str, dict[str, int]]]) -> None:
+    from rich.table import Table
+
+    table = Table(title=title, title_justify="left")
+    table.add_column("row")
+    methods = list(results)
+    for m in methods:
+        table.add_column(m, justify="right")
+    for row in next(iter(results.values())):
+        cells = [f"{results[m][row]['successes']}/{results[m][row]['trials']}" for m in methods]
+        table.add_row(row, *cells)
+    out.print(table)
+
+
 @eval_app.command("skills")
 @handles_errors
 def eval_skills(
-    executor: Annotated[
-        str, typer.Option("--executor", "-e", help="Who acts: oracle (privileged reference).")
-    ] = "oracle",
+    methods: MethodsOpt = "ember",
     trials: Annotated[int, typer.Option("--trials", help="Trials per row.", min=1)] = 20,
     objects: ObjectsOpt = "test",
     seed: SeedOpt = 0,
     rows: Annotated[
         str | None, typer.Option("--rows", help="Comma-separated rows (default: all 17 of Table 1).")
     ] = None,
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    mpc: MpcOpt = None,
+    out_file: OutOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
@@ -555,36 +629,112 @@ def eval_skills(
     from ember_tamp.errors import closest
     from ember_tamp.evaluation import evaluate_skills
     from ember_tamp.planning.domain import load_domain
+    from ember_tamp.skillspec import load_skills
     from sim.samplers import SKILL_ROWS
 
     _check_split(objects)
+    chosen_methods = _methods(methods)
+    mpc_update = _mpc(mpc)
     chosen = tuple(r.strip() for r in rows.split(",")) if rows else SKILL_ROWS
     for wanted in chosen:
         if wanted not in SKILL_ROWS:
             raise BadInput(Problem(f"unknown skill row {wanted!r}", hint=closest(wanted, SKILL_ROWS)))
     spec = load_domain(paths.resolve(domain))
-    with Progress(console=err, transient=True) as bar:
-        job = bar.add_task("trials", total=len(chosen) * trials)
-        results = evaluate_skills(
-            spec,
-            chosen,
-            trials,
-            objects,
-            seed,
-            executor,
-            progress=lambda row, i, wins: bar.update(job, advance=1, description=f"{row} {wins}/{i}"),
-        )
-    if as_json:
-        print(json.dumps({executor: results}))
-        return
-    from rich.table import Table
+    model = None
+    if any(m != "oracle" for m in chosen_methods):
+        from ember_tamp.learning import checkpoint
 
-    table = Table(title=f"{executor} on {objects} objects, {trials} trials per row (seed {seed})", title_justify="left")
-    table.add_column("skill")
-    table.add_column("successes", justify="right")
-    for name, r in results.items():
-        table.add_row(name, f"{r['successes']}/{r['trials']} ({100 * r['successes'] / r['trials']:.0f}%)")
-    out.print(table)
+        model = checkpoint.load(_weights(weights), spec.sha256)[0]
+    skills = load_skills()
+    results: dict[str, dict[str, dict[str, int]]] = {}
+    with Progress(console=err, transient=True) as bar:
+        job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
+        for method in chosen_methods:
+            results[method] = evaluate_skills(
+                spec,
+                chosen,
+                trials,
+                objects,
+                seed,
+                method,
+                progress=_advance(bar, job, method),
+                model=model,
+                skills=skills,
+                mpc=mpc_update,
+            )
+    if out_file is not None:
+        _merge_results(out_file, results)
+    if as_json:
+        print(json.dumps(results))
+        return
+    _results_table(f"Table 1 on {objects} objects, {trials} trials per row (seed {seed})", results)
+
+
+@eval_app.command("tasks")
+@handles_errors
+def eval_tasks(
+    methods: MethodsOpt = "ember",
+    trials: Annotated[int, typer.Option("--trials", help="Trials per goal.", min=1)] = 20,
+    objects: ObjectsOpt = "test",
+    seed: SeedOpt = 0,
+    goals: Annotated[
+        str | None, typer.Option("--goals", help="Comma-separated goal files (default: the three in goals/).")
+    ] = None,
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    out_file: OutOpt = None,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
+    from rich.progress import Progress
+
+    from ember_tamp.execution.tasks import TASK_METHODS, evaluate_tasks
+    from ember_tamp.skillspec import load_skills
+
+    _check_split(objects)
+    chosen_methods = _methods(methods, extra=("ember-no-replan",))
+    goal_files = (
+        [paths.resolve(Path(g.strip())) for g in goals.split(",")]
+        if goals
+        else sorted(paths.resolve(Path("goals")).glob("*.pddl"))
+    )
+    for g in goal_files:
+        if not g.exists():
+            raise BadInput(Problem("no such goal file", g))
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    grounder = model = None
+    if any(m != "oracle" for m in chosen_methods):
+        from ember_tamp.grounding.grounder import Grounder
+        from ember_tamp.grounding.registry import load_registry
+        from ember_tamp.planning.domain import load_domain
+
+        grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
+        model = grounder.model
+    assert all(m in TASK_METHODS for m in chosen_methods)
+    skills = load_skills()
+    results: dict[str, dict[str, dict[str, Any]]] = {}
+    with Progress(console=err, transient=True) as bar:
+        job = bar.add_task("trials", total=len(goal_files) * trials * len(chosen_methods))
+        for method in chosen_methods:
+            results[method] = evaluate_tasks(
+                domain_path,
+                goal_files,
+                method,
+                trials,
+                objects,
+                seed,
+                skills,
+                model=model,
+                grounder=grounder,
+                progress=_advance(bar, job, method),
+            )
+    if out_file is not None:
+        _merge_results(out_file, results)
+    if as_json:
+        print(json.dumps(results))
+        return
+    _results_table(f"Table 2 on {objects} objects, {trials} trials per goal (seed {seed})", results)
 
 
 @eval_app.command("grounding")
@@ -702,6 +852,18 @@ def train(
             tasks: dict[str, Any] = {}
 
             def show(event: dict[str, Any]) -> None:
+                if event.get("phase") == "collect":  # frozen-latent: random-action data first
+                    name = f"random data: {event['skill']}"
+                    if name not in tasks:
+                        tasks[name] = bar.add_task(name, total=cfg.pretrain_trajectories, rates="")
+                    bar.update(tasks[name], completed=event["trajectory"])
+                    return
+                if event.get("phase") == "pretrain":
+                    if "pretrain" not in tasks:
+                        tasks["pretrain"] = bar.add_task("VAE and f_T", total=event["of"], rates="")
+                    rates = f"VAE {event['vae']:.0f}, dynamics {event['dynamics']:.3f}"
+                    bar.update(tasks["pretrain"], completed=event["updates"], rates=rates)
+                    return
                 name = event["skill"]
                 if name not in tasks:
                     tasks[name] = bar.add_task(name, total=cfg.max_trajectories, rates="")
@@ -723,6 +885,60 @@ def train(
             f"{n}: {s['trajectories']} trajectories, {s['seconds']:.0f} s, "
             f"ground-truth success over the last {cfg.window}: {s['true_success_recent']:.0%}"
         )
+
+
+@app.command()
+@handles_errors
+def export(
+    run_dir: Annotated[Path, typer.Option("--run", help="The training run to export.")] = Path("runs/ember"),
+    out_path: Annotated[Path, typer.Option("--out", help="Where the shipped weights go.")] = DEFAULT_WEIGHTS,
+    fp32: Annotated[bool, typer.Option("--fp32", help="Keep float32 (default: fp16).")] = False,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Ship a run's weights: fp16, without the Q target networks, with the training record."""
+    from ember_tamp.learning import checkpoint
+    from ember_tamp.planning.domain import load_domain
+
+    sha = load_domain(paths.resolve(domain)).sha256
+    source = run_dir / "model.safetensors"
+    if not source.exists():
+        raise BadInput(Problem("no weights in this run directory; train with `ember-tamp train --all`", source))
+    model, meta = checkpoint.load(source, sha)
+    progress_file = run_dir / "progress.json"
+    record = json.loads(progress_file.read_text()) if progress_file.exists() else {}
+    training = {
+        name: {"trajectories": p["trajectories"], "seconds": round(p["seconds"], 1), "done": p["done"]}
+        for name, p in record.items()
+        if not name.startswith("_")
+    }
+    if "_pretrain" in record:
+        training["_pretrain"] = {k: record["_pretrain"][k] for k in ("updates", "seconds")} | {
+            "trajectories": sum(record["_pretrain"]["trajectories"].values())
+        }
+    checkpoint.save(model, out_path, sha, {"skills": meta.get("skills", {}), "training": training}, not fp32, True)
+    size = out_path.stat().st_size
+    if as_json:
+        print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
+        return
+    out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
+
+
+@app.command()
+@handles_errors
+def report(
+    run_dir: Annotated[Path | None, typer.Option("--run", help="Training run to summarise into training.json.")] = None,
+    results: Annotated[Path, typer.Option("--results", help="Folder of the results JSON and PNGs.")] = Path(
+        "docs/results"
+    ),
+) -> None:
+    """docs/results: the training record of a run, and the plots drawn from the results JSON files."""
+    from ember_tamp.report import plot, write_training
+
+    if run_dir is not None:
+        out.print(f"wrote {write_training(run_dir, results)}")
+    for path in plot(results):
+        out.print(f"wrote {path}")
 
 
 @bench_app.command("mpc")

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from typing import Any
 
-from ember_tamp.errors import BadInput, Problem
+from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
 
 ROBOT = "robot"
@@ -76,26 +76,35 @@ def evaluate_skills(
     executor: str = "oracle",
     max_steps: int = 100,
     progress: Callable[[str, int, int], None] | None = None,
+    model: Any = None,
+    skills: dict[str, Any] | None = None,
+    mpc: dict[str, Any] | None = None,
 ) -> dict[str, dict[str, int]]:
     """Run each skill row ``trials`` times from seeded starts; count successes by ground truth.
 
-    Returns ``{row: {"successes": k, "trials": n}}``. Trial ``i`` of row ``r`` starts from the
-    seed ``(seed, r, i)``, so a row's starts do not depend on which other rows run.
+    ``executor`` is ``oracle`` (privileged, a reference) or a learned method run on ``model``
+    (EMBER's trained weights, loaded once): it acts from pixels until its skill's last-stage
+    classifier fires or ``max_steps`` (the paper's 100) are spent; ``mpc`` overrides the MPC
+    settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
+    "trials": n}}``. Trial ``i`` of row ``r`` starts from the seed ``(seed, r, i)``, so a row's
+    starts do not depend on which other rows run, and every method meets the same starts.
     """
     import numpy as np
 
+    from ember_tamp.execution.registry import LEARNED_METHODS
     from sim import oracle, samplers
     from sim.scene import DeskScene
 
-    if executor != "oracle":
+    if executor != "oracle" and executor not in LEARNED_METHODS:
+        names = ("oracle", *LEARNED_METHODS)
         raise BadInput(
-            Problem(
-                f"unknown executor {executor!r}; available now: oracle (learned skills come with training)",
-                hint="oracle",
-            )
+            Problem(f"unknown executor {executor!r}; executors are {', '.join(names)}", hint=closest(executor, names))
         )
+    if executor != "oracle" and (model is None or skills is None):
+        raise ValueError("a learned executor needs the trained model and the skill specs")
+    cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
-    with DeskScene() as scene:
+    with DeskScene(cameras=cameras) as scene:
         for row in rows:
             index = samplers.SKILL_ROWS.index(row)
             wins = 0
@@ -103,9 +112,39 @@ def evaluate_skills(
                 rng = np.random.default_rng([seed, index, i])
                 start = samplers.sample_skill(scene, row, rng, split)
                 assert start.action is not None
-                oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
+                if executor == "oracle":
+                    oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
+                else:
+                    assert skills is not None
+                    _run_learned(scene, model, skills[row.split("/")[0]], executor, max_steps, [seed, index, i], mpc)
                 wins += judge_skill(domain, start.action, start.targets, scene)
                 if progress is not None:
                     progress(row, i + 1, wins)
             results[row] = {"successes": wins, "trials": trials}
     return results
+
+
+def _run_learned(
+    scene: Any, model: Any, spec: Any, method: str, max_steps: int, seed: list[int], mpc: dict[str, Any] | None
+) -> int:
+    """One learned skill from pixels: act until its last-stage classifier fires; the steps used."""
+    import numpy as np
+
+    from ember_tamp.learning.models import ActionSpace
+    from ember_tamp.learning.policy import EmberPolicy
+    from ember_tamp.learning.trainer import skill_stages
+
+    cfg = model.cfg.model_copy(update={"method": method})
+    if mpc:
+        cfg = cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=mpc)})
+    stages = skill_stages(spec, cfg)
+    missing = [s for s in stages if s not in model.stages]
+    if missing:
+        raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
+    policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=int(np.random.default_rng(seed).integers(2**31)))
+    for t in range(max_steps):
+        z = policy.observe(scene.render())
+        if policy.succeeded:
+            return t
+        scene.step(policy.choose(z))
+    return max_steps

@@ -101,8 +101,12 @@ def test_eval_skills_oracle_json() -> None:
 
 
 def test_eval_skills_bad_input() -> None:
-    code, _, stderr = invoke("eval", "skills", "--executor", "ember", "--trials", "1", "--rows", "open-cabinet")
-    assert code == 2 and "unknown executor" in stderr
+    code, _, stderr = invoke("eval", "skills", "--methods", "embr", "--trials", "1", "--rows", "open-cabinet")
+    assert code == 2 and "unknown executor" in stderr and "did you mean 'ember'" in stderr
+    code, _, stderr = invoke("eval", "skills", "--weights", "nowhere.safetensors", "--rows", "open-cabinet")
+    assert code == 2 and "ember-tamp train --all" in stderr
+    code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--mpc", "slow", "--rows", "open-cabinet")
+    assert code == 2 and "unknown MPC mode" in stderr
     code, _, stderr = invoke("eval", "skills", "--rows", "grasp-from-desk")
     assert code == 2 and "did you mean 'grasp-from-desk/" in stderr
 

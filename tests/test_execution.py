@@ -187,3 +187,30 @@ def test_run_with_learned_skills_and_classifier_grounding(tiny_weights: Path, tm
     payload = json.loads(r.stdout)
     # Untrained heads: whatever they decide, the loop runs within its budget and reports it.
     assert payload["steps"] <= payload["budget"] and isinstance(payload["success"], bool)
+
+
+def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path: Path) -> None:
+    """Tables 1 and 2 run the learned methods from the weights and merge into a results file."""
+    out = tmp_path / "skills.json"
+    r = runner.invoke(
+        app,
+        ["eval", "skills", "--methods", "ember,bee,ember-skill-reward", "--rows", "close-right-drawer",
+         "--trials", "1", "--weights", str(tiny_weights), "--out", str(out), "--json"],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.stdout + r.stderr
+    doc = json.loads(out.read_text())
+    assert set(doc) == {"ember", "bee", "ember-skill-reward"}
+    assert doc["ember"]["close-right-drawer"]["trials"] == 1
+    goal = tmp_path / "shut.pddl"
+    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
+  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    r = runner.invoke(
+        app,
+        ["eval", "tasks", "--methods", "ember-no-replan", "--goals", str(goal), "--trials", "1",
+         "--weights", str(tiny_weights), "--json"],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.stdout + r.stderr
+    row = json.loads(r.stdout)["ember-no-replan"]["shut"]
+    assert row["trials"] == 1 and row["successes"] in (0, 1) and len(row["steps"]) == 1
+    r = runner.invoke(app, ["eval", "tasks", "--methods", "ember-no-replans", "--goals", str(goal)])
+    assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr

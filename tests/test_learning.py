@@ -280,3 +280,64 @@ def test_comparison_methods_train_and_act(tmp_path: Path, method: str) -> None:
     _, meta = checkpoint.load(tmp_path / "run" / "model.safetensors")
     expected = 1 if method == "ember-skill-reward" else 3
     assert len(meta["stages"]) == expected and meta["config"]["method"] == method
+
+
+FROZEN = TINY.model_copy(
+    update={"schedule": "frozen-latent", "pretrain_trajectories": 2, "pretrain_updates": 3, "pretrain_batch": 2}
+)
+
+
+def test_frozen_latent_schedule_pretrains_once_and_freezes_the_encoder(tmp_path: Path) -> None:
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    run = tmp_path / "run"
+    trainer = Trainer(FROZEN, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+
+    class Stop(Exception):
+        pass
+
+    def interrupt(event: dict[str, object]) -> None:
+        if event.get("trajectory") == 1 and "phase" not in event:
+            raise Stop
+
+    with pytest.raises(Stop):
+        trainer.train([spec.name], on_event=interrupt)  # type: ignore[attr-defined]
+    trainer.close()
+    encoder = {k: v.clone() for k, v in trainer.model.f_enc.state_dict().items()}
+    progress = json.loads((run / "progress.json").read_text())
+    assert progress["_pretrain"]["trajectories"] == {"close-right-drawer": 2}
+    assert progress["_pretrain"]["updates"] == 3
+    # Random-action data first (2), then the skill's own first trajectory.
+    assert len(EpisodeStore(run / "data")) == 3
+    resumed = Trainer(FROZEN, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    resumed.train([spec.name])  # type: ignore[attr-defined]
+    resumed.close()
+    state = json.loads((run / "progress.json").read_text())
+    assert state["_pretrain"]["updates"] == 3, "a resumed run does not pretrain again"
+    assert state["close-right-drawer"]["done"]
+    assert len(EpisodeStore(run / "data")) == 2 + state["close-right-drawer"]["trajectories"]
+    for k, v in resumed.model.f_enc.state_dict().items():  # frozen after the pretraining
+        assert torch.equal(v, encoder[k]), k
+
+
+def test_shipped_weights_are_fp16_without_targets_and_act_the_same(tmp_path: Path) -> None:
+    from safetensors import safe_open
+
+    domain = load_domain(DOMAIN)
+    model = EmberModel(TINY)
+    model.add_stage("close-right-drawer/closed")
+    full, shipped = tmp_path / "full.safetensors", tmp_path / "shipped.safetensors"
+    checkpoint.save(model, full, domain.sha256)
+    checkpoint.save(model, shipped, domain.sha256, half=True, shipping=True)
+    assert shipped.stat().st_size < full.stat().st_size / 2
+    with safe_open(str(shipped), framework="pt") as f:
+        keys = list(f.keys())
+        assert not any(k.startswith("f_Q_target.") for k in keys)
+        assert all(f.get_tensor(k).dtype == torch.float16 for k in keys if "weight" in k)
+    loaded, _ = checkpoint.load(shipped, domain.sha256)
+    obs = torch.randint(0, 255, (3, 2, 64, 64, 3), dtype=torch.uint8)
+    z0, z1 = model.encode(obs), loaded.encode(obs)
+    assert torch.allclose(z0, z1, atol=2e-2)
+    a = torch.zeros(3, 5)
+    q_target = loaded.Q("close-right-drawer/closed", target=True)(z1, a)
+    assert torch.equal(q_target, loaded.Q("close-right-drawer/closed")(z1, a)), "targets start as copies of Q"

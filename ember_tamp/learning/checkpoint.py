@@ -23,12 +23,26 @@ from ember_tamp.learning.models import EmberModel
 KIND = "ember-tamp learner"
 
 
+TARGET_PREFIX = "f_Q_target."
+
+
 def save(
-    model: EmberModel, path: Path, domain_sha256: str, extra: dict[str, Any] | None = None, half: bool = False
+    model: EmberModel,
+    path: Path,
+    domain_sha256: str,
+    extra: dict[str, Any] | None = None,
+    half: bool = False,
+    shipping: bool = False,
 ) -> None:
-    """Write the model's weights and metadata to ``path`` atomically (fp16 with ``half``)."""
+    """Write the model's weights and metadata to ``path`` atomically.
+
+    ``half`` stores floats as fp16; ``shipping`` leaves out what only training needs (the Q
+    target networks; loading starts them as copies of the Q-functions).
+    """
     tensors = {
-        k: (v.half() if half and v.is_floating_point() else v).contiguous() for k, v in model.state_dict().items()
+        k: (v.half() if half and v.is_floating_point() else v).contiguous()
+        for k, v in model.state_dict().items()
+        if not (shipping and k.startswith(TARGET_PREFIX))
     }
     meta = {
         "kind": KIND,
@@ -92,6 +106,8 @@ def load(
     for stage in meta["stages"]:
         model.add_stage(stage)
     state = {k: v.float() if v.is_floating_point() else v for k, v in load_file(str(path)).items()}
+    if not any(k.startswith(TARGET_PREFIX) for k in state):  # shipped weights: targets from Q
+        state.update({TARGET_PREFIX + k[len("f_Q.") :]: v for k, v in state.items() if k.startswith("f_Q.")})
     model.load_state_dict(state)
     return model, meta
 

@@ -9,6 +9,7 @@ given in the paper and are ours; each says so.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -56,6 +57,15 @@ class LearnerConfig(BaseModel):
     # Exploration during training (ours).
     epsilon: float = Field(0.3, description="probability of a uniformly random action")
     noise_cm: float = Field(0.5, description="Gaussian noise on MPC's translations, cm")
+    q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
+    # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
+    # every update, as the paper does; "frozen-latent" first collects random-action trajectories
+    # for every skill, trains the VAE and f_T on them, then freezes the encoder, caches every
+    # frame's latent and trains f_T and the heads on latents only (CPU-affordable).
+    schedule: Literal["joint", "frozen-latent"] = "joint"
+    pretrain_trajectories: int = Field(0, ge=0, description="frozen-latent: random-action trajectories per skill")
+    pretrain_updates: int = Field(0, ge=0, description="frozen-latent: VAE and f_T updates before the skills")
+    pretrain_batch: int = Field(16, ge=1, description="frozen-latent: windows per VAE update")
     # Stopping (Algorithm 1).
     target_success: float = Field(0.9, description="stop a skill when its classifier says this rate is reached")
     window: int = Field(10, description="trajectories over which that rate is measured")

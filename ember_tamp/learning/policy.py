@@ -53,12 +53,19 @@ class EmberPolicy:
         self.succeeded = self.probs[-1] > 0.5
         return z
 
+    def random_action(self) -> np.ndarray:
+        """A uniformly random action (exploration, and the random-action data of frozen-latent)."""
+        random: np.ndarray = self.space.sample(1, self.generator)[0].numpy()
+        return random
+
     def act(self, obs: np.ndarray) -> np.ndarray:
         """The next action for an uint8 observation (n_cameras, H, W, 3)."""
-        z = self.observe(obs)
+        return self.choose(self.observe(obs))
+
+    def choose(self, z: torch.Tensor) -> np.ndarray:
+        """The next action from an already observed latent (``observe``'s return)."""
         if self.explore and self.rng.random() < self.cfg.epsilon:
-            random: np.ndarray = self.space.sample(1, self.generator)[0].numpy()
-            return random
+            return self.random_action()
         chosen = select_action(self.model, z, self.stage, self.cfg.mpc, self.space, self.cfg.method, self.generator)
         action: np.ndarray = chosen.numpy().copy()
         if self.explore and self.cfg.noise_cm > 0:

@@ -6,6 +6,11 @@ stage's classifier (Eq. 3) and Q-function (Eq. 4); stop when the skill's own fin
 classifier says the target success rate is reached over the last trajectories (or at the
 trajectory budget). The simulator's ground-truth success is logged beside it, never used.
 
+With ``schedule: frozen-latent`` (our CPU schedule, docs/learning.md) the shared model is
+learned first: random-action trajectories of every skill are collected into D and the VAE and
+f_T are trained on them; the encoder is then frozen, every frame's latent cached, and each
+skill's loop trains f_T and that skill's heads on latents only.
+
 D holds only what the learner itself collected, exploration included: no oracle or scripted
 trajectory enters it. Everything is resumable: the run directory holds the dataset, the weights
 (safetensors), the optimiser, the per-skill progress and a JSONL log.
@@ -14,8 +19,6 @@ trajectory enters it. Everything is resumable: the run directory holds the datas
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -24,6 +27,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from ember_tamp.atomic import write_text
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
@@ -46,10 +50,7 @@ def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
 
 
 def _write_json(path: Path, data: Any) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "w") as fh:
-        json.dump(data, fh, indent=1)
-    os.replace(tmp, path)
+    write_text(path, json.dumps(data, indent=1))
 
 
 class Trainer:
@@ -88,15 +89,72 @@ class Trainer:
         if (run / "optimizer.pt").exists() and self.weights.exists():
             self.opt.load_state_dict(torch.load(run / "optimizer.pt", weights_only=True))
         self._examples: dict[str, torch.Tensor] = {}
+        self._z_examples: dict[str, torch.Tensor] = {}
+        self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
 
     # -- Algorithm 1 ----------------------------------------------------------------------------
 
     def train(self, names: list[str], on_event: Callable[[Event], None] | None = None) -> dict[str, dict[str, Any]]:
         """Learn the named skills in order (skipping any already done); return their progress."""
+        emit = on_event or (lambda e: None)
+        if self.cfg.schedule == "frozen-latent":
+            self._pretrain([self.skills[n] for n in names], emit)
         for name in names:
-            self._train_skill(self.skills[name], on_event or (lambda e: None))
+            self._train_skill(self.skills[name], emit)
         return self.progress
+
+    @property
+    def frozen(self) -> bool:
+        return self.cfg.schedule == "frozen-latent"
+
+    def _pretrain(self, specs: list[SkillSpec], emit: Callable[[Event], None]) -> None:
+        """The shared model first: random-action data of every skill, then Eqs. 1-2 on it."""
+        cfg = self.cfg
+        state = self.progress.setdefault("_pretrain", {"trajectories": {}, "updates": 0, "seconds": 0.0})
+        for spec in specs:
+            while state["trajectories"].get(spec.name, 0) < cfg.pretrain_trajectories:
+                t0 = time.perf_counter()
+                n = state["trajectories"].get(spec.name, 0)
+                episode, _, true = self._collect(spec, [], n, random_actions=True)
+                self.D.append(episode)
+                state["trajectories"][spec.name] = n + 1
+                state["seconds"] += time.perf_counter() - t0
+                _write_json(self.run / "progress.json", self.progress)
+                emit({"phase": "collect", "skill": spec.name, "trajectory": n + 1, "true": bool(true)})
+        B, L = cfg.pretrain_batch, cfg.mpc.L
+        while state["updates"] < cfg.pretrain_updates:
+            t0 = time.perf_counter()
+            chunk = min(100, cfg.pretrain_updates - state["updates"])
+            totals = {"vae": 0.0, "dynamics": 0.0}
+            for _ in range(chunk):
+                obs, acts = self.D.sample_windows(B, L, self.rng)
+                vd = losses.vae_dynamics_loss(
+                    self.model, torch.as_tensor(obs), self.space.normalize(torch.as_tensor(acts)), cfg.beta
+                )
+                self.opt.zero_grad(set_to_none=True)
+                vd["total"].backward()
+                self.opt.step()
+                for k in totals:
+                    totals[k] += float(vd[k].detach()) / chunk
+            state["updates"] += chunk
+            state["seconds"] += time.perf_counter() - t0
+            self._checkpoint()
+            event = {"phase": "pretrain", "updates": state["updates"], "of": cfg.pretrain_updates, **totals}
+            with open(self.run / "metrics.jsonl", "a") as fh:
+                fh.write(json.dumps(event) + "\n")
+            emit(event)
+        self.model.f_enc.requires_grad_(False)
+        self.model.f_dec.requires_grad_(False)
+
+    def _latent(self, index: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """The cached latents (T + 1, z) and normalised actions (T, 5) of one episode of D."""
+        if index not in self._latents:
+            obs = self.D.obs(index)
+            z = torch.cat([self.model.encode(np.array(obs[i : i + 128])) for i in range(0, len(obs), 128)])
+            a = self.space.normalize(torch.as_tensor(self.D.steps(index)["actions"]))
+            self._latents[index] = (z, a)
+        return self._latents[index]
 
     def _train_skill(self, spec: SkillSpec, emit: Callable[[Event], None]) -> None:
         state = self.progress.setdefault(
@@ -113,7 +171,7 @@ class Trainer:
             t0 = time.perf_counter()
             episode, believed, true = self._collect(spec, stages, state["trajectories"])
             self.D.append(episode)
-            metrics = self._update(cfg.J)
+            metrics = self._update_latent(cfg.J, stages) if self.frozen else self._update(cfg.J)
             state["trajectories"] += 1
             state["classifier"].append(bool(believed))
             state["truth"].append(bool(true))
@@ -153,8 +211,13 @@ class Trainer:
             self._scene = DeskScene(cameras=self.cfg.cameras)
         return self._scene
 
-    def _collect(self, spec: SkillSpec, stages: list[str], index: int) -> tuple[Episode, bool, bool]:
-        """One trajectory of H steps with MPC and exploration; the policy sees pixels only."""
+    def _collect(
+        self, spec: SkillSpec, stages: list[str], index: int, random_actions: bool = False
+    ) -> tuple[Episode, bool, bool]:
+        """One trajectory of H steps with MPC and exploration (or uniformly random actions).
+
+        The policy sees pixels only.
+        """
         from sim import samplers, truth
 
         scene = self.scene()
@@ -162,16 +225,18 @@ class Trainer:
         start = samplers.sample_skill(
             scene, row, np.random.default_rng([self.cfg.seed, index, len(self.D)]), self.split
         )
-        policy = EmberPolicy(self.model, stages, self.cfg, self.space, seed=self.cfg.seed + len(self.D), explore=True)
+        cfg = self.cfg.model_copy(update={"epsilon": 1.0}) if random_actions else self.cfg
+        policy = EmberPolicy(self.model, stages or ["-"], cfg, self.space, seed=cfg.seed + len(self.D), explore=True)
         obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
-        for _ in range(self.cfg.H_train):
-            a = policy.act(obs[-1])
+        for _ in range(cfg.H_train):
+            a = policy.random_action() if random_actions else policy.act(obs[-1])
             stage_ids.append(policy.k)
             scene.step(a)
             acts.append(a)
             obs.append(scene.render())
             atoms.append(sorted(truth.ground_truth(scene)))  # stored apart, for evaluation only
-        policy.observe(obs[-1])
+        if not random_actions:
+            policy.observe(obs[-1])
         stage_ids.append(policy.k)
         # Judged by this skill's own action's effects (its start may be another action's row).
         true = judge_skill(self.domain, spec.action, start.targets, scene)
@@ -211,6 +276,46 @@ class Trainer:
                     )
                 )
             self._examples[key] = torch.as_tensor(images)
+            if self.frozen:
+                self._z_examples[key] = self.model.encode(self._examples[key])
+
+    def _update_latent(self, steps: int, stages: list[str]) -> dict[str, float]:
+        """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D."""
+        cfg, model = self.cfg, self.model
+        L, B = cfg.mpc.L, cfg.batch_size
+        usable = [e.index for e in self.D.entries if e.length >= L]
+        if not usable:
+            return {}
+        totals: dict[str, float] = {}
+        for _ in range(steps):
+            zs, acts = [], []
+            for i in self.rng.choice(usable, size=B):
+                z_ep, a_ep = self._latent(int(i))
+                t = int(self.rng.integers(len(a_ep) - L + 1))
+                zs.append(z_ep[t : t + L + 1])
+                acts.append(a_ep[t : t + L])
+            z, a = torch.stack(zs), torch.stack(acts)  # (B, L + 1, z_dim), (B, L, 5)
+            predicted = model.f_T.rollout(z[:, 0], a)
+            dyn = (predicted - z[:, 1:]).pow(2).sum(dim=-1).mean()
+            z_neg = z.reshape(-1, z.shape[-1])
+            z_t, z_next, a_t = z[:, :-1].reshape(-1, z.shape[-1]), z[:, 1:].reshape(-1, z.shape[-1]), a.reshape(-1, 5)
+            cls = q = v = torch.zeros(())
+            for s in stages:
+                pos = self._z_examples[s]
+                z_pos = pos[torch.randint(len(pos), (B,), generator=self.generator)]
+                cls = cls + losses.classifier_loss(model, s, z_pos, z_neg)
+                y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
+                q = q + losses.q_loss(model, s, z_t, a_t, y)
+                target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
+                v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
+            loss = dyn + cls + q + v
+            self.opt.zero_grad(set_to_none=True)
+            loss.backward()
+            self.opt.step()
+            model.update_targets(cfg.tau)
+            for k, val in {"dynamics": dyn, "classifier": cls, "q": q, "value": v}.items():
+                totals[k] = totals.get(k, 0.0) + float(val.detach()) / steps
+        return {k: round(v, 4) for k, v in totals.items()}
 
     def _update(self, steps: int) -> dict[str, float]:
         """J gradient steps of Eqs. 1-4 on minibatches of L-step windows from D."""
@@ -241,10 +346,10 @@ class Trainer:
                 idx = torch.randint(len(pos), (B,), generator=self.generator)
                 z_pos = model.encode(pos[idx])
                 cls = cls + losses.classifier_loss(model, s, z_pos, z_neg)
-                y = losses.q_target(model, s, z_next, self.space, min(cfg.mpc.m1, 32), cfg.gamma, self.generator)
+                y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
                 q = q + losses.q_loss(model, s, z_t, a_t, y)
                 if not model.pixels:
-                    target_v = losses.value_target(model, s, z_t, self.space, min(cfg.mpc.m1, 32), self.generator)
+                    target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
                     v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
             loss = loss + cls + q + v
             self.opt.zero_grad(set_to_none=True)
@@ -260,7 +365,13 @@ class Trainer:
             self.model,
             self.weights,
             self.domain.sha256,
-            {"skills": {k: {"trajectories": v["trajectories"], "done": v["done"]} for k, v in self.progress.items()}},
+            {
+                "skills": {
+                    k: {"trajectories": v["trajectories"], "done": v["done"]}
+                    for k, v in self.progress.items()
+                    if not k.startswith("_")
+                }
+            },
         )
         checkpoint.save_optimizer(self.opt, self.run / "optimizer.pt")
         _write_json(self.run / "progress.json", self.progress)

@@ -1,0 +1,75 @@
+"""Table 2: long-horizon tasks, Algorithm 2 from seeded starts, judged by ground truth.
+
+Each trial samples the goal's ``:init`` (all drawers and the cabinet closed in the shipped
+goals) with the seed ``(seed, goal, trial)``, so every method meets the same starts, runs the
+executive within 100 × K* steps and judges the goal by the simulator's ground truth (closed
+means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
+from ember_tamp.skillspec import SkillSpec
+
+TASK_METHODS = (*LEARNED_METHODS, "ember-no-replan", "oracle")
+
+
+def evaluate_tasks(
+    domain: Path,
+    goals: Iterable[Path],
+    method: str,
+    trials: int,
+    split: str,
+    seed: int,
+    skills: dict[str, SkillSpec],
+    model: Any = None,
+    grounder: Any = None,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> dict[str, dict[str, Any]]:
+    """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
+
+    Learned methods act and ground with ``model`` through ``grounder`` (loaded once by the
+    caller); the oracle acts with privileged controllers and grounds with the truth.
+    """
+    from ember_tamp.execution.executive import Executive
+    from ember_tamp.planning.service import PlanningService
+    from sim import samplers
+    from sim.scene import DeskScene
+
+    replan = method != "ember-no-replan"
+    executor = "ember" if method == "ember-no-replan" else method
+    learned = executor in LEARNED_METHODS
+    results: dict[str, dict[str, Any]] = {}
+    cameras = grounder.cameras if learned else None
+    with DeskScene(cameras=cameras) as scene:
+        for g, goal in enumerate(goals):
+            service = PlanningService(domain, goal)
+            types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+            row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
+            for i in range(trials):
+                cls = executor_class(executor)
+                ex = cls(None, service.domain.sha256, method=executor, seed=seed + i, model=model) if learned else cls()
+                samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
+                result = Executive(
+                    scene,
+                    service,
+                    skills,
+                    ex,
+                    grounding="classifiers" if learned else "truth",
+                    grounder=grounder if learned else None,
+                    replan=replan,
+                    seed=seed + i,
+                ).run()
+                row["successes"] += int(result.success)
+                row["believed"] += int(result.believed_success)
+                row["steps"].append(result.steps)
+                if progress is not None:
+                    progress(goal.stem, i + 1, row["successes"])
+            results[goal.stem] = row
+    return results
