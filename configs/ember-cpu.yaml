@@ -13,4 +13,4 @@ q_actions: 8
 mpc:
   fast: true
 min_trajectories: 20
-max_trajectories: 60
+max_trajectories: 150

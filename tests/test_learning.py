@@ -341,3 +341,20 @@ def test_shipped_weights_are_fp16_without_targets_and_act_the_same(tmp_path: Pat
     a = torch.zeros(3, 5)
     q_target = loaded.Q("close-right-drawer/closed", target=True)(z1, a)
     assert torch.equal(q_target, loaded.Q("close-right-drawer/closed")(z1, a)), "targets start as copies of Q"
+
+
+def test_a_resumed_run_may_raise_its_budget_but_not_change_the_model(tmp_path: Path) -> None:
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    run = tmp_path / "run"
+    few = TINY.model_copy(update={"target_success": 1.1, "max_trajectories": 2})  # stops at its budget
+    trainer = Trainer(few, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    more = few.model_copy(update={"max_trajectories": 3})
+    resumed = Trainer(more, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    state = resumed.train([spec.name])[spec.name]  # type: ignore[attr-defined]
+    resumed.close()
+    assert state["trajectories"] == 3 and state["done"]
+    with pytest.raises(BadInput, match="differs in lr"):
+        Trainer(more.model_copy(update={"lr": 1e-3}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]

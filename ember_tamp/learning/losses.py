@@ -49,11 +49,16 @@ def vae_dynamics_loss(
 
 
 def classifier_loss(model: EmberModel, stage: str, z_pos: torch.Tensor, z_neg: torch.Tensor) -> torch.Tensor:
-    """Eq. 3: example images (positives) against robot-collected images (negatives by default)."""
+    """Eq. 3: example images (positives) against robot-collected images (negatives).
+
+    The two sides are weighted equally, however many of each the minibatch holds, so that the
+    classifier's 0.5 means "as likely an example as the robot's own frame" (ours: the paper does
+    not say how it balances them).
+    """
     head = model.R(stage)
-    logits = torch.cat([head(z_pos), head(z_neg)])
-    labels = torch.cat([torch.ones(len(z_pos)), torch.zeros(len(z_neg))])
-    return F.binary_cross_entropy_with_logits(logits, labels)
+    pos = F.binary_cross_entropy_with_logits(head(z_pos), torch.ones(len(z_pos)))
+    neg = F.binary_cross_entropy_with_logits(head(z_neg), torch.zeros(len(z_neg)))
+    return 0.5 * (pos + neg)
 
 
 @torch.no_grad()

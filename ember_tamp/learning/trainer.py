@@ -49,6 +49,14 @@ def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
     return [f"{spec.name}/{n}" for n in names]
 
 
+BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories")
+
+
+def _without_budget(config: dict[str, Any]) -> dict[str, Any]:
+    """A configuration without its stopping rule: what must match for a run to resume."""
+    return {k: v for k, v in config.items() if k not in BUDGET}
+
+
 def _write_json(path: Path, data: Any) -> None:
     write_text(path, json.dumps(data, indent=1))
 
@@ -72,12 +80,17 @@ class Trainer:
             self.progress = json.loads((run / "progress.json").read_text())
         if self.weights.exists():
             self.model, meta = checkpoint.load(self.weights, domain.sha256, cfg.cameras)
-            if meta["config"] != cfg.model_dump(mode="json"):
+            saved, wanted = (_without_budget(c) for c in (meta["config"], cfg.model_dump(mode="json")))
+            if saved != wanted:
+                changed = sorted(k for k in saved.keys() | wanted.keys() if saved.get(k) != wanted.get(k))
                 raise BadInput(
                     Problem(
-                        "the run was started with another configuration; use --fresh or the same --config", self.weights
+                        f"the run was started with another configuration (differs in {', '.join(changed)}); "
+                        "use --fresh or the same --config (only the stopping rule may change on resume)",
+                        self.weights,
                     )
                 )
+            self.model.cfg = cfg  # a resumed run may have been given a larger budget
         else:
             self.model = EmberModel(cfg)
         # One parameter group for the shared model, then one per stage, in the order stages were
@@ -160,8 +173,9 @@ class Trainer:
         state = self.progress.setdefault(
             spec.name, {"trajectories": 0, "done": False, "classifier": [], "truth": [], "seconds": 0.0}
         )
-        if state["done"]:
+        if state["done"] and not self._budget_grew(state):
             return
+        state["done"] = False
         stages = skill_stages(spec, self.cfg)
         for s in stages:
             self._add_stage(s)
@@ -201,6 +215,12 @@ class Trainer:
             with open(self.run / "metrics.jsonl", "a") as fh:
                 fh.write(json.dumps(event) + "\n")
             emit(event)
+
+    def _budget_grew(self, state: dict[str, Any]) -> bool:
+        """A skill stopped at its budget resumes when the budget has since been raised."""
+        recent = state["classifier"][-self.cfg.window :]
+        reached = len(recent) >= self.cfg.window and sum(recent) / len(recent) >= self.cfg.target_success
+        return not reached and state["trajectories"] < self.cfg.max_trajectories
 
     # -- collection -----------------------------------------------------------------------------
 
