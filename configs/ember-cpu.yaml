@@ -13,4 +13,5 @@ q_actions: 8
 mpc:
   fast: true
 min_trajectories: 20
-max_trajectories: 150
+max_trajectories: 120
+reset_start: 0.5

@@ -933,10 +933,13 @@ def report(
     ),
 ) -> None:
     """docs/results: the training record of a run, and the plots drawn from the results JSON files."""
-    from ember_tamp.report import plot, write_training
+    from ember_tamp.report import plot, write_tables, write_training
 
     if run_dir is not None:
         out.print(f"wrote {write_training(run_dir, results)}")
+    page = results.parent / "results.md"
+    if write_tables(results, page):
+        out.print(f"updated the tables in {page}")
     for path in plot(results):
         out.print(f"wrote {path}")
 

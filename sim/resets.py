@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import numpy as np
+
 from sim import oracle
 from sim.scene import DeskScene
 
@@ -44,3 +46,35 @@ def reset_after(scene: DeskScene, action: str, targets: tuple[str, ...] = (), ma
     """Run the reset of ``action``; return the steps it took (the arm is homed after it)."""
     steps = oracle.run(scene, RESETS[action](scene, targets), max_steps)
     return steps + oracle.run(scene, oracle.go_home(scene), max_steps)
+
+
+def approach(scene: DeskScene, action: str, targets: tuple[str, ...], rng: np.random.Generator) -> oracle.Controller:
+    """Move the arm to where the paper's reset motion leaves it: at the skill's site, jittered.
+
+    On the paper's robot a training trajectory starts where the last one (or its reset) ended:
+    the re-opened drawer's handle, the re-opened gripper just above the dropped object, the
+    object lifted back up over its place. Starting every training trajectory from home instead
+    asks random exploration to find the site first. This is that reset's end, as a scripted
+    Cartesian motion (up, across, down to a jittered point near the site); none of its actions
+    enter D.
+    """
+    jitter = rng.uniform(-1.0, 1.0, 3) * np.array([0.04, 0.04, 0.03])
+    verb, _, where = action.partition("-")
+    where = where.removeprefix("from-").removeprefix("on-").removeprefix("in-")
+    if verb in ("open", "close"):
+        site, grip = oracle.handle_point(scene, where) + np.array([0.0, 0.0, 0.05]), oracle.OPEN
+    elif verb == "grasp" and targets:
+        item = str(rng.choice(list(targets)))
+        site, grip = scene.pose(scene.items[item].body)[0] + np.array([0.0, 0.0, 0.08]), oracle.OPEN
+    elif verb == "place" and scene.grasp is not None and scene.grasp.item is not None:
+        spot = oracle._free_spot(scene, where, scene.grasp.item)
+        site, grip = spot + np.array([0.0, 0.0, 0.12]), oracle.CLOSE
+    elif verb == "insert":
+        site, grip = scene.pose(scene.holder)[0] + np.array([0.0, 0.0, 0.17]), oracle.CLOSE
+    else:
+        return
+    site = site + jitter
+    yaw = scene.target_yaw
+    yield from oracle.go(scene, np.array([*scene.target_pos[:2], oracle.SAFE_Z]), yaw, grip, tol=0.03)
+    yield from oracle.go(scene, np.array([site[0], site[1], max(oracle.SAFE_Z, site[2])]), yaw, grip, tol=0.02)
+    yield from oracle.go(scene, site, yaw, grip, tol=0.01, max_steps=20)

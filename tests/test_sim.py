@@ -198,3 +198,22 @@ def test_user_example_folder_is_read_like_generated_ones(tmp_path) -> None:
         write_image(tmp_path / f"photo{i}.png", tile(f))
     loaded = load_examples(tmp_path, 4)
     assert loaded.shape == (3, 4, 64, 64, 3) and np.array_equal(loaded, frames)
+
+
+@pytest.mark.parametrize(
+    "row", ["open-left-drawer", "close-cabinet", "grasp-from-desk/clutter", "place-in-right-drawer", "insert-marker"]
+)
+def test_reset_approach_brings_the_arm_to_the_site_and_changes_nothing(scene: DeskScene, row: str) -> None:
+    """The training start after the paper's reset motion: the arm near the site, the atoms as they were."""
+    from sim import resets
+
+    rng = np.random.default_rng(3)
+    start = samplers.sample_skill(scene, row, rng)
+    assert start.action is not None
+    home, _ = scene.ee_pose()
+    before = truth.ground_truth(scene)
+    steps = oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
+    after, _ = scene.ee_pose()
+    assert 0 < steps < 80
+    assert np.linalg.norm(after - home) > 0.05
+    assert truth.ground_truth(scene) == before

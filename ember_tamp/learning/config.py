@@ -57,6 +57,13 @@ class LearnerConfig(BaseModel):
     # Exploration during training (ours).
     epsilon: float = Field(0.3, description="probability of a uniformly random action")
     noise_cm: float = Field(0.5, description="Gaussian noise on MPC's translations, cm")
+    reset_start: float = Field(
+        0.0,
+        ge=0.0,
+        le=1.0,
+        description="probability that a training trajectory starts where the paper's reset motion leaves the arm "
+        "(at the skill's site, sim/resets.py approach) instead of at home",
+    )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories

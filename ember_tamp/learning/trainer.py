@@ -245,6 +245,10 @@ class Trainer:
         start = samplers.sample_skill(
             scene, row, np.random.default_rng([self.cfg.seed, index, len(self.D)]), self.split
         )
+        if not random_actions and self.rng.random() < self.cfg.reset_start:
+            from sim import oracle, resets
+
+            oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
         cfg = self.cfg.model_copy(update={"epsilon": 1.0}) if random_actions else self.cfg
         policy = EmberPolicy(self.model, stages or ["-"], cfg, self.space, seed=cfg.seed + len(self.D), explore=True)
         obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
