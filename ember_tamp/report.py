@@ -31,12 +31,20 @@ def training_summary(run: Path) -> dict[str, Any]:
                 "seconds": round(p["seconds"], 1),
             }
             continue
+        truth, belief = [int(x) for x in p["truth"]], [int(x) for x in p["classifier"]]
+        both = sum(t and b for t, b in zip(truth, belief, strict=True))
         out[name] = {
             "trajectories": p["trajectories"],
             "seconds": round(p["seconds"], 1),
             "done": p["done"],
-            "truth": [int(x) for x in p["truth"]],
-            "classifier": [int(x) for x in p["classifier"]],
+            "true_successes": sum(truth),
+            "believed_successes": sum(belief),
+            # How well the skill's own final-stage classifier (its reward and stopping rule)
+            # saw the true outcome of the trajectories it was trained on.
+            "classifier_recall": round(both / sum(truth), 3) if sum(truth) else None,
+            "classifier_precision": round(both / sum(belief), 3) if sum(belief) else None,
+            "truth": truth,
+            "classifier": belief,
         }
     return out
 
