@@ -48,6 +48,10 @@ def _check_split(split: str) -> None:
         raise ValueError(f"unknown object split {split!r}; splits are {', '.join(SPLITS)}")
 
 
+class NoRoom(RuntimeError):
+    """A random layout left no free spot for an item; the caller may draw another."""
+
+
 @dataclass(frozen=True)
 class Start:
     """A start state: which action it is for, and the items a success may involve.
@@ -80,7 +84,7 @@ class Placer:
             if all(np.linalg.norm(xy - t) >= MIN_GAP[where] for t in taken):
                 taken.append(xy)
                 return xy
-        raise RuntimeError(f"no free spot left in {where}")
+        raise NoRoom(f"no free spot left in {where}")
 
     def new_item(self, name: str, pos: Sequence[float] | np.ndarray, yaw: float, kind: str | None = None) -> str:
         """Add an item at ``pos``; ``kind`` is ``marker`` or ``object`` (default: from the name)."""
