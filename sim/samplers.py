@@ -196,12 +196,25 @@ SKILL_ROWS: tuple[str, ...] = (
 
 
 def sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: str = "train") -> Start:
-    """Set the scene to a start of one skill row, as the paper's skill descriptions say."""
+    """Set the scene to a start of one skill row, as the paper's skill descriptions say.
+
+    A layout that leaves no room for an item is drawn again from the same generator (at most
+    ten times), so every seed gives a start.
+    """
     if row not in SKILL_ROWS:
         from ember_tamp.errors import closest
 
         hint = closest(row, SKILL_ROWS)
         raise ValueError(f"unknown skill row {row!r}" + (f" (did you mean {hint!r}?)" if hint else ""))
+    for _ in range(9):
+        try:
+            return _sample_skill(scene, row, rng, split)
+        except NoRoom:
+            continue
+    return _sample_skill(scene, row, rng, split)
+
+
+def _sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: str) -> Start:
     action, _, variant = row.partition("/")
     scene.reset_world()
     place = Placer(scene, rng, split)
@@ -252,6 +265,8 @@ def sample_init(
 ) -> Start:
     """Set the scene to a start in which exactly the atoms of a problem's ``:init`` hold.
 
+    A layout that leaves no room for an item is drawn again, as in ``sample_skill``.
+
     Args:
         scene: the scene to set.
         init: true atoms such as ``(at object1 desk)``, ``(opened left-drawer)``, ``(in marker1 robot)``.
@@ -261,6 +276,17 @@ def sample_init(
         name: what the start is called.
 
     """
+    for _ in range(9):
+        try:
+            return _sample_init(scene, init, types, rng, split, name)
+        except NoRoom:
+            continue
+    return _sample_init(scene, init, types, rng, split, name)
+
+
+def _sample_init(
+    scene: DeskScene, init: frozenset[str], types: dict[str, str], rng: np.random.Generator, split: str, name: str
+) -> Start:
     scene.reset_world()
     place = Placer(scene, rng, split)
     for atom in sorted(init):

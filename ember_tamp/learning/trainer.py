@@ -242,15 +242,9 @@ class Trainer:
 
         scene = self.scene()
         row = spec.rows[index % len(spec.rows)]
-        for attempt in range(10):  # a random layout can leave no room for an item: draw another
-            try:
-                rng = np.random.default_rng([self.cfg.seed, index, len(self.D), attempt][: 3 + (attempt > 0)])
-                start = samplers.sample_skill(scene, row, rng, self.split)
-                break
-            except samplers.NoRoom:
-                continue
-        else:
-            raise RuntimeError(f"{row}: no start layout found in 10 draws")
+        start = samplers.sample_skill(
+            scene, row, np.random.default_rng([self.cfg.seed, index, len(self.D)]), self.split
+        )
         if not random_actions and self.rng.random() < self.cfg.reset_start:
             from sim import oracle, resets
 
