@@ -217,3 +217,18 @@ def test_reset_approach_brings_the_arm_to_the_site_and_changes_nothing(scene: De
     assert 0 < steps < 80
     assert np.linalg.norm(after - home) > 0.05
     assert truth.ground_truth(scene) == before
+
+
+def test_a_layout_without_room_is_drawn_again(scene: DeskScene, monkeypatch: pytest.MonkeyPatch) -> None:
+    real = samplers._sample_skill
+    calls = {"n": 0}
+
+    def crowded(*args: object) -> samplers.Start:
+        calls["n"] += 1
+        if calls["n"] < 3:
+            raise samplers.NoRoom("no free spot left in right-drawer")
+        return real(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(samplers, "_sample_skill", crowded)
+    start = samplers.sample_skill(scene, "grasp-from-right-drawer/clutter", np.random.default_rng(0))
+    assert calls["n"] == 3 and start.action == "grasp-from-right-drawer"
