@@ -199,8 +199,9 @@ def _weights(path: Path) -> Path:
     if not resolved.exists():
         raise BadInput(
             Problem(
-                f"no trained weights at {path}: train them with `ember-tamp train --all` (they land in "
-                "runs/ember/model.safetensors) and pass --weights, or copy them to weights/ember.safetensors"
+                f"no trained weights at {path}: train them with `ember-tamp train --all --config "
+                "configs/ember-cpu.yaml` (they land in runs/ember/model.safetensors) and pass --weights, "
+                "or ship them to weights/ember.safetensors with `ember-tamp export`"
             )
         )
     return resolved

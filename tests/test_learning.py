@@ -358,3 +358,19 @@ def test_a_resumed_run_may_raise_its_budget_but_not_change_the_model(tmp_path: P
     assert state["trajectories"] == 3 and state["done"]
     with pytest.raises(BadInput, match="differs in lr"):
         Trainer(more.model_copy(update={"lr": 1e-3}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+
+
+def test_the_shipped_weights_hold_every_stage_for_this_domain() -> None:
+    """weights/ember.safetensors: fp16, under 30 MB, trained for this domain file and these cameras."""
+    from ember_tamp import paths
+    from ember_tamp.learning.trainer import skill_stages
+    from ember_tamp.skillspec import load_skills
+
+    shipped = paths.ROOT / "weights" / "ember.safetensors"
+    assert shipped.stat().st_size <= 30 * 2**20
+    meta = checkpoint.read_metadata(shipped)
+    model, _ = checkpoint.load(shipped, load_domain(DOMAIN).sha256, tuple(LearnerConfig().cameras))
+    wanted = {s for spec in load_skills().values() for s in skill_stages(spec, model.cfg)}
+    assert wanted <= set(model.stages)
+    assert set(meta["training"]) >= {spec for spec in load_skills()}, "the training record of every skill"
+    assert model.cfg == LearnerConfig.load(paths.ROOT / "configs" / "ember-cpu.yaml"), "the committed configuration"
