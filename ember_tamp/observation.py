@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ember_tamp.atomic import publish
 from ember_tamp.errors import BadInput, Problem
 
 
@@ -37,7 +38,7 @@ def write_image(path: Path, image: np.ndarray) -> None:
     os.close(fd)
     try:
         iio.imwrite(tmp, image, extension=".png")
-        os.replace(tmp, path)
+        publish(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)

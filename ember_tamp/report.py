@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from ember_tamp.atomic import write_text
+from ember_tamp.atomic import publish, write_text
 from ember_tamp.errors import BadInput, Problem
 
 
@@ -170,5 +170,5 @@ def _save(fig: Any, path: Path) -> Path:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
     os.close(fd)
     fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
+    publish(tmp, path)
     return path

@@ -16,6 +16,7 @@ from typing import Any
 import torch
 from safetensors.torch import load_file, save_file
 
+from ember_tamp.atomic import publish
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import EmberModel
@@ -58,7 +59,7 @@ def save(
     os.close(fd)
     try:
         save_file(tensors, tmp, metadata={"ember": json.dumps(meta)})
-        os.replace(tmp, path)
+        publish(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
