@@ -13,7 +13,7 @@ state the plan predicted. :func:`revise` then holds that belief against the read
    takes it from a visible location where the classifiers no longer see an item.
 4. **An observable location that looks empty** (the desk; a drawer or the cabinet while open)
    loses the items the belief put there: to the gripper if rule 3 applies, else to a location
-   with an unexplained item, else the desk.
+   with an unexplained item, else the desk (where an item missing from the desk itself stays).
 5. **A marker believed inserted, with no marker seen in the holder,** fell beside it: it is
    believed in the left drawer.
 
@@ -87,7 +87,10 @@ def revise(belief: Iterable[str], readings: dict[str, bool | None]) -> tuple[fro
             else:
                 to = unexplained() or "desk"
                 atoms.add(f"(at {item} {to})")
-                notes.append(f"{item} is no longer at the {loc}: believed at the {to}")
+                if to == loc:  # nowhere else explains it: the belief stands, and says so
+                    notes.append(f"{item} is not seen at the {loc}, and nothing else explains it: still believed there")
+                else:
+                    notes.append(f"{item} is no longer at the {loc}: believed at the {to}")
     if held_seen is True and not _held(atoms) and seen("(grasped robot)") is not False:
         notes.append("the gripper holds something the belief cannot name; the belief is left as it is")
     if seen("(inserted ?)") is False:  # rule 5
