@@ -96,7 +96,7 @@ def plot(results: Path) -> list[Path]:
         doc = json.loads(path.read_text())
         methods = list(doc)
         keys = sorted({k for m in methods for k in doc[m]})
-        fig, ax = plt.subplots(figsize=(max(6.0, 0.55 * len(keys) * len(methods) / 2), 4))
+        fig, ax = plt.subplots(figsize=(min(14.0, max(6.0, 0.55 * len(keys) * len(methods) / 2)), 4.5))
         width = 0.8 / max(len(methods), 1)
         for j, m in enumerate(methods):
             ys = [doc[m][k]["successes"] / doc[m][k]["trials"] if k in doc[m] else 0.0 for k in keys]
