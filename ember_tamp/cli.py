@@ -644,8 +644,12 @@ def eval_skills(
     model = None
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.learning import checkpoint
+        from ember_tamp.learning.policy import check_method
 
         model = checkpoint.load(_weights(weights), spec.sha256)[0]
+        for m in chosen_methods:
+            if m != "oracle":
+                check_method(model, m)
     skills = load_skills()
     results: dict[str, dict[str, dict[str, int]]] = {}
     with Progress(console=err, transient=True) as bar:
@@ -708,10 +712,14 @@ def eval_tasks(
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.grounding.grounder import Grounder
         from ember_tamp.grounding.registry import load_registry
+        from ember_tamp.learning.policy import check_method
         from ember_tamp.planning.domain import load_domain
 
         grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
         model = grounder.model
+        for m in chosen_methods:
+            if m != "oracle":
+                check_method(model, "ember" if m == "ember-no-replan" else m)
     assert all(m in TASK_METHODS for m in chosen_methods)
     skills = load_skills()
     results: dict[str, dict[str, dict[str, Any]]] = {}

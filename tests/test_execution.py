@@ -110,11 +110,25 @@ def tiny_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
+@pytest.fixture(scope="module")
+def tiny_pixel_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """ember-no-vae's weights: CNN heads on the pixels."""
+    cfg = LearnerConfig(method="ember-no-vae", z_dim=8, channels=(4, 8, 8, 8), hidden=16, head_layers=3)
+    model = EmberModel(cfg)
+    for spec in SKILLS.values():
+        for stage in skill_stages(spec, cfg):
+            model.add_stage(stage)
+    path = tmp_path_factory.mktemp("w") / "tiny-no-vae.safetensors"
+    checkpoint.save(model, path, SPEC.sha256)
+    return path
+
+
 @pytest.mark.parametrize("name", list(EXECUTORS))
-def test_every_registered_executor_conforms(name: str, tiny_weights: Path) -> None:
+def test_every_registered_executor_conforms(name: str, tiny_weights: Path, tiny_pixel_weights: Path) -> None:
     """Every executor runs a skill through the 5-D action and reports through the same interface."""
     cls = executor_class(name)
-    executor = cls(tiny_weights, SPEC.sha256, method=name) if issubclass(cls, LearnedExecutor) else cls()
+    weights = tiny_pixel_weights if name == "ember-no-vae" else tiny_weights
+    executor = cls(weights, SPEC.sha256, method=name) if issubclass(cls, LearnedExecutor) else cls()
     assert isinstance(executor, Executor)
     with DeskScene() as scene:
         for row in ("open-cabinet", "grasp-from-desk/single"):
@@ -187,6 +201,13 @@ def test_run_with_learned_skills_and_classifier_grounding(tiny_weights: Path, tm
     payload = json.loads(r.stdout)
     # Untrained heads: whatever they decide, the loop runs within its budget and reports it.
     assert payload["steps"] <= payload["budget"] and isinstance(payload["success"], bool)
+
+
+def test_a_method_is_refused_on_weights_without_its_networks(tiny_weights: Path) -> None:
+    r = runner.invoke(
+        app, ["eval", "skills", "--methods", "ember-no-vae", "--rows", "open-cabinet", "--weights", str(tiny_weights)]
+    )
+    assert r.exit_code == 2 and "needs weights trained with" in " ".join(r.stderr.split())
 
 
 def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path: Path) -> None:

@@ -15,6 +15,20 @@ from ember_tamp.learning.models import ActionSpace, EmberModel
 from ember_tamp.learning.mpc import select_action
 
 
+def check_method(model: EmberModel, method: str) -> None:
+    """Refuse to run ``method`` on weights that lack its networks (``ember-no-vae`` has pixel heads)."""
+    from ember_tamp.errors import BadInput, Problem
+
+    if (method == "ember-no-vae") != model.pixels:
+        trained = model.cfg.method
+        raise BadInput(
+            Problem(
+                f"these weights were trained for {trained!r}; {method!r} needs weights trained with "
+                f"`method: {'ember-no-vae' if method == 'ember-no-vae' else 'ember'}` in the configuration"
+            )
+        )
+
+
 class EmberPolicy:
     """One skill's stages, run in order on a shared model."""
 
@@ -29,6 +43,7 @@ class EmberPolicy:
     ) -> None:
         if not stages:
             raise ValueError("a skill needs at least one stage")
+        check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
