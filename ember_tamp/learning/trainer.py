@@ -321,25 +321,45 @@ class Trainer:
             z, a = torch.stack(zs), torch.stack(acts)  # (B, L + 1, z_dim), (B, L, 5)
             predicted = model.f_T.rollout(z[:, 0], a)
             dyn = (predicted - z[:, 1:]).pow(2).sum(dim=-1).mean()
-            z_neg = z.reshape(-1, z.shape[-1])
-            z_t, z_next, a_t = z[:, :-1].reshape(-1, z.shape[-1]), z[:, 1:].reshape(-1, z.shape[-1]), a.reshape(-1, 5)
-            cls = q = v = torch.zeros(())
-            for s in stages:
-                pos = self._z_examples[s]
-                z_pos = pos[torch.randint(len(pos), (B,), generator=self.generator)]
-                cls = cls + losses.classifier_loss(model, s, z_pos, z_neg)
-                y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
-                q = q + losses.q_loss(model, s, z_t, a_t, y)
+            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_examples[s]))
+            self._step({"dynamics": dyn, **heads}, totals, steps)
+        return {k: round(v, 4) for k, v in totals.items()}
+
+    def _pick(self, pool: torch.Tensor) -> torch.Tensor:
+        """A minibatch of batch_size rows of ``pool``, drawn with replacement."""
+        return pool[torch.randint(len(pool), (self.cfg.batch_size,), generator=self.generator)]
+
+    def _head_losses(
+        self, stages: list[str], z: torch.Tensor, a: torch.Tensor, positives: Callable[[str], torch.Tensor]
+    ) -> dict[str, torch.Tensor]:
+        """Eqs. 3-4 and the value head for ``stages`` on windows z (B, L + 1, ...) and actions (B, L, 5).
+
+        Negatives are every frame of the windows; ``positives(stage)`` gives a minibatch of that
+        stage's examples, in the heads' input space. Pixel heads (ember-no-vae) have no value head.
+        """
+        cfg, model = self.cfg, self.model
+        feat = z.shape[2:]
+        z_neg = z.reshape(-1, *feat)
+        z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
+        cls = q = v = torch.zeros(())
+        for s in stages:
+            cls = cls + losses.classifier_loss(model, s, positives(s), z_neg)
+            y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
+            q = q + losses.q_loss(model, s, z_t, a_t, y)
+            if not model.pixels:
                 target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
                 v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
-            loss = dyn + cls + q + v
-            self.opt.zero_grad(set_to_none=True)
-            loss.backward()
-            self.opt.step()
-            model.update_targets(cfg.tau)
-            for k, val in {"dynamics": dyn, "classifier": cls, "q": q, "value": v}.items():
-                totals[k] = totals.get(k, 0.0) + float(val.detach()) / steps
-        return {k: round(v, 4) for k, v in totals.items()}
+        return {"classifier": cls, "q": q, "value": v}
+
+    def _step(self, terms: dict[str, torch.Tensor], totals: dict[str, float], steps: int) -> None:
+        """One optimiser step on the sum of ``terms``; their running means go into ``totals``."""
+        loss = sum(terms.values(), torch.zeros(()))
+        self.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        self.opt.step()
+        self.model.update_targets(self.cfg.tau)
+        for k, val in terms.items():
+            totals[k] = totals.get(k, 0.0) + float(val.detach()) / steps
 
     def _update(self, steps: int) -> dict[str, float]:
         """J gradient steps of Eqs. 1-4 on minibatches of L-step windows from D."""
@@ -354,34 +374,14 @@ class Trainer:
             obs_t = torch.as_tensor(obs)
             a = self.space.normalize(torch.as_tensor(acts))
             if model.pixels:  # ember-no-vae: no VAE, no f_T; the heads see the pixels
-                vd = {"vae": torch.zeros(()), "dynamics": torch.zeros(())}
-                loss = torch.zeros(())
+                shared = {"vae": torch.zeros(()), "dynamics": torch.zeros(())}
                 z = to_input(obs_t.reshape(-1, *obs_t.shape[2:])).view(B, L + 1, -1, *obs_t.shape[-3:-1])
             else:
                 vd = losses.vae_dynamics_loss(model, obs_t, a, cfg.beta)
-                loss = vd["total"]
+                shared = {"vae": vd["vae"], "dynamics": vd["dynamics"]}
                 z = vd["mu"]  # (B, L + 1, z_dim), detached: the heads learn on the latent, not into it
-            feat = z.shape[2:]
-            z_neg = z.reshape(-1, *feat)
-            z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
-            cls = q = v = torch.zeros(())
-            for s in stages:
-                pos = self._examples[s]
-                idx = torch.randint(len(pos), (B,), generator=self.generator)
-                z_pos = model.encode(pos[idx])
-                cls = cls + losses.classifier_loss(model, s, z_pos, z_neg)
-                y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
-                q = q + losses.q_loss(model, s, z_t, a_t, y)
-                if not model.pixels:
-                    target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
-                    v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
-            loss = loss + cls + q + v
-            self.opt.zero_grad(set_to_none=True)
-            loss.backward()
-            self.opt.step()
-            model.update_targets(cfg.tau)
-            for k, val in {"vae": vd["vae"], "dynamics": vd["dynamics"], "classifier": cls, "q": q, "value": v}.items():
-                totals[k] = totals.get(k, 0.0) + float(val.detach()) / steps
+            heads = self._head_losses(stages, z, a, lambda s: model.encode(self._pick(self._examples[s])))
+            self._step({**shared, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
 
     def _checkpoint(self) -> None:
