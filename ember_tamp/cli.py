@@ -566,6 +566,15 @@ def _methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
     return chosen
 
 
+def _check_methods(model: Any, methods: list[str]) -> None:
+    """Refuse, before any trial runs, a learned method the weights have no networks for."""
+    from ember_tamp.learning.policy import check_method
+
+    for m in methods:
+        if m != "oracle":
+            check_method(model, "ember" if m == "ember-no-replan" else m)
+
+
 def _mpc(mode: str | None) -> dict[str, Any] | None:
     if mode is None:
         return None
@@ -644,12 +653,9 @@ def eval_skills(
     model = None
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.learning import checkpoint
-        from ember_tamp.learning.policy import check_method
 
         model = checkpoint.load(_weights(weights), spec.sha256)[0]
-        for m in chosen_methods:
-            if m != "oracle":
-                check_method(model, m)
+        _check_methods(model, chosen_methods)
     skills = load_skills()
     results: dict[str, dict[str, dict[str, int]]] = {}
     with Progress(console=err, transient=True) as bar:
@@ -693,7 +699,7 @@ def eval_tasks(
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
     from rich.progress import Progress
 
-    from ember_tamp.execution.tasks import TASK_METHODS, evaluate_tasks
+    from ember_tamp.execution.tasks import evaluate_tasks
     from ember_tamp.skillspec import load_skills
 
     _check_split(objects)
@@ -712,15 +718,11 @@ def eval_tasks(
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.grounding.grounder import Grounder
         from ember_tamp.grounding.registry import load_registry
-        from ember_tamp.learning.policy import check_method
         from ember_tamp.planning.domain import load_domain
 
         grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
         model = grounder.model
-        for m in chosen_methods:
-            if m != "oracle":
-                check_method(model, "ember" if m == "ember-no-replan" else m)
-    assert all(m in TASK_METHODS for m in chosen_methods)
+        _check_methods(model, chosen_methods)
     skills = load_skills()
     results: dict[str, dict[str, dict[str, Any]]] = {}
     with Progress(console=err, transient=True) as bar:

@@ -98,29 +98,27 @@ def test_executor_classes_need_a_name() -> None:
                 return None
 
 
-@pytest.fixture(scope="module")
-def tiny_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    cfg = LearnerConfig(z_dim=8, channels=(8, 16, 16, 16), hidden=32, head_layers=3)
+def _untrained(path: Path, cfg: LearnerConfig) -> Path:
+    """Untrained weights with a head for every stage of every skill."""
     model = EmberModel(cfg)
     for spec in SKILLS.values():
         for stage in skill_stages(spec, cfg):
             model.add_stage(stage)
-    path = tmp_path_factory.mktemp("w") / "tiny.safetensors"
     checkpoint.save(model, path, SPEC.sha256)
     return path
+
+
+@pytest.fixture(scope="module")
+def tiny_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    cfg = LearnerConfig(z_dim=8, channels=(8, 16, 16, 16), hidden=32, head_layers=3)
+    return _untrained(tmp_path_factory.mktemp("w") / "tiny.safetensors", cfg)
 
 
 @pytest.fixture(scope="module")
 def tiny_pixel_weights(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """ember-no-vae's weights: CNN heads on the pixels."""
     cfg = LearnerConfig(method="ember-no-vae", z_dim=8, channels=(4, 8, 8, 8), hidden=16, head_layers=3)
-    model = EmberModel(cfg)
-    for spec in SKILLS.values():
-        for stage in skill_stages(spec, cfg):
-            model.add_stage(stage)
-    path = tmp_path_factory.mktemp("w") / "tiny-no-vae.safetensors"
-    checkpoint.save(model, path, SPEC.sha256)
-    return path
+    return _untrained(tmp_path_factory.mktemp("w") / "tiny-no-vae.safetensors", cfg)
 
 
 @pytest.mark.parametrize("name", list(EXECUTORS))

@@ -185,21 +185,24 @@ def _examples(tmp_path: Path, skill: str) -> object:
     return spec
 
 
+class Stop(Exception):
+    """An interruption, as a crash or Ctrl-C would make one."""
+
+
+def stop_after_the_first_trajectory(event: dict[str, object]) -> None:
+    """A training observer that interrupts once a skill's first trajectory is in (not pretraining)."""
+    if event.get("trajectory") == 1 and "phase" not in event:
+        raise Stop
+
+
 def test_algorithm_1_end_to_end_and_resume(tmp_path: Path) -> None:
     spec = _examples(tmp_path, "close-right-drawer")
     domain = load_domain(DOMAIN)
     run = tmp_path / "run"
     trainer = Trainer(TINY, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
 
-    class Stop(Exception):
-        pass
-
-    def interrupt(event: dict[str, object]) -> None:
-        if event["trajectory"] == 1:
-            raise Stop
-
     with pytest.raises(Stop):
-        trainer.train([spec.name], on_event=interrupt)  # type: ignore[attr-defined]
+        trainer.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
     trainer.close()
     progress = json.loads((run / "progress.json").read_text())
     assert progress["close-right-drawer"]["trajectories"] == 1
@@ -293,15 +296,8 @@ def test_frozen_latent_schedule_pretrains_once_and_freezes_the_encoder(tmp_path:
     run = tmp_path / "run"
     trainer = Trainer(FROZEN, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
 
-    class Stop(Exception):
-        pass
-
-    def interrupt(event: dict[str, object]) -> None:
-        if event.get("trajectory") == 1 and "phase" not in event:
-            raise Stop
-
     with pytest.raises(Stop):
-        trainer.train([spec.name], on_event=interrupt)  # type: ignore[attr-defined]
+        trainer.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
     trainer.close()
     encoder = {k: v.clone() for k, v in trainer.model.f_enc.state_dict().items()}
     progress = json.loads((run / "progress.json").read_text())

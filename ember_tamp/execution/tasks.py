@@ -17,8 +17,6 @@ import numpy as np
 from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
 from ember_tamp.skillspec import SkillSpec
 
-TASK_METHODS = (*LEARNED_METHODS, "ember-no-replan", "oracle")
-
 
 def evaluate_tasks(
     domain: Path,
