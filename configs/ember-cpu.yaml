@@ -2,6 +2,8 @@
 # Paper values kept: H = 50 / 100, m0 = 150, m1 = 200, L = 5, gamma = 0.98, four cameras,
 # five-layer heads. Ours, for the CPU budget: the frozen-latent schedule, the fast MPC mode
 # while collecting, narrower heads (192), and a trajectory budget well under the paper's.
+# skill_negatives: half of each stage's Eq. 3 negatives come from its own skill's trajectories
+# (docs/learning.md says why).
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
@@ -15,3 +17,4 @@ mpc:
 min_trajectories: 20
 max_trajectories: 120
 reset_start: 0.5
+skill_negatives: 0.5

@@ -2,7 +2,16 @@
 
 The paper's person photographs 100-200 successes per stage. Here the simulator stands in: the
 skill's oracle runs from seeded starts (the skill's rows), and a frame becomes an example of a
-stage when that stage's ``when`` conditions hold (privileged sampling). Frames are the camera
+stage when that stage's ``when`` conditions hold (privileged sampling).
+
+A person photographs a success with the robot wherever it happens to be, not only in the pose
+where the skill ended. So after the oracle, the arm wanders with uniformly random moves of the
+robot's action box (the gripper kept as the oracle left it) for ``WANDER`` steps, and every
+frame in which the final stage still holds (the drawer still open, the object still held) is a
+candidate for that stage as well. Without this, the final-stage examples showed the arm only
+where the oracle left it, and the classifiers learned the arm's pose instead of the success
+(docs/results.md). Intermediate stages are about where the gripper is, so they keep the
+oracle's frames only. Frames are the camera
 observation tiled side by side, as ``ember-tamp render`` writes it, so a folder of a user's own
 photographs in that layout is read the same way.
 """
@@ -21,6 +30,7 @@ from sim import oracle, samplers, stages
 from sim.scene import DeskScene
 
 PER_EPISODE = 2  # at most this many frames of one stage from one episode, for variety
+WANDER = 30  # random-action steps after the oracle, for the final stage's examples
 
 
 def generate(
@@ -34,20 +44,26 @@ def generate(
 ) -> dict[str, int]:
     """Write ``count`` examples per stage of ``spec``; return how many each stage got."""
     rng = np.random.default_rng(seed)
-    frames: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
+    frames: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}  # (obs, source)
     episodes = 0
     limit = max_episodes if max_episodes is not None else 20 * count
     while any(len(v) < count for v in frames.values()) and episodes < limit:
         row = spec.rows[episodes % len(spec.rows)]
         start = samplers.sample_skill(scene, row, rng, split)
-        seen: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
+        seen: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}
 
-        def look(_: np.ndarray, seen: dict[str, list[np.ndarray]] = seen) -> None:
+        def look(_: np.ndarray, seen: dict[str, list[tuple[np.ndarray, str]]] = seen) -> None:
             for stage in spec.stages:
                 if len(frames[stage.name]) < count and stages.stage_holds(scene, stage.when):
-                    seen[stage.name].append(scene.render())
+                    seen[stage.name].append((scene.render(), "oracle"))
 
         oracle.run(scene, oracle.ORACLES[spec.action](scene, start.targets), 100, on_step=look)
+        final = spec.stages[-1]
+        for _ in range(WANDER if len(frames[final.name]) < count else 0):
+            scene.step(_wander_action(rng, scene.gripper))
+            if not stages.stage_holds(scene, final.when):
+                break
+            seen[final.name].append((scene.render(), "wander"))
         for name, candidates in seen.items():
             if candidates:
                 picks = rng.choice(len(candidates), size=min(PER_EPISODE, len(candidates)), replace=False)
@@ -62,11 +78,20 @@ def generate(
         for old in out.glob("*.png"):
             old.unlink()
         kept = frames[stage.name][:count]
-        for i, obs in enumerate(kept):
+        for i, (obs, _) in enumerate(kept):
             write_image(out / f"{i:04d}.png", tile(obs))
-        (out / "cameras.json").write_text(json.dumps({"cameras": list(scene.cameras), "split": split, "seed": seed}))
+        sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander")}
+        meta = {"cameras": list(scene.cameras), "split": split, "seed": seed, "sources": sources}
+        (out / "cameras.json").write_text(json.dumps(meta))
         counts[stage.name] = len(kept)
     return counts
+
+
+def _wander_action(rng: np.random.Generator, gripper: float) -> np.ndarray:
+    """A random move from the learner's action box (ActionSpace), the gripper kept as it is."""
+    translation = rng.uniform(-4.0, 4.0, size=3)
+    rotation = rng.uniform(-0.3, 0.3)
+    return np.array([*translation, rotation, gripper], np.float32)
 
 
 def load_examples(folder: Path, n_cameras: int) -> np.ndarray:

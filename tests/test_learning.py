@@ -60,6 +60,9 @@ def test_bad_config_is_bad_input(tmp_path: Path) -> None:
     path.write_text("mpc: {m0: -1}\n")
     with pytest.raises(BadInput, match=r"mpc\.m0"):
         LearnerConfig.load(path)
+    path.write_text("skill_negatives: 0.5\n")
+    with pytest.raises(BadInput, match="needs schedule: frozen-latent"):
+        LearnerConfig.load(path)
 
 
 def _toy_batch(b: int = 8) -> tuple[torch.Tensor, torch.Tensor]:
@@ -314,6 +317,35 @@ def test_frozen_latent_schedule_pretrains_once_and_freezes_the_encoder(tmp_path:
     assert len(EpisodeStore(run / "data")) == 2 + state["close-right-drawer"]["trajectories"]
     for k, v in resumed.model.f_enc.state_dict().items():  # frozen after the pretraining
         assert torch.equal(v, encoder[k]), k
+
+
+def test_skill_negatives_come_from_the_skills_own_trajectories(tmp_path: Path) -> None:
+    spec = _examples(tmp_path, "close-right-drawer")
+    cfg = FROZEN.model_copy(update={"skill_negatives": 0.5, "max_trajectories": 1, "min_trajectories": 1})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    T, L = 8, cfg.mpc.L
+    trainer.D.append(  # another skill's trajectory, black frames: its latents are told apart easily
+        Episode(
+            "other", np.zeros((T + 1, 2, 64, 64, 3), np.uint8), np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)
+        )
+    )
+    extras: list[torch.Tensor | None] = []
+    head_losses = trainer._head_losses
+
+    def spy(*args: object) -> dict[str, torch.Tensor]:
+        extras.append(args[4])  # type: ignore[arg-type]
+        return head_losses(*args)  # type: ignore[arg-type]
+
+    trainer._head_losses = spy  # type: ignore[method-assign]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    own = torch.cat([trainer._latent(e.index)[0] for e in trainer.D.entries if e.skill == spec.name])  # type: ignore[attr-defined]
+    foreign = trainer._latent(0)[0]
+    assert extras and all(x is not None for x in extras)
+    for x in extras:
+        assert x is not None and len(x) == cfg.batch_size * (L + 1)  # half of the negatives: as many as the windows'
+        assert torch.cdist(x, own).amin(dim=1).max() < 1e-5
+        assert torch.cdist(x, foreign).amin(dim=1).min() > 1e-3
 
 
 def test_shipped_weights_are_fp16_without_targets_and_act_the_same(tmp_path: Path) -> None:

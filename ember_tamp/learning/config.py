@@ -64,6 +64,13 @@ class LearnerConfig(BaseModel):
         description="probability that a training trajectory starts where the paper's reset motion leaves the arm "
         "(at the skill's site, sim/resets.py approach) instead of at home",
     )
+    skill_negatives: float = Field(
+        0.0,
+        ge=0.0,
+        lt=1.0,
+        description="share of each stage's Eq. 3 negatives drawn from the frames of that skill's own "
+        "trajectories in D rather than from all of D (ours; frozen-latent only; docs/learning.md)",
+    )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories
@@ -98,6 +105,8 @@ class LearnerConfig(BaseModel):
             ) from None
 
     def model_post_init(self, _: object) -> None:
+        if self.skill_negatives > 0 and self.schedule != "frozen-latent":
+            raise ValueError("skill_negatives needs schedule: frozen-latent (the joint schedule draws all of D)")
         if self.method not in METHODS:
             from ember_tamp.errors import closest
 

@@ -185,7 +185,7 @@ class Trainer:
             t0 = time.perf_counter()
             episode, believed, true = self._collect(spec, stages, state["trajectories"])
             self.D.append(episode)
-            metrics = self._update_latent(cfg.J, stages) if self.frozen else self._update(cfg.J)
+            metrics = self._update_latent(cfg.J, stages, spec.name) if self.frozen else self._update(cfg.J)
             state["trajectories"] += 1
             state["classifier"].append(bool(believed))
             state["truth"].append(bool(true))
@@ -303,13 +303,20 @@ class Trainer:
             if self.frozen:
                 self._z_examples[key] = self.model.encode(self._examples[key])
 
-    def _update_latent(self, steps: int, stages: list[str]) -> dict[str, float]:
-        """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D."""
+    def _update_latent(self, steps: int, stages: list[str], skill: str) -> dict[str, float]:
+        """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D.
+
+        With ``skill_negatives`` > 0, that share of the classifiers' negatives are frames of
+        this skill's own trajectories (its random-action ones included), the rest the windows'
+        frames from all of D.
+        """
         cfg, model = self.cfg, self.model
         L, B = cfg.mpc.L, cfg.batch_size
         usable = [e.index for e in self.D.entries if e.length >= L]
         if not usable:
             return {}
+        own = [e.index for e in self.D.entries if e.skill == skill and e.length > 0]
+        n_own = round(cfg.skill_negatives / (1 - cfg.skill_negatives) * B * (L + 1)) if own else 0
         totals: dict[str, float] = {}
         for _ in range(steps):
             zs, acts = [], []
@@ -321,7 +328,11 @@ class Trainer:
             z, a = torch.stack(zs), torch.stack(acts)  # (B, L + 1, z_dim), (B, L, 5)
             predicted = model.f_T.rollout(z[:, 0], a)
             dyn = (predicted - z[:, 1:]).pow(2).sum(dim=-1).mean()
-            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_examples[s]))
+            extra = None
+            if n_own:
+                frames = [self._latent(int(i))[0] for i in self.rng.choice(own, size=n_own)]
+                extra = torch.stack([f[int(self.rng.integers(len(f)))] for f in frames])
+            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_examples[s]), extra)
             self._step({"dynamics": dyn, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
 
@@ -330,16 +341,24 @@ class Trainer:
         return pool[torch.randint(len(pool), (self.cfg.batch_size,), generator=self.generator)]
 
     def _head_losses(
-        self, stages: list[str], z: torch.Tensor, a: torch.Tensor, positives: Callable[[str], torch.Tensor]
+        self,
+        stages: list[str],
+        z: torch.Tensor,
+        a: torch.Tensor,
+        positives: Callable[[str], torch.Tensor],
+        extra_negatives: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         """Eqs. 3-4 and the value head for ``stages`` on windows z (B, L + 1, ...) and actions (B, L, 5).
 
-        Negatives are every frame of the windows; ``positives(stage)`` gives a minibatch of that
-        stage's examples, in the heads' input space. Pixel heads (ember-no-vae) have no value head.
+        Negatives are every frame of the windows (and ``extra_negatives``, if given);
+        ``positives(stage)`` gives a minibatch of that stage's examples, in the heads' input
+        space. Pixel heads (ember-no-vae) have no value head.
         """
         cfg, model = self.cfg, self.model
         feat = z.shape[2:]
         z_neg = z.reshape(-1, *feat)
+        if extra_negatives is not None:
+            z_neg = torch.cat([z_neg, extra_negatives])
         z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
         cls = q = v = torch.zeros(())
         for s in stages:
