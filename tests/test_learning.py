@@ -348,6 +348,20 @@ def test_skill_negatives_come_from_the_skills_own_trajectories(tmp_path: Path) -
         assert torch.cdist(x, foreign).amin(dim=1).min() > 1e-3
 
 
+def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:
+    domain = load_domain(DOMAIN)
+    z = torch.zeros(4000, 8)
+    quiet = Trainer(FROZEN, tmp_path / "a", domain, {})
+    assert torch.equal(quiet._noisy(z), z)
+    noisy = Trainer(FROZEN.model_copy(update={"classifier_noise": 1.5}), tmp_path / "b", domain, {})
+    assert abs(float(noisy._noisy(z).std()) - 1.5) < 0.05
+    pixels = Trainer(
+        TINY.model_copy(update={"method": "ember-no-vae", "classifier_noise": 1.5}), tmp_path / "c", domain, {}
+    )
+    image = torch.rand(2, 6, 64, 64)
+    assert torch.equal(pixels._noisy(image), image)
+
+
 def test_shipped_weights_are_fp16_without_targets_and_act_the_same(tmp_path: Path) -> None:
     from safetensors import safe_open
 

@@ -71,6 +71,12 @@ class LearnerConfig(BaseModel):
         description="share of each stage's Eq. 3 negatives drawn from the frames of that skill's own "
         "trajectories in D rather than from all of D (ours; frozen-latent only; docs/learning.md)",
     )
+    classifier_noise: float = Field(
+        0.0,
+        ge=0.0,
+        description="std of Gaussian noise added to both sides' latents in Eq. 3 while training (ours; "
+        "0 = none; docs/learning.md)",
+    )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories

@@ -362,13 +362,19 @@ class Trainer:
         z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
         cls = q = v = torch.zeros(())
         for s in stages:
-            cls = cls + losses.classifier_loss(model, s, positives(s), z_neg)
+            cls = cls + losses.classifier_loss(model, s, self._noisy(positives(s)), self._noisy(z_neg))
             y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
                 target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
                 v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
         return {"classifier": cls, "q": q, "value": v}
+
+    def _noisy(self, z: torch.Tensor) -> torch.Tensor:
+        """Latents with Eq. 3's training noise (``classifier_noise``); pixels are left as they are."""
+        if self.cfg.classifier_noise == 0 or self.model.pixels:
+            return z
+        return z + self.cfg.classifier_noise * torch.randn(z.shape, generator=self.generator)
 
     def _step(self, terms: dict[str, torch.Tensor], totals: dict[str, float], steps: int) -> None:
         """One optimiser step on the sum of ``terms``; their running means go into ``totals``."""
