@@ -2,9 +2,6 @@
 # Paper values kept: H = 50 / 100, m0 = 150, m1 = 200, L = 5, gamma = 0.98, four cameras,
 # five-layer heads. Ours, for the CPU budget: the frozen-latent schedule, the fast MPC mode
 # while collecting, narrower heads (192), and a trajectory budget well under the paper's.
-# Against Eq. 3 memorising its 100 examples (docs/learning.md says why, for both):
-# skill_negatives, half of each stage's negatives from its own skill's trajectories, and
-# classifier_noise, Gaussian noise on both sides' latents while the classifiers train.
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
@@ -18,5 +15,3 @@ mpc:
 min_trajectories: 20
 max_trajectories: 120
 reset_start: 0.5
-skill_negatives: 0.5
-classifier_noise: 1.5

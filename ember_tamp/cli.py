@@ -499,6 +499,15 @@ def examples(
         Path | None, typer.Option("--out", help="Folder for the stage folders (default skills/<name>/examples).")
     ] = None,
     skills: SkillsOpt = Path("skills"),
+    wander: Annotated[
+        int,
+        typer.Option(
+            "--wander",
+            min=0,
+            help="After the oracle, up to this many random arm moves whose frames, while the success holds, "
+            "are final-stage examples too (0: the oracle's frames only, as for the shipped weights).",
+        ),
+    ] = 0,
     as_json: JsonOpt = False,
 ) -> None:
     """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
@@ -526,7 +535,7 @@ def examples(
             for name, n in counts.items():
                 bar.update(tasks[name], completed=n)
 
-        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show)
+        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show, wander=wander)
     dirs = {s.name: str(spec.examples_dir(s.name)) for s in spec.stages}
     if as_json:
         print(json.dumps({"skill": spec.name, "examples": counts, "folders": dirs}))

@@ -4,14 +4,14 @@ The paper's person photographs 100-200 successes per stage. Here the simulator s
 skill's oracle runs from seeded starts (the skill's rows), and a frame becomes an example of a
 stage when that stage's ``when`` conditions hold (privileged sampling).
 
-A person photographs a success with the robot wherever it happens to be, not only in the pose
-where the skill ended. So after the oracle, the arm wanders with uniformly random moves of the
-robot's action box (the gripper kept as the oracle left it) for ``WANDER`` steps, and every
-frame in which the final stage still holds (the drawer still open, the object still held) is a
-candidate for that stage as well. Without this, the final-stage examples showed the arm only
-where the oracle left it, and the classifiers learned the arm's pose instead of the success
-(docs/results.md). Intermediate stages are about where the gripper is, so they keep the
-oracle's frames only. Frames are the camera
+With ``wander`` > 0 the final stage's examples also show the arm elsewhere: a person
+photographs a success with the robot wherever it happens to be, not only in the pose where the
+skill ended. After the oracle, the arm then makes up to ``wander`` uniformly random moves of
+the robot's action box (the gripper kept as the oracle left it), and every frame in which the
+final stage still holds (the drawer still shut, the object still held) is a candidate for that
+stage as well. Intermediate stages are about where the gripper is, so they keep the oracle's
+frames only. The shipped weights were trained on examples without it (``wander`` = 0); the
+second training of docs/results.md used 30. Frames are the camera
 observation tiled side by side, as ``ember-tamp render`` writes it, so a folder of a user's own
 photographs in that layout is read the same way.
 """
@@ -30,7 +30,6 @@ from sim import oracle, samplers, stages
 from sim.scene import DeskScene
 
 PER_EPISODE = 2  # at most this many frames of one stage from one episode, for variety
-WANDER = 30  # random-action steps after the oracle, for the final stage's examples
 
 
 def generate(
@@ -41,6 +40,7 @@ def generate(
     seed: int = 0,
     progress: Callable[[dict[str, int]], None] | None = None,
     max_episodes: int | None = None,
+    wander: int = 0,
 ) -> dict[str, int]:
     """Write ``count`` examples per stage of ``spec``; return how many each stage got."""
     rng = np.random.default_rng(seed)
@@ -59,7 +59,7 @@ def generate(
 
         oracle.run(scene, oracle.ORACLES[spec.action](scene, start.targets), 100, on_step=look)
         final = spec.stages[-1]
-        for _ in range(WANDER if len(frames[final.name]) < count else 0):
+        for _ in range(wander if len(frames[final.name]) < count else 0):
             scene.step(_wander_action(rng, scene.gripper))
             if not stages.stage_holds(scene, final.when):
                 break
@@ -81,7 +81,7 @@ def generate(
         for i, (obs, _) in enumerate(kept):
             write_image(out / f"{i:04d}.png", tile(obs))
         sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander")}
-        meta = {"cameras": list(scene.cameras), "split": split, "seed": seed, "sources": sources}
+        meta = {"cameras": list(scene.cameras), "split": split, "seed": seed, "wander": wander, "sources": sources}
         (out / "cameras.json").write_text(json.dumps(meta))
         counts[stage.name] = len(kept)
     return counts

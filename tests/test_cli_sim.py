@@ -70,8 +70,16 @@ def test_examples(tmp_path: Path) -> None:
         files = sorted((tmp_path / stage).glob("*.png"))
         assert len(files) == 3
         assert read_frame(files[0], 4)[0].shape == (4, 64, 64, 3)
-    # The final stage's examples include frames of the arm wandering after the success (the
-    # drawer still shut); the gripper-pose stage keeps the oracle's frames only.
+        assert json.loads((tmp_path / stage / "cameras.json").read_text())["sources"] == {"oracle": 3, "wander": 0}
+
+
+def test_examples_wander(tmp_path: Path) -> None:
+    """With --wander the final stage's examples include frames of the arm moving on after the
+    success (the drawer still shut); the gripper-pose stage keeps the oracle's frames only."""
+    code, _, stderr = invoke(
+        "examples", "--skill", "close-right-drawer", "--count", "3", "--wander", "30", "--out", str(tmp_path)
+    )
+    assert code == 0, stderr
     sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
     assert sources["at-handle"] == {"oracle": 3, "wander": 0}
     assert sources["closed"]["wander"] > 0 and sum(sources["closed"].values()) == 3
