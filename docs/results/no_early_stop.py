@@ -1,0 +1,61 @@
+"""Table 1 rows with the success detector switched off: does the Q-function reach the goal at all.
+
+Run from the repository root::
+
+    python docs/results/no_early_stop.py WEIGHTS [TRIALS]
+
+Each row's learned skill (fast MPC, the eval's seeded starts on test objects) runs its full 100
+steps, never stopped by its own classifier; success is judged by the simulator at the end. This
+separates what the Q-functions learned from what the final-stage classifiers detect (in `eval
+skills` a skill stops at the first frame its classifier calls a success).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ember_tamp.evaluation import judge_skill
+from ember_tamp.learning import checkpoint
+from ember_tamp.learning.models import ActionSpace
+from ember_tamp.learning.policy import EmberPolicy
+from ember_tamp.learning.trainer import skill_stages
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import load_skills
+from sim import samplers
+from sim.scene import DeskScene
+
+ROWS = (
+    "place-on-desk",
+    "place-in-cabinet",
+    "place-in-left-drawer",
+    "place-in-right-drawer",
+    "close-left-drawer",
+    "close-right-drawer",
+)
+
+
+def main(weights: Path, trials: int) -> None:
+    torch.set_num_threads(1)
+    model = checkpoint.load(weights)[0]
+    skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        for row in ROWS:
+            index, wins = samplers.SKILL_ROWS.index(row), 0
+            stages = skill_stages(skills[row], model.cfg)
+            for i in range(trials):
+                start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), "test")
+                seed = int(np.random.default_rng([0, index, i]).integers(2**31))
+                policy = EmberPolicy(model, stages, model.cfg, ActionSpace(), seed=seed)
+                for _ in range(model.cfg.H_test):
+                    scene.step(policy.act(scene.render()))
+                assert start.action is not None
+                wins += judge_skill(domain, start.action, start.targets, scene)
+            print(f"{row}: {wins}/{trials}", flush=True)
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]), int(sys.argv[2]) if len(sys.argv) > 2 else 5)
