@@ -11,9 +11,10 @@ the robot's action box (the gripper kept as the oracle left it), and every frame
 final stage still holds (the drawer still shut, the object still held) is a candidate for that
 stage as well. Intermediate stages are about where the gripper is, so they keep the oracle's
 frames only. The shipped weights were trained on examples without it (``wander`` = 0); the
-second training of docs/results.md used 30. Frames are the camera
-observation tiled side by side, as ``ember-tamp render`` writes it, so a folder of a user's own
-photographs in that layout is read the same way.
+second training of docs/results.md used 30.
+
+Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
+folder of a user's own photographs in that layout is read the same way.
 """
 
 from __future__ import annotations
@@ -60,7 +61,7 @@ def generate(
         oracle.run(scene, oracle.ORACLES[spec.action](scene, start.targets), 100, on_step=look)
         final = spec.stages[-1]
         for _ in range(wander if len(frames[final.name]) < count else 0):
-            scene.step(_wander_action(rng, scene.gripper))
+            scene.step(_wander_action(rng, scene))
             if not stages.stage_holds(scene, final.when):
                 break
             seen[final.name].append((scene.render(), "wander"))
@@ -87,11 +88,12 @@ def generate(
     return counts
 
 
-def _wander_action(rng: np.random.Generator, gripper: float) -> np.ndarray:
-    """A random move from the learner's action box (ActionSpace), the gripper kept as it is."""
-    translation = rng.uniform(-4.0, 4.0, size=3)
-    rotation = rng.uniform(-0.3, 0.3)
-    return np.array([*translation, rotation, gripper], np.float32)
+def _wander_action(rng: np.random.Generator, scene: DeskScene) -> np.ndarray:
+    """A uniformly random move within the scene's per-step bounds, the gripper kept as it is."""
+    r = scene.cfg.robot
+    translation = rng.uniform(-r.max_translation_cm, r.max_translation_cm, size=3)
+    rotation = rng.uniform(-r.max_rotation, r.max_rotation)
+    return np.array([*translation, rotation, scene.gripper], np.float32)
 
 
 def load_examples(folder: Path, n_cameras: int) -> np.ndarray:
