@@ -7,7 +7,8 @@ Run from the repository root::
 Each row's learned skill (fast MPC, the eval's seeded starts on test objects) runs its full 100
 steps, never stopped by its own classifier; success is judged by the simulator at the end. This
 separates what the Q-functions learned from what the final-stage classifiers detect (in `eval
-skills` a skill stops at the first frame its classifier calls a success).
+skills` a skill stops at the first frame its classifier calls a success). Beside each row it
+prints, per trial, the step at which that first belief came (``-`` for never).
 """
 
 from __future__ import annotations
@@ -44,17 +45,22 @@ def main(weights: Path, trials: int) -> None:
     skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for row in ROWS:
-            index, wins = samplers.SKILL_ROWS.index(row), 0
+            index, wins, believed = samplers.SKILL_ROWS.index(row), 0, []
             stages = skill_stages(skills[row], model.cfg)
             for i in range(trials):
                 start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), "test")
                 seed = int(np.random.default_rng([0, index, i]).integers(2**31))
                 policy = EmberPolicy(model, stages, model.cfg, ActionSpace(), seed=seed)
-                for _ in range(model.cfg.H_test):
-                    scene.step(policy.act(scene.render()))
+                first: int | None = None
+                for t in range(model.cfg.H_test):
+                    action = policy.act(scene.render())
+                    if first is None and policy.succeeded:
+                        first = t
+                    scene.step(action)
+                believed.append("-" if first is None else str(first))
                 assert start.action is not None
                 wins += judge_skill(domain, start.action, start.targets, scene)
-            print(f"{row}: {wins}/{trials}", flush=True)
+            print(f"{row}: {wins}/{trials}; first believed success at step {', '.join(believed)}", flush=True)
 
 
 if __name__ == "__main__":
