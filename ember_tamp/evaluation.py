@@ -116,7 +116,7 @@ def evaluate_skills(
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 else:
                     assert skills is not None
-                    _run_learned(scene, model, skills[row.split("/")[0]], executor, max_steps, [seed, index, i], mpc)
+                    run_learned(scene, model, skills[row.split("/")[0]], executor, max_steps, [seed, index, i], mpc)
                 wins += judge_skill(domain, start.action, start.targets, scene)
                 if progress is not None:
                     progress(row, i + 1, wins)
@@ -124,10 +124,22 @@ def evaluate_skills(
     return results
 
 
-def _run_learned(
-    scene: Any, model: Any, spec: Any, method: str, max_steps: int, seed: list[int], mpc: dict[str, Any] | None
-) -> int:
-    """One learned skill from pixels: act until its last-stage classifier fires; the steps used."""
+def run_learned(
+    scene: Any,
+    model: Any,
+    spec: Any,
+    method: str,
+    max_steps: int,
+    seed: list[int],
+    mpc: dict[str, Any] | None,
+    stop_when_believed: bool = True,
+) -> int | None:
+    """One learned skill from pixels, for up to ``max_steps``; the step of its first believed success.
+
+    The skill stops when its last-stage classifier fires (Table 1's protocol), unless
+    ``stop_when_believed`` is False (docs/results/no_early_stop.py). Returns that step, or None
+    if the classifier never fired.
+    """
     import numpy as np
 
     from ember_tamp.learning.models import ActionSpace
@@ -142,9 +154,12 @@ def _run_learned(
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
     policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=int(np.random.default_rng(seed).integers(2**31)))
+    first: int | None = None
     for t in range(max_steps):
         z = policy.observe(scene.render())
-        if policy.succeeded:
-            return t
+        if policy.succeeded and first is None:
+            first = t
+            if stop_when_believed:
+                break
         scene.step(policy.choose(z))
-    return max_steps
+    return first

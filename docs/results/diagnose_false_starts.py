@@ -22,18 +22,20 @@ import torch
 
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.dataset import EpisodeStore
+from ember_tamp.learning.trainer import skill_stages
+from ember_tamp.skillspec import load_skills
 
 
 def main(run: Path) -> None:
     torch.set_num_threads(1)
     model, _ = checkpoint.load(run / "model.safetensors")
     store = EpisodeStore(run / "data")
-    final = {s.split("/")[0]: s for s in model.stages}  # stages are added in order: the last wins
+    final = {name: skill_stages(spec, model.cfg)[-1] for name, spec in load_skills().items()}
     pretrain = json.loads((run / "progress.json").read_text())["_pretrain"]
     first = sum(pretrain["trajectories"].values())
     rows: dict[str, dict[str, list[float]]] = {}
     for e in store.entries[first:]:
-        info = json.loads((store.root / f"{e.index:06d}" / "truth.json").read_text())["info"]
+        info = store.record(e.index)["info"]
         obs = np.array(store.obs(e.index))[[0, 1, 2, -1]]
         p = model.success_prob(model.encode(obs), final[e.skill]).numpy()
         r = rows.setdefault(e.skill, {"start": [], "success, last frame": [], "failure, last frame": []})

@@ -15,7 +15,6 @@ with the drawer truly shut (``own+``) or open (``own-``), and on other skills' f
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -38,7 +37,7 @@ def main(run: Path) -> None:
     rng = np.random.default_rng(0)
     latents, own, shut = [], [], []
     for e in store.entries:
-        truth = json.loads((store.root / f"{e.index:06d}" / "truth.json").read_text())["truth"]
+        truth = store.record(e.index)["truth"]
         picks = rng.choice(e.length + 1, size=8, replace=False)
         latents.append(model.encode(np.array(store.obs(e.index))[picks]))
         own += [e.skill == SKILL] * 8

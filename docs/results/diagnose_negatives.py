@@ -14,7 +14,6 @@ frames where the drawer is truly closed and the false-positive rate on frames wh
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -39,7 +38,7 @@ def main(run: Path) -> None:
     rng = np.random.default_rng(0)
     latents, closed = [], []
     for e in store.entries:
-        truth = json.loads((store.root / f"{e.index:06d}" / "truth.json").read_text())["truth"]
+        truth = store.record(e.index)["truth"]
         picks = rng.choice(e.length + 1, size=8, replace=False)
         latents.append(model.encode(np.array(store.obs(e.index))[picks]))
         closed += [ATOM not in truth[i] for i in picks]
@@ -61,7 +60,7 @@ def main(run: Path) -> None:
                 + F.binary_cross_entropy_with_logits(head(neg), torch.zeros(192))
             )
             opt.zero_grad()
-            loss.backward()
+            loss.backward()  # type: ignore[no-untyped-call]
             opt.step()
         with torch.no_grad():
             fires = torch.sigmoid(head(z[test])) > 0.5

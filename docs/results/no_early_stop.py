@@ -19,11 +19,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill
+from ember_tamp.evaluation import judge_skill, run_learned
 from ember_tamp.learning import checkpoint
-from ember_tamp.learning.models import ActionSpace
-from ember_tamp.learning.policy import EmberPolicy
-from ember_tamp.learning.trainer import skill_stages
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 from sim import samplers
@@ -46,17 +43,11 @@ def main(weights: Path, trials: int) -> None:
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for row in ROWS:
             index, wins, believed = samplers.SKILL_ROWS.index(row), 0, []
-            stages = skill_stages(skills[row], model.cfg)
-            for i in range(trials):
+            for i in range(trials):  # the starts and policy seeds of `eval skills --seed 0`
                 start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), "test")
-                seed = int(np.random.default_rng([0, index, i]).integers(2**31))
-                policy = EmberPolicy(model, stages, model.cfg, ActionSpace(), seed=seed)
-                first: int | None = None
-                for t in range(model.cfg.H_test):
-                    action = policy.act(scene.render())
-                    if first is None and policy.succeeded:
-                        first = t
-                    scene.step(action)
+                first = run_learned(
+                    scene, model, skills[row], "ember", model.cfg.H_test, [0, index, i], None, stop_when_believed=False
+                )
                 believed.append("-" if first is None else str(first))
                 assert start.action is not None
                 wins += judge_skill(domain, start.action, start.targets, scene)

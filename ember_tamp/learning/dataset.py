@@ -125,6 +125,14 @@ class EpisodeStore:
                 self._steps[index] = {"actions": z["actions"], "stages": z["stages"]}
         return self._steps[index]
 
+    def record(self, index: int) -> dict[str, Any]:
+        """An episode's privileged record: ``truth`` (the true atoms per frame) and ``info``.
+
+        For evaluation and diagnosis only; the learner never reads it.
+        """
+        record: dict[str, Any] = json.loads((self._dir(index) / "truth.json").read_text())
+        return record
+
     def sample_windows(self, batch: int, L: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         """B windows of L steps: obs (B, L + 1, ...) uint8 and actions (B, L, 5)."""
         usable = [e for e in self.entries if e.length >= L]
