@@ -3,7 +3,7 @@
 # skill_negatives, half of each stage's negatives from its own skill's trajectories, and
 # classifier_noise, Gaussian noise on both sides' latents while the classifiers train. Its
 # examples were rendered with `ember-tamp examples --skill NAME --count 100 --wander 30`.
-# Measured: classifier recall and grounding F1 up, precision down, Table 1 down (3/340 against
+# Measured: classifier recall and grounding F1 (eight of ten atoms) up, precision down, Table 1 down (3/340 against
 # the shipped weights' 25/340), so its weights were not shipped.
 schedule: frozen-latent
 pretrain_trajectories: 16
