@@ -508,6 +508,15 @@ def examples(
             "are final-stage examples too (0: the oracle's frames only, as for the shipped weights).",
         ),
     ] = 0,
+    scatter: Annotated[
+        int,
+        typer.Option(
+            "--scatter",
+            min=0,
+            help="Up to this many final-stage examples photographed in states the robot visits while it learns "
+            "(random actions from any skill's start) instead of at the end of the skill (docs/sim.md).",
+        ),
+    ] = 0,
     as_json: JsonOpt = False,
 ) -> None:
     """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
@@ -535,7 +544,7 @@ def examples(
             for name, n in counts.items():
                 bar.update(tasks[name], completed=n)
 
-        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show, wander=wander)
+        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show, wander=wander, scatter=scatter)
     dirs = {s.name: str(spec.examples_dir(s.name)) for s in spec.stages}
     if as_json:
         print(json.dumps({"skill": spec.name, "examples": counts, "folders": dirs}))
@@ -834,6 +843,14 @@ def train(
         "runs/ember"
     ),
     fresh: Annotated[bool, typer.Option("--fresh", help="Start over instead of resuming the run directory.")] = False,
+    pretrained_from: Annotated[
+        Path | None,
+        typer.Option(
+            "--pretrained-from",
+            help="Start a new frozen-latent run from this run's finished pretraining (its random-action "
+            "data and shared model); the skills' heads start fresh.",
+        ),
+    ] = None,
     objects: ObjectsOpt = "train",
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = Path("skills"),
@@ -845,7 +862,7 @@ def train(
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ember_tamp.learning.config import LearnerConfig
-    from ember_tamp.learning.trainer import Trainer
+    from ember_tamp.learning.trainer import Trainer, adopt_pretraining
     from ember_tamp.planning.domain import load_domain
     from ember_tamp.skillspec import find_skill, load_skills
 
@@ -857,7 +874,11 @@ def train(
     names = list(skills) if all_skills else [find_skill(skill or "", paths.resolve(skills_dir)).name]
     if fresh and run_dir.exists():
         shutil.rmtree(run_dir)
-    trainer = Trainer(cfg, run_dir, load_domain(paths.resolve(domain)), skills, split=objects)
+    domain_spec = load_domain(paths.resolve(domain))
+    if pretrained_from is not None and not (run_dir / "progress.json").exists():
+        copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec)
+        err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
+    trainer = Trainer(cfg, run_dir, domain_spec, skills, split=objects)
     for problem in trainer.D.problems:
         err.print(f"[yellow]dataset:[/] {problem}")
     columns = (

@@ -13,6 +13,14 @@ stage as well. Intermediate stages are about where the gripper is, so they keep 
 frames only. The shipped weights were trained on examples without it (``wander`` = 0); the
 second training of docs/results.md used 30.
 
+With ``scatter`` > 0, up to that many of the final stage's examples are photographed in the
+states the robot itself visits while it learns rather than at the end of a skill: each comes
+from the start of a skill row drawn at random from all of them (as D pools every skill), after
+up to 50 uniformly random actions (the gripper too, as in the random-action data), whenever the
+final stage's conditions hold there (at most two from one roll-out, at most ``20 · scatter``
+roll-outs). The oracle's frames fill the rest. A stage whose success random motion seldom
+reaches (an object held) gets few such frames and keeps the oracle's.
+
 Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
 folder of a user's own photographs in that layout is read the same way.
 """
@@ -42,10 +50,14 @@ def generate(
     progress: Callable[[dict[str, int]], None] | None = None,
     max_episodes: int | None = None,
     wander: int = 0,
+    scatter: int = 0,
 ) -> dict[str, int]:
     """Write ``count`` examples per stage of ``spec``; return how many each stage got."""
     rng = np.random.default_rng(seed)
     frames: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}  # (obs, source)
+    final = spec.stages[-1]
+    if scatter:
+        frames[final.name] = _scattered(spec, min(scatter, count), scene, split, np.random.default_rng([seed, 1]))
     episodes = 0
     limit = max_episodes if max_episodes is not None else 20 * count
     while any(len(v) < count for v in frames.values()) and episodes < limit:
@@ -59,7 +71,6 @@ def generate(
                     seen[stage.name].append((scene.render(), "oracle"))
 
         oracle.run(scene, oracle.ORACLES[spec.action](scene, start.targets), 100, on_step=look)
-        final = spec.stages[-1]
         for _ in range(wander if len(frames[final.name]) < count else 0):
             scene.step(_wander_action(rng, scene))
             if not stages.stage_holds(scene, final.when):
@@ -81,11 +92,42 @@ def generate(
         kept = frames[stage.name][:count]
         for i, (obs, _) in enumerate(kept):
             write_image(out / f"{i:04d}.png", tile(obs))
-        sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander")}
-        meta = {"cameras": list(scene.cameras), "split": split, "seed": seed, "wander": wander, "sources": sources}
+        sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander", "scatter")}
+        meta = {
+            "cameras": list(scene.cameras),
+            "split": split,
+            "seed": seed,
+            "wander": wander,
+            "scatter": scatter,
+            "sources": sources,
+        }
         (out / "cameras.json").write_text(json.dumps(meta))
         counts[stage.name] = len(kept)
     return counts
+
+
+def _scattered(
+    spec: SkillSpec, n: int, scene: DeskScene, split: str, rng: np.random.Generator
+) -> list[tuple[np.ndarray, str]]:
+    """Up to ``n`` frames, from random-action roll-outs of any skill's start, where the final stage holds."""
+    final = spec.stages[-1]
+    out: list[tuple[np.ndarray, str]] = []
+    for _ in range(20 * n):
+        if len(out) >= n:
+            break
+        row = samplers.SKILL_ROWS[int(rng.integers(len(samplers.SKILL_ROWS)))]
+        samplers.sample_skill(scene, row, rng, split)
+        candidates = []
+        for _ in range(int(rng.integers(1, 51))):
+            action = _wander_action(rng, scene)
+            action[4] = float(rng.integers(2))  # the random-action data's gripper: open or closed at random
+            scene.step(action)
+            if stages.stage_holds(scene, final.when):
+                candidates.append(scene.render())
+        if candidates:
+            picks = rng.choice(len(candidates), size=min(PER_EPISODE, len(candidates), n - len(out)), replace=False)
+            out.extend((candidates[int(i)], "scatter") for i in sorted(picks))
+    return out
 
 
 def _wander_action(rng: np.random.Generator, scene: DeskScene) -> np.ndarray:

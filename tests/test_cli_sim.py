@@ -70,7 +70,8 @@ def test_examples(tmp_path: Path) -> None:
         files = sorted((tmp_path / stage).glob("*.png"))
         assert len(files) == 3
         assert read_frame(files[0], 4)[0].shape == (4, 64, 64, 3)
-        assert json.loads((tmp_path / stage / "cameras.json").read_text())["sources"] == {"oracle": 3, "wander": 0}
+        meta = json.loads((tmp_path / stage / "cameras.json").read_text())
+        assert meta["sources"] == {"oracle": 3, "wander": 0, "scatter": 0}
 
 
 def test_examples_wander(tmp_path: Path) -> None:
@@ -81,8 +82,20 @@ def test_examples_wander(tmp_path: Path) -> None:
     )
     assert code == 0, stderr
     sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
-    assert sources["at-handle"] == {"oracle": 3, "wander": 0}
+    assert sources["at-handle"] == {"oracle": 3, "wander": 0, "scatter": 0}
     assert sources["closed"]["wander"] > 0 and sum(sources["closed"].values()) == 3
+
+
+def test_examples_scatter(tmp_path: Path) -> None:
+    """With --scatter part of the final stage's examples are photographed in the states random
+    actions reach from any skill's start (where the success holds), the rest the oracle's."""
+    code, _, stderr = invoke(
+        "examples", "--skill", "close-right-drawer", "--count", "4", "--scatter", "2", "--out", str(tmp_path)
+    )
+    assert code == 0, stderr
+    sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
+    assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0}
+    assert sources["closed"] == {"oracle": 2, "wander": 0, "scatter": 2}
 
 
 def test_examples_unknown_skill() -> None:

@@ -416,3 +416,86 @@ def test_the_shipped_weights_hold_every_stage_for_this_domain() -> None:
     assert wanted <= set(model.stages)
     assert set(meta["training"]) >= {spec for spec in load_skills()}, "the training record of every skill"
     assert model.cfg == LearnerConfig.load(paths.ROOT / "configs" / "ember-cpu.yaml"), "the committed configuration"
+
+
+def _fit_toy(prior: float, steps: int = 400) -> torch.Tensor:
+    """A 1-D classifier of examples N(2, 0.5) against unlabelled data, 80 % of it examples-like."""
+    g = torch.Generator().manual_seed(0)
+    head = torch.nn.Sequential(torch.nn.Linear(1, 16), torch.nn.ELU(), torch.nn.Linear(16, 1))
+    opt = torch.optim.Adam(head.parameters(), 1e-2)
+    for _ in range(steps):
+        pos = 2 + 0.5 * torch.randn(64, 1, generator=g)
+        is_pos = torch.rand(256, 1, generator=g) < 0.8
+        noise = 0.5 * torch.randn(256, 1, generator=g)
+        unl = torch.where(is_pos, 2 + noise, -2 + noise)
+        loss = losses.classifier_head_loss(lambda x: head(x).squeeze(-1), pos, unl, prior)
+        opt.zero_grad()
+        loss.backward()  # type: ignore[no-untyped-call]
+        opt.step()
+    with torch.no_grad():
+        return torch.sigmoid(head(torch.tensor([[2.0], [-2.0]])).squeeze(-1))
+
+
+def test_eq3_with_a_prior_reads_d_as_unlabelled() -> None:
+    """At prior 0 the loss is the balanced Eq. 3; with the true prior (nnPU) the frames of D that
+    look like the examples are no longer pushed towards 'not a success'."""
+    z_pos, z_neg = torch.randn(5, 3), torch.randn(7, 3)
+    head = torch.nn.Linear(3, 1)
+
+    def f(x: torch.Tensor) -> torch.Tensor:
+        return head(x).squeeze(-1)
+
+    bce = torch.nn.functional.binary_cross_entropy_with_logits
+    eq3 = 0.5 * (bce(f(z_pos), torch.ones(5)) + bce(f(z_neg), torch.zeros(7)))
+    assert torch.allclose(losses.classifier_head_loss(f, z_pos, z_neg), eq3)
+    assert torch.allclose(losses.classifier_head_loss(f, z_pos, z_neg, 0.0), eq3)
+    # D made only of example-like frames: the negatives' risk estimate is below zero, and the
+    # loss is its (non-negative) magnitude, as nnPU prescribes.
+    with torch.no_grad():
+        assert float(losses.classifier_head_loss(f, z_pos, z_pos, 0.9)) >= 0
+    p_eq3, p_pu = _fit_toy(0.0), _fit_toy(0.8)
+    assert p_eq3[0] < 0.7, "Eq. 3 calls 80 % of D's example-like frames negatives: a weak success"
+    assert p_pu[0] > 0.8 and p_pu[1] < 0.1
+    assert p_eq3[1] < 0.1
+
+
+def test_classifier_priors_are_checked(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="a share of D"):
+        LearnerConfig(classifier_priors={"close-right-drawer/closed": 1.0})
+    spec = find_skill("close-right-drawer")
+    cfg = TINY.model_copy(update={"classifier_priors": {"close-right-drawer/close": 0.8}})
+    with pytest.raises(BadInput, match="did you mean 'close-right-drawer/closed'"):
+        Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})
+
+
+def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    source = Trainer(FROZEN, tmp_path / "source", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    with pytest.raises(Stop):
+        source.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
+    source.close()
+    cfg = FROZEN.model_copy(update={"classifier_priors": {"close-right-drawer/closed": 0.8}})
+    with pytest.raises(BadInput, match="z_dim"):
+        adopt_pretraining(tmp_path / "source", tmp_path / "other", cfg.model_copy(update={"z_dim": 4}), domain)
+    with pytest.raises(BadInput, match="not a run directory"):
+        adopt_pretraining(tmp_path / "nowhere", tmp_path / "other", cfg, domain)
+
+    run = tmp_path / "run"
+    assert adopt_pretraining(tmp_path / "source", run, cfg, domain) == 2
+    with pytest.raises(BadInput, match="has begun"):
+        adopt_pretraining(tmp_path / "source", run, cfg, domain)
+    copied, original = EpisodeStore(run / "data"), EpisodeStore(tmp_path / "source" / "data")
+    assert len(copied) == 2, "the random-action episodes only, not the source's skill trajectory"
+    assert np.array_equal(np.asarray(copied.obs(1)), np.asarray(original.obs(1)))
+    trainer = Trainer(cfg, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    assert trainer.model.stages == []
+    for k, v in trainer.model.f_enc.state_dict().items():
+        assert torch.equal(v, source.model.f_enc.state_dict()[k]), k
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    state = json.loads((run / "progress.json").read_text())
+    assert state["_pretrain"]["updates"] == 3, "the adopted pretraining is not repeated"
+    assert state["close-right-drawer"]["done"]

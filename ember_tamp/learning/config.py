@@ -77,6 +77,12 @@ class LearnerConfig(BaseModel):
         description="std of Gaussian noise added to both sides' latents in Eq. 3 while training (ours; "
         "0 = none; docs/learning.md)",
     )
+    classifier_priors: dict[str, float] = Field(
+        default_factory=dict,
+        description="per stage '<skill>/<stage>': roughly the share of the robot's frames in which the stage "
+        "holds; Eq. 3 then reads D as unlabelled rather than negative (nnPU; ours; docs/learning.md). "
+        "A stage not named keeps the paper's Eq. 3",
+    )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories
@@ -111,6 +117,9 @@ class LearnerConfig(BaseModel):
             ) from None
 
     def model_post_init(self, _: object) -> None:
+        for stage, prior in self.classifier_priors.items():
+            if not 0.0 <= prior < 1.0:
+                raise ValueError(f"classifier_priors[{stage!r}] = {prior}: a share of D, from 0 up to (not) 1")
         if self.skill_negatives > 0 and self.schedule != "frozen-latent":
             raise ValueError("skill_negatives needs schedule: frozen-latent (the joint schedule draws all of D)")
         if self.method not in METHODS:

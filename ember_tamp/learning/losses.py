@@ -48,17 +48,40 @@ def vae_dynamics_loss(
     }
 
 
-def classifier_loss(model: EmberModel, stage: str, z_pos: torch.Tensor, z_neg: torch.Tensor) -> torch.Tensor:
+def classifier_loss(
+    model: EmberModel, stage: str, z_pos: torch.Tensor, z_neg: torch.Tensor, prior: float = 0.0
+) -> torch.Tensor:
+    """Eq. 3 for stage ``stage``'s head; see :func:`classifier_head_loss`."""
+    return classifier_head_loss(model.R(stage), z_pos, z_neg, prior)
+
+
+def classifier_head_loss(
+    head: torch.nn.Module, z_pos: torch.Tensor, z_neg: torch.Tensor, prior: float = 0.0
+) -> torch.Tensor:
     """Eq. 3: example images (positives) against robot-collected images (negatives).
 
     The two sides are weighted equally, however many of each the minibatch holds, so that the
     classifier's 0.5 means "as likely an example as the robot's own frame" (ours: the paper does
     not say how it balances them).
+
+    With ``prior`` > 0 (ours, not the paper's), D's frames are read as *unlabelled* rather than
+    negative: a mixture holding a share ``prior`` of frames where the stage holds (a drawer is
+    open in about a fifth of what the robot sees, shut in the rest). The negatives' term is then
+    the non-negative positive-unlabelled estimate (nnPU; Kiryo et al., NeurIPS 2017) of the loss
+    on true negatives, (E_u[l(f, 0)] − prior·E+[l(f, 0)]) / (1 − prior), still weighted equally
+    with the positives'; when that estimate falls below zero its negative is minimised instead,
+    as that paper does. At ``prior`` = 0 this is exactly the balanced Eq. 3 above.
     """
-    head = model.R(stage)
-    pos = F.binary_cross_entropy_with_logits(head(z_pos), torch.ones(len(z_pos)))
-    neg = F.binary_cross_entropy_with_logits(head(z_neg), torch.zeros(len(z_neg)))
-    return 0.5 * (pos + neg)
+    out_pos, out_neg = head(z_pos), head(z_neg)
+    pos = F.binary_cross_entropy_with_logits(out_pos, torch.ones(len(z_pos)))
+    neg = F.binary_cross_entropy_with_logits(out_neg, torch.zeros(len(z_neg)))
+    if not prior:
+        return 0.5 * (pos + neg)
+    pos_as_neg = F.binary_cross_entropy_with_logits(out_pos, torch.zeros(len(z_pos)))
+    negative_risk = (neg - prior * pos_as_neg) / (1 - prior)
+    if negative_risk < 0:
+        return -0.5 * negative_risk
+    return 0.5 * (pos + negative_risk)
 
 
 @torch.no_grad()

@@ -28,7 +28,7 @@ import numpy as np
 import torch
 
 from ember_tamp.atomic import write_text
-from ember_tamp.errors import BadInput, Problem
+from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
@@ -61,6 +61,80 @@ def _write_json(path: Path, data: Any) -> None:
     write_text(path, json.dumps(data, indent=1))
 
 
+def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
+    """Every stage ``classifier_priors`` names must be a stage of a known skill."""
+    known = [f"{spec.name}/{st.name}" for spec in skills.values() for st in spec.stages]
+    problems = []
+    for stage in cfg.classifier_priors:
+        if stage not in known:
+            hint = closest(stage, known)
+            problems.append(
+                Problem(
+                    f"classifier_priors names {stage!r}, which is no stage of the skills"
+                    + (f" (did you mean {hint!r}?)" if hint else "")
+                )
+            )
+    if problems:
+        raise BadInput(problems)
+
+
+# What a run's shared model and its random-action data depend on: a run may start from another
+# run's pretraining only when these agree.
+PRETRAINING_KEYS = (
+    "schedule", "cameras", "image_size", "z_dim", "channels", "hidden", "beta", "lr", "seed",
+    "pretrain_trajectories", "pretrain_updates", "pretrain_batch", "H_train",
+)  # fmt: skip
+
+
+def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> int:
+    """Start a new frozen-latent run from another run's finished pretraining; return the episodes copied.
+
+    The new run gets the source's random-action episodes (the first ones of its D, copied
+    atomically one by one) and its shared model (f_enc, f_dec, f_T, as the source has them
+    now: f_T may have trained on in the source's skill phase); its heads start fresh. This
+    lets the per-skill phase be rerun with another classifier setting without repeating the
+    pretraining.
+    """
+    if (run / "progress.json").exists() or (run / "model.safetensors").exists():
+        raise BadInput(Problem("--pretrained-from starts a new run, and this one has begun; use --fresh", run))
+    if cfg.schedule != "frozen-latent":
+        raise BadInput(Problem("--pretrained-from needs schedule: frozen-latent"))
+    progress_file = source / "progress.json"
+    if not progress_file.exists() or not (source / "model.safetensors").exists():
+        raise BadInput(Problem("not a run directory (no progress.json and model.safetensors)", source))
+    pre = json.loads(progress_file.read_text()).get("_pretrain")
+    src_model, meta = checkpoint.load(source / "model.safetensors", domain.sha256, cfg.cameras)
+    src_cfg = LearnerConfig.model_validate(meta["config"])
+    if pre is None or pre.get("updates", 0) < src_cfg.pretrain_updates:
+        raise BadInput(Problem("the source run has not finished its pretraining", source))
+    changed = [k for k in PRETRAINING_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
+    if changed:
+        raise BadInput(Problem(f"the source run's pretraining differs from this configuration in {', '.join(changed)}"))
+    src = EpisodeStore(source / "data")
+    n = sum(pre["trajectories"].values())
+    if len(src) < n:
+        raise BadInput(Problem(f"the source run holds {len(src)} episodes, fewer than its {n} random-action ones"))
+    dst = EpisodeStore(run / "data")
+    for entry in src.entries[len(dst) : n]:  # resumable: an interrupted copy goes on where it stopped
+        steps, record = src.steps(entry.index), src.record(entry.index)
+        dst.append(
+            Episode(
+                entry.skill,
+                np.array(src.obs(entry.index)),
+                steps["actions"],
+                steps["stages"],
+                record["truth"],
+                record["info"],
+            )
+        )
+    model = EmberModel(cfg)
+    for part in ("f_enc", "f_dec", "f_T"):
+        getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
+    checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
+    _write_json(run / "progress.json", {"_pretrain": pre})
+    return n
+
+
 class Trainer:
     """Runs Algorithm 1 in a run directory, resuming whatever it finds there."""
 
@@ -68,6 +142,7 @@ class Trainer:
         self, cfg: LearnerConfig, run: Path, domain: DomainSpec, skills: dict[str, SkillSpec], split: str = "train"
     ) -> None:
         self.cfg, self.run, self.domain, self.skills, self.split = cfg, run, domain, skills, split
+        _check_priors(cfg, skills)
         run.mkdir(parents=True, exist_ok=True)
         self.weights = run / "model.safetensors"
         torch.manual_seed(cfg.seed)
@@ -362,7 +437,8 @@ class Trainer:
         z_t, z_next, a_t = z[:, :-1].reshape(-1, *feat), z[:, 1:].reshape(-1, *feat), a.reshape(-1, 5)
         cls = q = v = torch.zeros(())
         for s in stages:
-            cls = cls + losses.classifier_loss(model, s, self._noisy(positives(s)), self._noisy(z_neg))
+            prior = cfg.classifier_priors.get(s, 0.0)
+            cls = cls + losses.classifier_loss(model, s, self._noisy(positives(s)), self._noisy(z_neg), prior)
             y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
