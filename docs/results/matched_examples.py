@@ -26,8 +26,8 @@ from ember_tamp.learning import checkpoint
 from ember_tamp.skillspec import load_skills
 
 sys.path.insert(0, str(Path(__file__).parent))
-from probe_latent import frames  # noqa: E402
-from pu_experiment import final_stage_truth, fit, rates  # noqa: E402
+from probe_latent import frames
+from pu_experiment import final_stage_truth, fit, rates
 
 
 def main(run: Path, weights: Path) -> None:
