@@ -789,7 +789,7 @@ def eval_grounding(
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
     grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
-    report = audit(grounder, collect(grounder, objects, seed, trials), errors)
+    report = audit(grounder, collect(grounder.cameras, objects, seed, trials), errors)
     if as_json:
         print(json.dumps(report))
         return

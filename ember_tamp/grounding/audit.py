@@ -28,13 +28,15 @@ def visible(atom: str, truth: frozenset[str]) -> bool:
     return True
 
 
-def collect(grounder: Grounder, split: str, seed: int, trials: int) -> list[tuple[np.ndarray, frozenset[str], str]]:
+def collect(
+    cameras: tuple[str, ...], split: str, seed: int, trials: int
+) -> list[tuple[np.ndarray, frozenset[str], str]]:
     """(observation, true atoms, where it came from) for held-out states of every row and task."""
     from sim import oracle, samplers, truth
     from sim.scene import DeskScene
 
     states: list[tuple[np.ndarray, frozenset[str], str]] = []
-    with DeskScene(cameras=grounder.cameras) as scene:
+    with DeskScene(cameras=cameras) as scene:
         for r, row in enumerate(samplers.SKILL_ROWS):
             for i in range(trials):
                 start = samplers.sample_skill(scene, row, np.random.default_rng([seed, 1000 + r, i]), split)
