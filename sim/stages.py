@@ -38,7 +38,7 @@ def check_when(line: str) -> str | None:
     return None
 
 
-def _atom_matches(pattern: str, atoms: frozenset[str]) -> bool:
+def atom_matches(pattern: str, atoms: frozenset[str]) -> bool:
     regex = "^" + re.escape(pattern).replace(r"\?", r"[a-z0-9-]+") + "$"
     return any(re.match(regex, a) for a in atoms)
 
@@ -48,7 +48,7 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
     head, _, arg = line.partition(" ")
     if head in {"holds", "not"}:
         atoms = truth.ground_truth(scene) if atoms is None else atoms
-        return _atom_matches(arg, atoms) == (head == "holds")
+        return atom_matches(arg, atoms) == (head == "holds")
     ee, _ = scene.ee_pose()
     if head == "near-handle":
         return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, arg))) < 0.03
