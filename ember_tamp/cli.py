@@ -517,6 +517,15 @@ def examples(
             "(random actions from any skill's start) instead of at the end of the skill (docs/sim.md).",
         ),
     ] = 0,
+    staged: Annotated[
+        int,
+        typer.Option(
+            "--staged",
+            min=0,
+            help="Up to this many final-stage examples photographed where the skill's own trajectories go "
+            "(random actions from its own starts), the drawer or door set to success there (docs/sim.md).",
+        ),
+    ] = 0,
     as_json: JsonOpt = False,
 ) -> None:
     """Render example images of success for each stage of a skill (the simulator stands in for the person)."""
@@ -544,7 +553,9 @@ def examples(
             for name, n in counts.items():
                 bar.update(tasks[name], completed=n)
 
-        counts = generate(spec, count, scene, split=objects, seed=seed, progress=show, wander=wander, scatter=scatter)
+        counts = generate(
+            spec, count, scene, split=objects, seed=seed, progress=show, wander=wander, scatter=scatter, staged=staged
+        )
     dirs = {s.name: str(spec.examples_dir(s.name)) for s in spec.stages}
     if as_json:
         print(json.dumps({"skill": spec.name, "examples": counts, "folders": dirs}))

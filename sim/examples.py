@@ -21,6 +21,19 @@ final stage's conditions hold there (at most two from one roll-out, at most ``20
 roll-outs). The oracle's frames fill the rest. A stage whose success random motion seldom
 reaches (an object held) gets few such frames and keeps the oracle's.
 
+With ``staged`` > 0, up to that many of the final stage's examples are photographed in the
+states the skill's *own* training trajectories visit: each comes from one of the skill's rows'
+starts, the arm moved to the skill's site first half of the time (as ``reset_start`` does in
+training), then up to 50 uniformly random actions (the gripper too). Where the final stage is
+about a drawer or the door alone (``shut LOC``, ``holds (opened LOC)``), the person then stages
+the success: slides the drawer shut or open (swings the door) with the arm left where it is,
+and takes the photograph unless the arm would be inside the furniture. A roll-out that reaches
+the success by itself (random pushes do shut a drawer) gives one of its own frames instead,
+source ``own``: there the arm is where the robot's own successes leave it, at the shut
+drawer's front. Other final stages take only such frames. Of the generated example sets this
+is the one drawn like the robot's own frames of the skill (docs/results.md, "A fourth
+training").
+
 Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
 folder of a user's own photographs in that layout is read the same way.
 """
@@ -51,13 +64,17 @@ def generate(
     max_episodes: int | None = None,
     wander: int = 0,
     scatter: int = 0,
+    staged: int = 0,
 ) -> dict[str, int]:
     """Write ``count`` examples per stage of ``spec``; return how many each stage got."""
     rng = np.random.default_rng(seed)
     frames: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}  # (obs, source)
     final = spec.stages[-1]
+    if staged:
+        frames[final.name] = _staged(spec, min(staged, count), scene, split, np.random.default_rng([seed, 2]))
     if scatter:
-        frames[final.name] = _scattered(spec, min(scatter, count), scene, split, np.random.default_rng([seed, 1]))
+        room = min(scatter, count - len(frames[final.name]))
+        frames[final.name] += _scattered(spec, room, scene, split, np.random.default_rng([seed, 1]))
     episodes = 0
     limit = max_episodes if max_episodes is not None else 20 * count
     while any(len(v) < count for v in frames.values()) and episodes < limit:
@@ -92,13 +109,14 @@ def generate(
         kept = frames[stage.name][:count]
         for i, (obs, _) in enumerate(kept):
             write_image(out / f"{i:04d}.png", tile(obs))
-        sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander", "scatter")}
+        sources = {src: sum(1 for _, s in kept if s == src) for src in ("oracle", "wander", "scatter", "own", "staged")}
         meta = {
             "cameras": list(scene.cameras),
             "split": split,
             "seed": seed,
             "wander": wander,
             "scatter": scatter,
+            "staged": staged,
             "sources": sources,
         }
         (out / "cameras.json").write_text(json.dumps(meta))
@@ -128,6 +146,65 @@ def _scattered(
             picks = rng.choice(len(candidates), size=min(PER_EPISODE, len(candidates), n - len(out)), replace=False)
             out.extend((candidates[int(i)], "scatter") for i in sorted(picks))
     return out
+
+
+def _staged(
+    spec: SkillSpec, n: int, scene: DeskScene, split: str, rng: np.random.Generator
+) -> list[tuple[np.ndarray, str]]:
+    """Up to ``n`` final-stage frames from random-action roll-outs of the skill's own starts, staged where it can be."""
+    from sim import resets
+
+    final = spec.stages[-1]
+    settable = _settable(final.when)
+    out: list[tuple[np.ndarray, str]] = []
+    for _ in range(20 * n):
+        if len(out) >= n:
+            break
+        start = samplers.sample_skill(scene, spec.rows[int(rng.integers(len(spec.rows)))], rng, split)
+        if rng.random() < 0.5:
+            oracle.run(scene, resets.approach(scene, spec.action, start.targets, rng), 80)
+        natural = []
+        for _ in range(int(rng.integers(0, 51))):
+            action = _wander_action(rng, scene)
+            action[4] = float(rng.integers(2))
+            scene.step(action)
+            if stages.stage_holds(scene, final.when):
+                natural.append(scene.render())
+        if natural:  # the robot's own kind of success (a drawer pushed shut, the arm at its front)
+            out.append((natural[int(rng.integers(len(natural)))], "own"))
+            continue
+        for location, want in settable:
+            scene.set_location(location, _success_q(scene, location, want, rng))
+        if settable and scene.arm_in_furniture():
+            continue
+        if settable and stages.stage_holds(scene, final.when):
+            out.append((scene.render(), "staged"))
+    return out
+
+
+def _settable(when: tuple[str, ...]) -> list[tuple[str, str]]:
+    """``(location, "shut" | "opened")`` for each line, if every line is about a drawer or the door alone; else []."""
+    found = []
+    for line in when:
+        head, _, arg = line.partition(" ")
+        loc = arg.removeprefix("(opened ").removesuffix(")")
+        if head == "shut" and " " not in arg:
+            found.append((arg, "shut"))
+        elif head in ("holds", "not") and arg.startswith("(opened ") and " " not in loc:
+            found.append((loc, "opened" if head == "holds" else "shut"))
+        else:
+            return []
+    return found
+
+
+def _success_q(scene: DeskScene, location: str, want: str, rng: np.random.Generator) -> float:
+    """A slide (or door angle) well inside the range where the location reads shut, or open."""
+    cfg = scene.cfg
+    part = cfg.cabinet.door if location == "cabinet" else cfg.chest.drawer
+    full = cfg.cabinet.door.max_angle if location == "cabinet" else cfg.chest.drawer.travel
+    if want == "shut":
+        return float(rng.uniform(0.0, 0.6 * part.shut_below))
+    return float(rng.uniform(part.opened_above + 0.2 * (full - part.opened_above), full))
 
 
 def _wander_action(rng: np.random.Generator, scene: DeskScene) -> np.ndarray:

@@ -213,6 +213,12 @@ class DeskScene:
     def location_q(self, location: str) -> float:
         return float(p.getJointState(self.furniture, self.links[location], physicsClientId=self.client)[0])
 
+    def arm_in_furniture(self, depth: float = 0.003) -> bool:
+        """Whether the arm reaches more than ``depth`` metres into the chest or the cabinet (a staged scene's check)."""
+        p.performCollisionDetection(physicsClientId=self.client)
+        contacts = p.getContactPoints(self.robot, self.furniture, physicsClientId=self.client)
+        return any(c[8] < -depth for c in contacts)
+
     def place_holder(self, drawer_xy: Sequence[float] | None = None) -> None:
         """Stand the marker holder in the left drawer (drawer frame: depth from the front face, y)."""
         x, y = drawer_xy if drawer_xy is not None else self.cfg.holder.drawer_xy

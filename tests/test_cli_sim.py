@@ -71,7 +71,7 @@ def test_examples(tmp_path: Path) -> None:
         assert len(files) == 3
         assert read_frame(files[0], 4)[0].shape == (4, 64, 64, 3)
         meta = json.loads((tmp_path / stage / "cameras.json").read_text())
-        assert meta["sources"] == {"oracle": 3, "wander": 0, "scatter": 0}
+        assert meta["sources"] == {"oracle": 3, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
 
 
 def test_examples_wander(tmp_path: Path) -> None:
@@ -82,7 +82,7 @@ def test_examples_wander(tmp_path: Path) -> None:
     )
     assert code == 0, stderr
     sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
-    assert sources["at-handle"] == {"oracle": 3, "wander": 0, "scatter": 0}
+    assert sources["at-handle"] == {"oracle": 3, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
     assert sources["closed"]["wander"] > 0 and sum(sources["closed"].values()) == 3
 
 
@@ -94,8 +94,22 @@ def test_examples_scatter(tmp_path: Path) -> None:
     )
     assert code == 0, stderr
     sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
-    assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0}
-    assert sources["closed"] == {"oracle": 2, "wander": 0, "scatter": 2}
+    assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
+    assert sources["closed"] == {"oracle": 2, "wander": 0, "scatter": 2, "own": 0, "staged": 0}
+
+
+def test_examples_staged(tmp_path: Path) -> None:
+    """With --staged the final stage's examples come from the skill's own starts after random
+    actions (shut by them, or set shut with the arm where it is); the other stages keep the oracle's."""
+    code, _, stderr = invoke(
+        "examples", "--skill", "close-right-drawer", "--count", "4", "--staged", "3", "--out", str(tmp_path)
+    )
+    assert code == 0, stderr
+    sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
+    assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
+    closed = sources["closed"]
+    assert closed["own"] + closed["staged"] == 3 and closed["oracle"] == 1
+    assert closed["wander"] == closed["scatter"] == 0
 
 
 def test_examples_unknown_skill() -> None:

@@ -348,6 +348,38 @@ def test_skill_negatives_come_from_the_skills_own_trajectories(tmp_path: Path) -
         assert torch.cdist(x, foreign).amin(dim=1).min() > 1e-3
 
 
+def test_head_data_skill_trains_the_heads_on_the_skills_own_windows(tmp_path: Path) -> None:
+    """With head_data: skill the heads see only windows of the skill's own trajectories (f_T all of D)."""
+    spec = _examples(tmp_path, "close-right-drawer")
+    cfg = FROZEN.model_copy(update={"head_data": "skill", "max_trajectories": 1, "min_trajectories": 1})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    T = 8
+    trainer.D.append(  # another skill's trajectory, black frames: its latents are told apart easily
+        Episode(
+            "other", np.zeros((T + 1, 2, 64, 64, 3), np.uint8), np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)
+        )
+    )
+    windows: list[torch.Tensor] = []
+    head_losses = trainer._head_losses
+
+    def spy(*args: object) -> dict[str, torch.Tensor]:
+        windows.append(args[1])  # type: ignore[arg-type]
+        return head_losses(*args)  # type: ignore[arg-type]
+
+    trainer._head_losses = spy  # type: ignore[method-assign]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    own = torch.cat([trainer._latent(e.index)[0] for e in trainer.D.entries if e.skill == spec.name])  # type: ignore[attr-defined]
+    foreign = trainer._latent(0)[0]
+    assert windows
+    for z in windows:
+        flat = z.reshape(-1, z.shape[-1])
+        assert torch.cdist(flat, own).amin(dim=1).max() < 1e-5
+        assert torch.cdist(flat, foreign).amin(dim=1).min() > 1e-3
+    with pytest.raises(ValueError, match="frozen-latent"):
+        LearnerConfig(head_data="skill")
+
+
 def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:
     domain = load_domain(DOMAIN)
     z = torch.zeros(4000, 8)

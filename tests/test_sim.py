@@ -232,3 +232,13 @@ def test_a_layout_without_room_is_drawn_again(scene: DeskScene, monkeypatch: pyt
     monkeypatch.setattr(samplers, "_sample_skill", crowded)
     start = samplers.sample_skill(scene, "grasp-from-right-drawer/clutter", np.random.default_rng(0))
     assert calls["n"] == 3 and start.action == "grasp-from-right-drawer"
+
+
+def test_staged_examples_set_only_a_drawer_or_the_door() -> None:
+    from sim.examples import _settable
+
+    assert _settable(("shut right-drawer",)) == [("right-drawer", "shut")]
+    assert _settable(("holds (opened cabinet)",)) == [("cabinet", "opened")]
+    assert _settable(("not (opened left-drawer)",)) == [("left-drawer", "shut")]
+    assert _settable(("holds (at ? cabinet)", "not (grasped robot)")) == []
+    assert _settable(("near-handle left-drawer", "holds (opened left-drawer)")) == []

@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python docs/results/no_early_stop.py WEIGHTS [TRIALS]
+    python docs/results/no_early_stop.py WEIGHTS [TRIALS [METHOD [ROW,ROW...]]]
 
 Each row's learned skill (fast MPC, the eval's seeded starts on test objects) runs its full 100
 steps, never stopped by its own classifier; success is judged by the simulator at the end. This
@@ -36,17 +36,18 @@ ROWS = (
 )
 
 
-def main(weights: Path, trials: int) -> None:
+def main(weights: Path, trials: int, method: str = "ember", rows: tuple[str, ...] = ROWS) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
     skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-        for row in ROWS:
+        for row in rows:
             index, wins, believed = samplers.SKILL_ROWS.index(row), 0, []
             for i in range(trials):  # the starts and policy seeds of `eval skills --seed 0`
                 start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), "test")
+                spec = skills[row.split("/")[0]]
                 first = run_learned(
-                    scene, model, skills[row], "ember", model.cfg.H_test, [0, index, i], None, stop_when_believed=False
+                    scene, model, spec, method, model.cfg.H_test, [0, index, i], None, stop_when_believed=False
                 )
                 believed.append("-" if first is None else str(first))
                 assert start.action is not None
@@ -55,4 +56,10 @@ def main(weights: Path, trials: int) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]), int(sys.argv[2]) if len(sys.argv) > 2 else 5)
+    args = sys.argv[1:]
+    main(
+        Path(args[0]),
+        int(args[1]) if len(args) > 1 else 5,
+        args[2] if len(args) > 2 else "ember",
+        tuple(args[3].split(",")) if len(args) > 3 else ROWS,
+    )

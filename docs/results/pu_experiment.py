@@ -48,6 +48,7 @@ class Frames:
     z: torch.Tensor
     truth: list[frozenset[str]]
     held_out: torch.Tensor  # a quarter of D's episodes, by index
+    episode: np.ndarray  # the episode index of each frame
     z_audit: torch.Tensor
     audit_truth: list[frozenset[str]]
 
@@ -58,7 +59,7 @@ def prepare(run: Path, weights: Path) -> tuple[EmberModel, Frames]:
     states = collect(model.cfg.cameras, "test", 0, 3)
     z_audit = encode(model, np.stack([s[0] for s in states]))
     held_out = torch.from_numpy(episode % 4 == 3)
-    return model, Frames(encode(model, obs), truth, held_out, z_audit, [s[1] for s in states])
+    return model, Frames(encode(model, obs), truth, held_out, episode, z_audit, [s[1] for s in states])
 
 
 def final_stage_truth(spec: SkillSpec, atoms: frozenset[str]) -> bool | None:

@@ -71,6 +71,12 @@ class LearnerConfig(BaseModel):
         description="share of each stage's Eq. 3 negatives drawn from the frames of that skill's own "
         "trajectories in D rather than from all of D (ours; frozen-latent only; docs/learning.md)",
     )
+    head_data: Literal["all", "skill"] = Field(
+        "all",
+        description="the windows a skill's classifiers, Q-functions and value heads learn on: all of D, or "
+        "only that skill's own trajectories ('skill', as the paper says its heads are trained; f_T always "
+        "learns on all of D; frozen-latent only; docs/learning.md)",
+    )
     classifier_noise: float = Field(
         0.0,
         ge=0.0,
@@ -122,6 +128,8 @@ class LearnerConfig(BaseModel):
                 raise ValueError(f"classifier_priors[{stage!r}] = {prior}: a share of D, from 0 up to (not) 1")
         if self.skill_negatives > 0 and self.schedule != "frozen-latent":
             raise ValueError("skill_negatives needs schedule: frozen-latent (the joint schedule draws all of D)")
+        if self.head_data != "all" and self.schedule != "frozen-latent":
+            raise ValueError("head_data: skill needs schedule: frozen-latent (the joint schedule draws all of D)")
         if self.method not in METHODS:
             from ember_tamp.errors import closest
 

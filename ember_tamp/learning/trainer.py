@@ -381,9 +381,10 @@ class Trainer:
     def _update_latent(self, steps: int, stages: list[str], skill: str) -> dict[str, float]:
         """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D.
 
-        With ``skill_negatives`` > 0, that share of the classifiers' negatives are frames of
-        this skill's own trajectories (its random-action ones included), the rest the windows'
-        frames from all of D.
+        f_T learns on windows from all of D. The heads learn on the same windows, or with
+        ``head_data: skill`` on windows of this skill's own trajectories (its random-action ones
+        included). With ``skill_negatives`` > 0, that share of the classifiers' negatives are
+        frames of this skill's own trajectories, the rest the heads' windows' frames.
         """
         cfg, model = self.cfg, self.model
         L, B = cfg.mpc.L, cfg.batch_size
@@ -391,18 +392,17 @@ class Trainer:
         if not usable:
             return {}
         own = [e.index for e in self.D.entries if e.skill == skill and e.length > 0]
+        own_windows = [e.index for e in self.D.entries if e.skill == skill and e.length >= L]
+        if cfg.head_data == "all":
+            own_windows = []
         n_own = round(cfg.skill_negatives / (1 - cfg.skill_negatives) * B * (L + 1)) if own else 0
         totals: dict[str, float] = {}
         for _ in range(steps):
-            zs, acts = [], []
-            for i in self.rng.choice(usable, size=B):
-                z_ep, a_ep = self._latent(int(i))
-                t = int(self.rng.integers(len(a_ep) - L + 1))
-                zs.append(z_ep[t : t + L + 1])
-                acts.append(a_ep[t : t + L])
-            z, a = torch.stack(zs), torch.stack(acts)  # (B, L + 1, z_dim), (B, L, 5)
+            z, a = self._windows(usable, B, L)  # (B, L + 1, z_dim), (B, L, 5)
             predicted = model.f_T.rollout(z[:, 0], a)
             dyn = (predicted - z[:, 1:]).pow(2).sum(dim=-1).mean()
+            if own_windows:
+                z, a = self._windows(own_windows, B, L)
             extra = None
             if n_own:
                 frames = [self._latent(int(i))[0] for i in self.rng.choice(own, size=n_own)]
@@ -410,6 +410,16 @@ class Trainer:
             heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_examples[s]), extra)
             self._step({"dynamics": dyn, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
+
+    def _windows(self, episodes: list[int], B: int, L: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """B random L-step windows of cached latents (B, L + 1, z_dim) and actions (B, L, 5) from ``episodes``."""
+        zs, acts = [], []
+        for i in self.rng.choice(episodes, size=B):
+            z_ep, a_ep = self._latent(int(i))
+            t = int(self.rng.integers(len(a_ep) - L + 1))
+            zs.append(z_ep[t : t + L + 1])
+            acts.append(a_ep[t : t + L])
+        return torch.stack(zs), torch.stack(acts)
 
     def _pick(self, pool: torch.Tensor) -> torch.Tensor:
         """A minibatch of batch_size rows of ``pool``, drawn with replacement."""
