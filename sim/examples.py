@@ -21,16 +21,16 @@ final stage's conditions hold there (at most two from one roll-out, at most ``20
 roll-outs). The oracle's frames fill the rest. A stage whose success random motion seldom
 reaches (an object held) gets few such frames and keeps the oracle's.
 
-With ``staged`` > 0, up to that many of the final stage's examples are photographed in the
-states the skill's *own* training trajectories visit: each comes from one of the skill's rows'
-starts, the arm moved to the skill's site first half of the time (as ``reset_start`` does in
-training), then up to 50 uniformly random actions (the gripper too). Where the final stage is
-about a drawer or the door alone (``shut LOC``, ``holds (opened LOC)``), the person then stages
-the success: slides the drawer shut or open (swings the door) with the arm left where it is,
-and takes the photograph unless the arm would be inside the furniture. A roll-out that reaches
-the success by itself (random pushes do shut a drawer) gives one of its own frames instead,
-source ``own``: there the arm is where the robot's own successes leave it, at the shut
-drawer's front. Other final stages take only such frames. Of the generated example sets this
+With ``staged`` > 0, up to that many of each stage's examples are photographed in the states
+the skill's *own* training trajectories visit: each roll-out starts from one of the skill's
+rows' starts, the arm moved to the skill's site first half of the time (as ``reset_start``
+does in training), then takes up to 50 uniformly random actions (the gripper too). Every
+stage keeps up to two of the roll-out's frames in which it holds by itself (source ``own``:
+the gripper at the handle, a drawer pushed shut with the arm at its front). Where the final
+stage is about a drawer or the door alone (``shut LOC``, ``holds (opened LOC)``) and the
+roll-out did not reach it, the person then stages the success: slides the drawer shut or open
+(swings the door) with the arm left where it is, and takes the photograph unless the arm would
+be inside the furniture (source ``staged``). The oracle's frames fill what is left. Of the generated example sets this
 is the one drawn like the robot's own frames of the skill (docs/results.md, "A fourth
 training").
 
@@ -71,7 +71,7 @@ def generate(
     frames: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}  # (obs, source)
     final = spec.stages[-1]
     if staged:
-        frames[final.name] = _staged(spec, min(staged, count), scene, split, np.random.default_rng([seed, 2]))
+        frames.update(_staged(spec, min(staged, count), scene, split, np.random.default_rng([seed, 2])))
     if scatter:
         room = min(scatter, count - len(frames[final.name]))
         frames[final.name] += _scattered(spec, room, scene, split, np.random.default_rng([seed, 1]))
@@ -150,35 +150,45 @@ def _scattered(
 
 def _staged(
     spec: SkillSpec, n: int, scene: DeskScene, split: str, rng: np.random.Generator
-) -> list[tuple[np.ndarray, str]]:
-    """Up to ``n`` final-stage frames from random-action roll-outs of the skill's own starts, staged where it can be."""
+) -> dict[str, list[tuple[np.ndarray, str]]]:
+    """Up to ``n`` frames per stage from random-action roll-outs of the skill's own starts.
+
+    Every stage takes, from each roll-out, up to ``PER_EPISODE`` of the frames in which it
+    holds by itself (source ``own``); a final stage about a drawer or the door alone that the
+    roll-out did not reach is staged at its end (source ``staged``). At most ``2 · n`` roll-outs.
+    """
     from sim import resets
 
     final = spec.stages[-1]
     settable = _settable(final.when)
-    out: list[tuple[np.ndarray, str]] = []
-    for _ in range(20 * n):
-        if len(out) >= n:
+    out: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}
+    for _ in range(2 * n):
+        if all(len(v) >= n for v in out.values()):
             break
         start = samplers.sample_skill(scene, spec.rows[int(rng.integers(len(spec.rows)))], rng, split)
         if rng.random() < 0.5:
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, rng), 80)
-        natural = []
-        for _ in range(int(rng.integers(0, 51))):
-            action = _wander_action(rng, scene)
-            action[4] = float(rng.integers(2))
-            scene.step(action)
-            if stages.stage_holds(scene, final.when):
-                natural.append(scene.render())
-        if natural:  # the robot's own kind of success (a drawer pushed shut, the arm at its front)
-            out.append((natural[int(rng.integers(len(natural)))], "own"))
+        natural: dict[str, list[np.ndarray]] = {s.name: [] for s in spec.stages}
+        for step in range(int(rng.integers(0, 51)) + 1):
+            if step:
+                action = _wander_action(rng, scene)
+                action[4] = float(rng.integers(2))
+                scene.step(action)
+            wanted = [st for st in spec.stages if len(out[st.name]) < n and stages.stage_holds(scene, st.when)]
+            if wanted:
+                obs = scene.render()
+                for st in wanted:
+                    natural[st.name].append(obs)
+        for name, found in natural.items():
+            if found:
+                picks = rng.choice(len(found), size=min(PER_EPISODE, len(found), n - len(out[name])), replace=False)
+                out[name].extend((found[int(i)], "own") for i in sorted(picks))
+        if natural[final.name] or not settable or len(out[final.name]) >= n:
             continue
         for location, want in settable:
             scene.set_location(location, _success_q(scene, location, want, rng))
-        if settable and scene.arm_in_furniture():
-            continue
-        if settable and stages.stage_holds(scene, final.when):
-            out.append((scene.render(), "staged"))
+        if not scene.arm_in_furniture() and stages.stage_holds(scene, final.when):
+            out[final.name].append((scene.render(), "staged"))
     return out
 
 

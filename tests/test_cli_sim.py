@@ -61,12 +61,12 @@ def test_render_bad_input(tmp_path: Path) -> None:
 
 def test_examples(tmp_path: Path) -> None:
     code, stdout, stderr = invoke(
-        "examples", "--skill", "close-right-drawer", "--count", "3", "--out", str(tmp_path), "--json"
+        "examples", "--skill", "open-right-drawer", "--count", "3", "--out", str(tmp_path), "--json"
     )
     assert code == 0, stderr
     payload = json.loads(stdout)
-    assert payload["examples"] == {"at-handle": 3, "closed": 3}
-    for stage in ("at-handle", "closed"):
+    assert payload["examples"] == {"at-handle": 3, "handle-grasped": 3, "opened": 3}
+    for stage in STAGES:
         files = sorted((tmp_path / stage).glob("*.png"))
         assert len(files) == 3
         assert read_frame(files[0], 4)[0].shape == (4, 64, 64, 3)
@@ -74,42 +74,52 @@ def test_examples(tmp_path: Path) -> None:
         assert meta["sources"] == {"oracle": 3, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
 
 
+STAGES = ("at-handle", "handle-grasped", "opened")  # open-right-drawer's
+
+
+def _sources(folder: Path) -> dict[str, dict[str, int]]:
+    return {s: json.loads((folder / s / "cameras.json").read_text())["sources"] for s in STAGES}
+
+
 def test_examples_wander(tmp_path: Path) -> None:
     """With --wander the final stage's examples include frames of the arm moving on after the
-    success (the drawer still shut); the gripper-pose stage keeps the oracle's frames only."""
+    success (the drawer still open); the gripper-pose stages keep the oracle's frames only."""
     code, _, stderr = invoke(
-        "examples", "--skill", "close-right-drawer", "--count", "3", "--wander", "30", "--out", str(tmp_path)
+        "examples", "--skill", "open-right-drawer", "--count", "3", "--wander", "30", "--out", str(tmp_path)
     )
     assert code == 0, stderr
-    sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
+    sources = _sources(tmp_path)
     assert sources["at-handle"] == {"oracle": 3, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
-    assert sources["closed"]["wander"] > 0 and sum(sources["closed"].values()) == 3
+    assert sources["opened"]["wander"] > 0 and sum(sources["opened"].values()) == 3
 
 
 def test_examples_scatter(tmp_path: Path) -> None:
     """With --scatter part of the final stage's examples are photographed in the states random
     actions reach from any skill's start (where the success holds), the rest the oracle's."""
     code, _, stderr = invoke(
-        "examples", "--skill", "close-right-drawer", "--count", "4", "--scatter", "2", "--out", str(tmp_path)
+        "examples", "--skill", "open-right-drawer", "--count", "4", "--scatter", "2", "--out", str(tmp_path)
     )
     assert code == 0, stderr
-    sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
+    sources = _sources(tmp_path)
     assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
-    assert sources["closed"] == {"oracle": 2, "wander": 0, "scatter": 2, "own": 0, "staged": 0}
+    assert sources["opened"] == {"oracle": 2, "wander": 0, "scatter": 2, "own": 0, "staged": 0}
 
 
 def test_examples_staged(tmp_path: Path) -> None:
-    """With --staged the final stage's examples come from the skill's own starts after random
-    actions (shut by them, or set shut with the arm where it is); the other stages keep the oracle's."""
+    """With --staged each stage's examples come from the skill's own starts after random actions
+    (where the stage holds by itself) and the final one is staged where it does not (the drawer
+    set open with the arm where it is); the oracle's frames fill the rest."""
     code, _, stderr = invoke(
-        "examples", "--skill", "close-right-drawer", "--count", "4", "--staged", "3", "--out", str(tmp_path)
+        "examples", "--skill", "open-right-drawer", "--count", "4", "--staged", "3", "--out", str(tmp_path)
     )
     assert code == 0, stderr
-    sources = {s: json.loads((tmp_path / s / "cameras.json").read_text())["sources"] for s in ("at-handle", "closed")}
-    assert sources["at-handle"] == {"oracle": 4, "wander": 0, "scatter": 0, "own": 0, "staged": 0}
-    closed = sources["closed"]
-    assert closed["own"] + closed["staged"] == 3 and closed["oracle"] == 1
-    assert closed["wander"] == closed["scatter"] == 0
+    sources = _sources(tmp_path)
+    for stage in STAGES:
+        assert sum(sources[stage].values()) == 4
+        assert sources[stage]["wander"] == sources[stage]["scatter"] == 0
+        if stage != "opened":
+            assert sources[stage]["staged"] == 0
+    assert sources["opened"]["own"] + sources["opened"]["staged"] == 3 and sources["opened"]["oracle"] == 1
 
 
 def test_examples_unknown_skill() -> None:

@@ -219,7 +219,7 @@ def test_algorithm_1_end_to_end_and_resume(tmp_path: Path) -> None:
     assert state["trajectories"] >= 2 and state["done"]
     assert len(EpisodeStore(run / "data")) == state["trajectories"]
     _, meta = checkpoint.load(run / "model.safetensors", domain.sha256, TINY.cameras)
-    assert set(meta["stages"]) == {"close-right-drawer/at-handle", "close-right-drawer/closed"}
+    assert set(meta["stages"]) == {"close-right-drawer/closed"}
     lines = (run / "metrics.jsonl").read_text().splitlines()
     assert {"classifier_rate", "true_rate", "vae", "q"} <= set(json.loads(lines[-1]))
 

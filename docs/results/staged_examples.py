@@ -1,7 +1,7 @@
 """The staged examples against the robot's frames, before any training (docs/results.md).
 
-Run from the repository root after ``ember-tamp examples --skill NAME --count 100 --staged 100``
-for the open and close skills::
+Run from the repository root after ``ember-tamp examples --skill NAME --count 100 --staged 70
+--wander 30`` for the open and close skills::
 
     python docs/results/staged_examples.py RUN WEIGHTS
 
