@@ -447,7 +447,9 @@ def test_the_shipped_weights_hold_every_stage_for_this_domain() -> None:
     wanted = {s for spec in load_skills().values() for s in skill_stages(spec, model.cfg)}
     assert wanted <= set(model.stages)
     assert set(meta["training"]) >= {spec for spec in load_skills()}, "the training record of every skill"
-    assert model.cfg == LearnerConfig.load(paths.ROOT / "configs" / "ember-cpu.yaml"), "the committed configuration"
+    assert model.cfg == LearnerConfig.load(paths.ROOT / "configs" / "ember-cpu-staged.yaml"), (
+        "the committed configuration"
+    )
 
 
 def _fit_toy(prior: float, steps: int = 400) -> torch.Tensor:
