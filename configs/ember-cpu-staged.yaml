@@ -1,4 +1,5 @@
-# The fourth training of docs/results.md ("A fourth training"): the shipped configuration
+# The configuration that trained weights/ember.safetensors: the fourth training of docs/results.md
+# ("A fourth training"), the first training's configuration
 # (configs/ember-cpu.yaml) with the heads learning on each skill's own trajectories, as the
 # paper trains them, and, outside this file, 70 of the open and close skills' 100 final-stage
 # examples staged where those skills' own trajectories go (the other 30 the oracle's and --wander's):
