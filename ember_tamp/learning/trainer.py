@@ -392,9 +392,9 @@ class Trainer:
         if not usable:
             return {}
         own = [e.index for e in self.D.entries if e.skill == skill and e.length > 0]
-        own_windows = [e.index for e in self.D.entries if e.skill == skill and e.length >= L]
-        if cfg.head_data == "all":
-            own_windows = []
+        own_windows = (
+            [e.index for e in self.D.entries if e.skill == skill and e.length >= L] if cfg.head_data == "skill" else []
+        )
         n_own = round(cfg.skill_negatives / (1 - cfg.skill_negatives) * B * (L + 1)) if own else 0
         totals: dict[str, float] = {}
         for _ in range(steps):
