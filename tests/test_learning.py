@@ -319,60 +319,56 @@ def test_frozen_latent_schedule_pretrains_once_and_freezes_the_encoder(tmp_path:
         assert torch.equal(v, encoder[k]), k
 
 
-def test_skill_negatives_come_from_the_skills_own_trajectories(tmp_path: Path) -> None:
+def _head_loss_calls_beside_a_foreign_episode(
+    tmp_path: Path, cfg: LearnerConfig
+) -> tuple[list[tuple[object, ...]], torch.Tensor, torch.Tensor]:
+    """Train close-right-drawer for one trajectory with another skill's black-frame episode in D.
+
+    Returns the arguments of every ``_head_losses`` call, the skill's own latents and the
+    foreign episode's (told apart easily).
+    """
     spec = _examples(tmp_path, "close-right-drawer")
-    cfg = FROZEN.model_copy(update={"skill_negatives": 0.5, "max_trajectories": 1, "min_trajectories": 1})
     trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
-    T, L = 8, cfg.mpc.L
-    trainer.D.append(  # another skill's trajectory, black frames: its latents are told apart easily
+    T = 8
+    trainer.D.append(
         Episode(
             "other", np.zeros((T + 1, 2, 64, 64, 3), np.uint8), np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)
         )
     )
-    extras: list[torch.Tensor | None] = []
+    calls: list[tuple[object, ...]] = []
     head_losses = trainer._head_losses
 
     def spy(*args: object) -> dict[str, torch.Tensor]:
-        extras.append(args[4])  # type: ignore[arg-type]
+        calls.append(args)
         return head_losses(*args)  # type: ignore[arg-type]
 
     trainer._head_losses = spy  # type: ignore[method-assign]
     trainer.train([spec.name])  # type: ignore[attr-defined]
     trainer.close()
     own = torch.cat([trainer._latent(e.index)[0] for e in trainer.D.entries if e.skill == spec.name])  # type: ignore[attr-defined]
-    foreign = trainer._latent(0)[0]
+    return calls, own, trainer._latent(0)[0]
+
+
+def test_skill_negatives_come_from_the_skills_own_trajectories(tmp_path: Path) -> None:
+    cfg = FROZEN.model_copy(update={"skill_negatives": 0.5, "max_trajectories": 1, "min_trajectories": 1})
+    calls, own, foreign = _head_loss_calls_beside_a_foreign_episode(tmp_path, cfg)
+    extras = [c[4] for c in calls]
     assert extras and all(x is not None for x in extras)
     for x in extras:
-        assert x is not None and len(x) == cfg.batch_size * (L + 1)  # half of the negatives: as many as the windows'
+        assert isinstance(x, torch.Tensor)
+        assert len(x) == cfg.batch_size * (cfg.mpc.L + 1)  # half of the negatives: as many as the windows'
         assert torch.cdist(x, own).amin(dim=1).max() < 1e-5
         assert torch.cdist(x, foreign).amin(dim=1).min() > 1e-3
 
 
 def test_head_data_skill_trains_the_heads_on_the_skills_own_windows(tmp_path: Path) -> None:
     """With head_data: skill the heads see only windows of the skill's own trajectories (f_T all of D)."""
-    spec = _examples(tmp_path, "close-right-drawer")
     cfg = FROZEN.model_copy(update={"head_data": "skill", "max_trajectories": 1, "min_trajectories": 1})
-    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
-    T = 8
-    trainer.D.append(  # another skill's trajectory, black frames: its latents are told apart easily
-        Episode(
-            "other", np.zeros((T + 1, 2, 64, 64, 3), np.uint8), np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)
-        )
-    )
-    windows: list[torch.Tensor] = []
-    head_losses = trainer._head_losses
-
-    def spy(*args: object) -> dict[str, torch.Tensor]:
-        windows.append(args[1])  # type: ignore[arg-type]
-        return head_losses(*args)  # type: ignore[arg-type]
-
-    trainer._head_losses = spy  # type: ignore[method-assign]
-    trainer.train([spec.name])  # type: ignore[attr-defined]
-    trainer.close()
-    own = torch.cat([trainer._latent(e.index)[0] for e in trainer.D.entries if e.skill == spec.name])  # type: ignore[attr-defined]
-    foreign = trainer._latent(0)[0]
-    assert windows
-    for z in windows:
+    calls, own, foreign = _head_loss_calls_beside_a_foreign_episode(tmp_path, cfg)
+    assert calls
+    for call in calls:
+        z = call[1]
+        assert isinstance(z, torch.Tensor)
         flat = z.reshape(-1, z.shape[-1])
         assert torch.cdist(flat, own).amin(dim=1).max() < 1e-5
         assert torch.cdist(flat, foreign).amin(dim=1).min() > 1e-3
