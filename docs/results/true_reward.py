@@ -69,14 +69,8 @@ class TrueRewardTrainer(Trainer):
         (stage,) = stages
         totals: dict[str, float] = {}
         for _ in range(steps):
-            zs, acts, rs = [], [], []
-            for i in self.rng.choice(usable, size=B):
-                z_ep, a_ep = self._latent(int(i))
-                t = int(self.rng.integers(len(a_ep) - L + 1))
-                zs.append(z_ep[t : t + L + 1])
-                acts.append(a_ep[t : t + L])
-                rs.append(self._label(int(i))[t : t + L + 1])
-            z, a, r = torch.stack(zs), torch.stack(acts), torch.stack(rs).float()
+            z, a, at = self._windows_at(usable, B, L)
+            r = torch.stack([self._label(i)[t : t + L + 1] for i, t in at]).float()
             dyn = (model.f_T.rollout(z[:, 0], a) - z[:, 1:]).pow(2).sum(dim=-1).mean()
             feat = z.shape[-1]
             z_all, r_all = z.reshape(-1, feat), r.reshape(-1)

@@ -413,13 +413,21 @@ class Trainer:
 
     def _windows(self, episodes: list[int], B: int, L: int) -> tuple[torch.Tensor, torch.Tensor]:
         """B random L-step windows of cached latents (B, L + 1, z_dim) and actions (B, L, 5) from ``episodes``."""
-        zs, acts = [], []
+        z, a, _ = self._windows_at(episodes, B, L)
+        return z, a
+
+    def _windows_at(
+        self, episodes: list[int], B: int, L: int
+    ) -> tuple[torch.Tensor, torch.Tensor, list[tuple[int, int]]]:
+        """``_windows``, with the (episode, first step) of each window."""
+        zs, acts, at = [], [], []
         for i in self.rng.choice(episodes, size=B):
             z_ep, a_ep = self._latent(int(i))
             t = int(self.rng.integers(len(a_ep) - L + 1))
             zs.append(z_ep[t : t + L + 1])
             acts.append(a_ep[t : t + L])
-        return torch.stack(zs), torch.stack(acts)
+            at.append((int(i), t))
+        return torch.stack(zs), torch.stack(acts), at
 
     def _pick(self, pool: torch.Tensor) -> torch.Tensor:
         """A minibatch of batch_size rows of ``pool``, drawn with replacement."""
