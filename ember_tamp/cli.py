@@ -862,6 +862,14 @@ def train(
             "data and shared model); the skills' heads start fresh.",
         ),
     ] = None,
+    dataset: Annotated[
+        Path | None,
+        typer.Option(
+            "--dataset",
+            help="Fit a comparison method's own networks (ember-no-vae) on the dataset D this EMBER run "
+            "collected, read-only, collecting nothing (the paper's protocol for its comparisons).",
+        ),
+    ] = None,
     objects: ObjectsOpt = "train",
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = Path("skills"),
@@ -873,6 +881,7 @@ def train(
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ember_tamp.learning.config import LearnerConfig
+    from ember_tamp.learning.offline import DatasetTrainer
     from ember_tamp.learning.trainer import Trainer, adopt_pretraining
     from ember_tamp.planning.domain import load_domain
     from ember_tamp.skillspec import find_skill, load_skills
@@ -886,9 +895,14 @@ def train(
     if fresh and run_dir.exists():
         shutil.rmtree(run_dir)
     domain_spec = load_domain(paths.resolve(domain))
+    if dataset is not None and pretrained_from is not None:
+        raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
     if pretrained_from is not None and not (run_dir / "progress.json").exists():
         copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec)
         err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
+    if dataset is not None:
+        _fit_on_dataset(DatasetTrainer(cfg, run_dir, dataset, domain_spec, skills), names, as_json)
+        return
     trainer = Trainer(cfg, run_dir, domain_spec, skills, split=objects)
     for problem in trainer.D.problems:
         err.print(f"[yellow]dataset:[/] {problem}")
@@ -937,6 +951,35 @@ def train(
             f"{n}: {s['trajectories']} trajectories, {s['seconds']:.0f} s, "
             f"ground-truth success over the last {cfg.window}: {s['true_success_recent']:.0%}"
         )
+
+
+def _fit_on_dataset(trainer: Any, names: list[str], as_json: bool) -> None:
+    """``train --dataset``: a progress bar of updates per skill, then a line (or JSON) per skill."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    for problem in trainer.D.problems:
+        err.print(f"[yellow]dataset:[/] {problem}")
+    columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total} updates"))
+    try:
+        with Progress(*columns, TimeElapsedColumn(), console=err) as bar:
+            tasks: dict[str, Any] = {}
+
+            def show(event: dict[str, Any]) -> None:
+                if event["skill"] not in tasks:
+                    tasks[event["skill"]] = bar.add_task(event["skill"], total=event["of"])
+                bar.update(tasks[event["skill"]], completed=event["updates"])
+
+            progress = trainer.train(names, on_event=show)
+    finally:
+        trainer.close()
+    keys = ("trajectories", "updates", "done", "seconds")
+    summary = {n: {k: progress[n][k] for k in keys} for n in names}
+    if as_json:
+        print(json.dumps({"run": str(trainer.run), "dataset": str(trainer.source), "skills": summary}))
+        return
+    for n, s in summary.items():
+        trajectories = f"{s['trajectories']} trajectories of the dataset"
+        out.print(f"{n}: {s['updates']} updates on {trajectories}, {s['seconds']:.0f} s")
 
 
 @app.command()

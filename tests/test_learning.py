@@ -529,3 +529,50 @@ def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
     state = json.loads((run / "progress.json").read_text())
     assert state["_pretrain"]["updates"] == 3, "the adopted pretraining is not repeated"
     assert state["close-right-drawer"]["done"]
+
+
+def test_ember_no_vae_fits_on_another_runs_dataset_read_only_and_resumes(tmp_path: Path) -> None:
+    """``train --dataset``: pixel heads fitted on the skill's own trajectories of an EMBER run's D."""
+    from ember_tamp.learning.offline import DatasetTrainer
+
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain, skills = load_domain(DOMAIN), {spec.name: spec}  # type: ignore[attr-defined]
+    source = tmp_path / "ember"
+    ember = Trainer(TINY.model_copy(update={"max_trajectories": 2}), source, domain, skills)  # type: ignore[arg-type]
+    ember.train([spec.name])  # type: ignore[attr-defined]
+    ember.close()
+    T = 6  # another skill's trajectory, all white: the fit must never see it
+    white = np.full((T + 1, 2, 64, 64, 3), 255, np.uint8)
+    ember.D.append(Episode("other", white, np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)))
+    (source / "data" / ".000009.tmp").mkdir()  # an episode being written by the source run: left alone
+    manifest = (source / "data" / "manifest.jsonl").read_text()
+
+    cfg = TINY.model_copy(update={"method": "ember-no-vae", "dataset_updates": 2})
+    fit = DatasetTrainer(cfg, tmp_path / "no-vae", source, domain, skills)  # type: ignore[arg-type]
+    seen: list[torch.Tensor] = []
+    head_losses = fit._head_losses
+
+    def spy(*args: object) -> dict[str, torch.Tensor]:
+        seen.append(args[1])  # type: ignore[arg-type]
+        return head_losses(*args)  # type: ignore[arg-type]
+
+    fit._head_losses = spy  # type: ignore[method-assign]
+    fit.train([spec.name])  # type: ignore[attr-defined]
+    fit.close()
+    assert len(seen) == 2 and all(x.shape[:2] == (TINY.batch_size, 2) and x.amin() < 1.0 for x in seen)
+    assert all(bool((x.flatten(2).amin(dim=2) < 1.0).all()) for x in seen), "a window of the white episode"
+    assert (source / "data" / "manifest.jsonl").read_text() == manifest and (source / "data" / ".000009.tmp").exists()
+    resumed = DatasetTrainer(cfg.model_copy(update={"dataset_updates": 3}), tmp_path / "no-vae", source, domain, skills)  # type: ignore[arg-type]
+    resumed.train([spec.name])  # type: ignore[attr-defined]
+    resumed.close()
+    state = json.loads((tmp_path / "no-vae" / "progress.json").read_text())[spec.name]  # type: ignore[attr-defined]
+    assert state["updates"] == 3 and state["done"] and state["trajectories"] == 2
+    model, meta = checkpoint.load(tmp_path / "no-vae" / "model.safetensors", domain.sha256, TINY.cameras)
+    assert model.pixels and meta["stages"] == ["close-right-drawer/closed"]
+    assert not (tmp_path / "no-vae" / "data").exists(), "the fit collects nothing"
+    with pytest.raises(BadInput, match="runs on EMBER's weights"):
+        DatasetTrainer(cfg.model_copy(update={"method": "bee"}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
+    with pytest.raises(BadInput, match="dataset_updates"):
+        DatasetTrainer(cfg.model_copy(update={"dataset_updates": 0}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
+    with pytest.raises(BadInput, match=r"no data/manifest\.jsonl"):
+        DatasetTrainer(cfg, tmp_path / "x", tmp_path / "nowhere", domain, skills)  # type: ignore[arg-type]

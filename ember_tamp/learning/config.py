@@ -103,6 +103,12 @@ class LearnerConfig(BaseModel):
     window: int = Field(10, description="trajectories over which that rate is measured")
     min_trajectories: int = 10
     max_trajectories: int = Field(300, description="issue 7's budget per skill")
+    dataset_updates: int = Field(
+        0,
+        ge=0,
+        description="`train --dataset`: gradient steps per skill for a comparison method's own heads, fitted on "
+        "the dataset D another run collected (ours; ember-no-vae; docs/learning.md)",
+    )
     seed: int = 0
 
     @classmethod

@@ -21,6 +21,7 @@ import json
 import os
 import shutil
 from collections import OrderedDict
+from collections.abc import Collection
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -51,11 +52,20 @@ class Entry:
 class EpisodeStore:
     """D, streamed from disk: appending is atomic, sampling reads memory-mapped pixels."""
 
-    def __init__(self, root: Path, cache: int = 64) -> None:
-        self.root = root
-        root.mkdir(parents=True, exist_ok=True)
+    def __init__(self, root: Path, cache: int = 64, readonly: bool = False) -> None:
+        """Open (or, unless ``readonly``, create) D at ``root``.
+
+        A read-only store (another run's D, read by ``train --dataset``) never writes: it
+        leaves a half-written episode of a run still collecting where it is, and refuses ``append``.
+        """
+        self.root, self.readonly = root, readonly
+        if not readonly:
+            root.mkdir(parents=True, exist_ok=True)
         self.problems: list[str] = []
         for tmp in root.glob(".*.tmp"):
+            if readonly:
+                self.problems.append(f"ignored an episode being written (or left half-written): {tmp.name}")
+                continue
             self.problems.append(f"removed an episode left half-written by an interrupted run: {tmp.name}")
             shutil.rmtree(tmp)
         self.entries: list[Entry] = []
@@ -90,6 +100,8 @@ class EpisodeStore:
 
     def append(self, ep: Episode) -> Entry:
         """Write one episode atomically and record it in the manifest."""
+        if self.readonly:
+            raise PermissionError(f"{self.root} was opened read-only")
         index = (self.entries[-1].index + 1) if self.entries else 0
         tmp = self.root / f".{index:06d}.tmp"
         tmp.mkdir()
@@ -133,9 +145,11 @@ class EpisodeStore:
         record: dict[str, Any] = json.loads((self._dir(index) / "truth.json").read_text())
         return record
 
-    def sample_windows(self, batch: int, L: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-        """B windows of L steps: obs (B, L + 1, ...) uint8 and actions (B, L, 5)."""
-        usable = [e for e in self.entries if e.length >= L]
+    def sample_windows(
+        self, batch: int, L: int, rng: np.random.Generator, among: Collection[int] | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """B windows of L steps: obs (B, L + 1, ...) uint8 and actions (B, L, 5), of the episodes ``among`` or all."""
+        usable = [e for e in self.entries if e.length >= L and (among is None or e.index in among)]
         picks = rng.integers(len(usable), size=batch)
         obs, acts = [], []
         for i in picks:

@@ -49,7 +49,7 @@ def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
     return [f"{spec.name}/{n}" for n in names]
 
 
-BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories")
+BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
 
 
 def _without_budget(config: dict[str, Any]) -> dict[str, Any]:
@@ -139,8 +139,15 @@ class Trainer:
     """Runs Algorithm 1 in a run directory, resuming whatever it finds there."""
 
     def __init__(
-        self, cfg: LearnerConfig, run: Path, domain: DomainSpec, skills: dict[str, SkillSpec], split: str = "train"
+        self,
+        cfg: LearnerConfig,
+        run: Path,
+        domain: DomainSpec,
+        skills: dict[str, SkillSpec],
+        split: str = "train",
+        data: Path | None = None,
     ) -> None:
+        """A run in ``run``; its D is ``run/data``, or ``data`` read-only (another run's, for ``DatasetTrainer``)."""
         self.cfg, self.run, self.domain, self.skills, self.split = cfg, run, domain, skills, split
         _check_priors(cfg, skills)
         run.mkdir(parents=True, exist_ok=True)
@@ -148,7 +155,7 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         self.rng = np.random.default_rng(cfg.seed)
         self.generator = torch.Generator().manual_seed(cfg.seed)
-        self.D = EpisodeStore(run / "data")
+        self.D = EpisodeStore(run / "data") if data is None else EpisodeStore(data, readonly=True)
         self.space = ActionSpace()
         self.progress: dict[str, dict[str, Any]] = {}
         if (run / "progress.json").exists():

@@ -1,0 +1,108 @@
+"""The comparison methods' training: heads fitted on the dataset D that an EMBER run collected.
+
+The paper trains the methods it compares against on EMBER's own data. Three of ours
+(``ember-no-dynamics``, ``bee``, ``ember-skill-reward``) are other ways of *using* EMBER's
+networks and need no training of their own. ``ember-no-vae`` (Qt-Opt-like) has networks of its
+own: for every stage a CNN classifier (Eq. 3: the stage's example images against the frames of
+D) and a CNN Q-function (Eq. 4) on the pixels. ``DatasetTrainer`` fits them, skill by skill, on
+transitions of the source run's D, without collecting anything: ``cfg.dataset_updates``
+gradient steps per skill, on the skill's own trajectories (its random-action ones included), as
+the paper trains skill-specific heads on skill-specific data. The source's D is opened
+read-only; the run directory holds only the new weights, the optimiser, the progress and a
+JSONL log, so an interrupted fit resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from ember_tamp.errors import BadInput, Problem
+from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.models import to_input
+from ember_tamp.learning.trainer import Event, Trainer, skill_stages
+from ember_tamp.planning.domain import DomainSpec
+from ember_tamp.skillspec import SkillSpec
+
+CHUNK = 25  # updates between checkpoints
+
+
+class DatasetTrainer(Trainer):
+    """Fits ``ember-no-vae``'s pixel heads on another run's D; collects nothing."""
+
+    def __init__(
+        self,
+        cfg: LearnerConfig,
+        run: Path,
+        source: Path,
+        domain: DomainSpec,
+        skills: dict[str, SkillSpec],
+    ) -> None:
+        if cfg.method != "ember-no-vae":
+            raise BadInput(
+                Problem(
+                    f"--dataset fits the networks of a method that has its own; {cfg.method!r} runs on EMBER's "
+                    "weights (ember-no-dynamics, bee and ember-skill-reward are evaluated with them directly); "
+                    "use `method: ember-no-vae` in the configuration"
+                )
+            )
+        if cfg.dataset_updates < 1:
+            raise BadInput(Problem("--dataset needs `dataset_updates` (gradient steps per skill) in the configuration"))
+        if not (source / "data" / "manifest.jsonl").exists():
+            raise BadInput(Problem("not a run directory with a dataset (no data/manifest.jsonl)", source))
+        if source.resolve() == run.resolve():
+            raise BadInput(Problem("--dataset must name another run than --run", source))
+        super().__init__(cfg, run, domain, skills, data=source / "data")
+        self.source = source
+
+    def train(self, names: list[str], on_event: Callable[[Event], None] | None = None) -> dict[str, dict[str, Any]]:
+        """Fit the named skills' heads in order (resuming any begun); return their progress."""
+        emit = on_event or (lambda e: None)
+        self.progress.setdefault("_dataset", {"source": str(self.source), "episodes": len(self.D)})
+        for name in names:
+            self._fit_skill(self.skills[name], emit)
+        return self.progress
+
+    def _fit_skill(self, spec: SkillSpec, emit: Callable[[Event], None]) -> None:
+        cfg = self.cfg
+        episodes = {e.index for e in self.D.entries if e.length >= 1 and e.skill == spec.name}
+        if not episodes:
+            raise BadInput(Problem(f"the dataset has no trajectory of {spec.name} to fit its heads on", self.source))
+        state = self.progress.setdefault(spec.name, {"trajectories": 0, "updates": 0, "done": False, "seconds": 0.0})
+        state["trajectories"] = len(episodes)
+        stages = skill_stages(spec, cfg)
+        for s in stages:
+            self._add_stage(s)
+        self._load_examples(spec)
+        while state["updates"] < cfg.dataset_updates:
+            t0 = time.perf_counter()
+            chunk = min(CHUNK, cfg.dataset_updates - state["updates"])
+            metrics = self._fit(chunk, stages, episodes)
+            state["updates"] += chunk
+            state["seconds"] += time.perf_counter() - t0
+            state["done"] = state["updates"] >= cfg.dataset_updates
+            self._checkpoint()
+            event = {"skill": spec.name, "updates": state["updates"], "of": cfg.dataset_updates, **metrics}
+            with open(self.run / "metrics.jsonl", "a") as fh:
+                fh.write(json.dumps(event) + "\n")
+            emit(event)
+        if not state["done"]:  # a budget already spent when the run resumed
+            state["done"] = True
+            self._checkpoint()
+
+    def _fit(self, steps: int, stages: list[str], episodes: set[int]) -> dict[str, float]:
+        """``steps`` updates of Eqs. 3-4 for ``stages`` on one-step transitions of ``episodes``."""
+        model, B = self.model, self.cfg.batch_size
+        totals: dict[str, float] = {}
+        for _ in range(steps):
+            obs, acts = self.D.sample_windows(B, 1, self.rng, among=episodes)
+            x = to_input(obs.reshape(-1, *obs.shape[2:])).view(B, 2, -1, *obs.shape[-3:-1])
+            a = self.space.normalize(torch.as_tensor(acts))
+            heads = self._head_losses(stages, x, a, lambda s: model.encode(self._pick(self._examples[s])))
+            self._step(heads, totals, steps)
+        return {k: round(v, 4) for k, v in totals.items()}
