@@ -166,3 +166,16 @@ def test_bench_sim_runs() -> None:
     assert code == 0, stderr
     report = json.loads(stdout)
     assert report["control_steps_per_s"] > 0 and report["naive_control_steps_per_s"] > 0
+
+
+def test_train_dataset_bad_input(tmp_path: Path) -> None:
+    """`train --dataset` refuses, with exit 2, a method without networks of its own and a missing dataset."""
+    no_vae = tmp_path / "no-vae.yaml"
+    no_vae.write_text("method: ember-no-vae\ndataset_updates: 1\n")
+    code, _, stderr = invoke("train", "--all", "--run", str(tmp_path / "r"), "--dataset", str(tmp_path / "nowhere"))
+    assert code == 2 and "runs on EMBER's weights" in stderr
+    args = ("train", "--all", "--config", str(no_vae), "--run", str(tmp_path / "r"), "--dataset", str(tmp_path / "x"))
+    code, _, stderr = invoke(*args)
+    assert code == 2 and "no data/manifest.jsonl" in stderr
+    code, _, stderr = invoke(*args, "--pretrained-from", str(tmp_path / "y"))
+    assert code == 2 and "pick one" in stderr
