@@ -16,13 +16,16 @@ import os
 import traceback
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, TypeVar
 
 import typer
 from rich.console import Console
 
 from ember_tamp import paths
 from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvable
+
+if TYPE_CHECKING:  # the learner imports torch: only where a command needs it
+    from ember_tamp.learning.offline import DatasetTrainer
 
 app = typer.Typer(
     name="ember-tamp",
@@ -892,11 +895,13 @@ def train(
     cfg = LearnerConfig.load(config)
     skills = load_skills(paths.resolve(skills_dir))
     names = list(skills) if all_skills else [find_skill(skill or "", paths.resolve(skills_dir)).name]
+    if dataset is not None and pretrained_from is not None:
+        raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
+    if dataset is not None and dataset.resolve() == run_dir.resolve():
+        raise BadInput(Problem("--dataset must name another run than --run (its data is read, never written)", dataset))
     if fresh and run_dir.exists():
         shutil.rmtree(run_dir)
     domain_spec = load_domain(paths.resolve(domain))
-    if dataset is not None and pretrained_from is not None:
-        raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
     if pretrained_from is not None and not (run_dir / "progress.json").exists():
         copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec)
         err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
@@ -953,7 +958,7 @@ def train(
         )
 
 
-def _fit_on_dataset(trainer: Any, names: list[str], as_json: bool) -> None:
+def _fit_on_dataset(trainer: DatasetTrainer, names: list[str], as_json: bool) -> None:
     """``train --dataset``: a progress bar of updates per skill, then a line (or JSON) per skill."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 

@@ -179,3 +179,12 @@ def test_train_dataset_bad_input(tmp_path: Path) -> None:
     assert code == 2 and "no data/manifest.jsonl" in stderr
     code, _, stderr = invoke(*args, "--pretrained-from", str(tmp_path / "y"))
     assert code == 2 and "pick one" in stderr
+    run = tmp_path / "ember"
+    run.mkdir()
+    (run / "progress.json").write_text("{}")
+    code, _, stderr = invoke(
+        "train", "--all", "--config", str(no_vae), "--run", str(run), "--dataset", str(run), "--fresh"
+    )
+    assert code == 2 and "another run" in stderr and (run / "progress.json").exists(), (
+        "--fresh deleted the dataset's run"
+    )
