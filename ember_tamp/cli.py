@@ -760,20 +760,22 @@ def eval_tasks(
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(goal_files) * trials * len(chosen_methods))
         for method in chosen_methods:
-            results[method] = evaluate_tasks(
-                domain_path,
-                goal_files,
-                method,
-                trials,
-                objects,
-                seed,
-                skills,
-                model=model,
-                grounder=grounder,
-                progress=_advance(bar, job, method),
-            )
-    if out_file is not None:
-        _merge_results(out_file, results)
+            results[method] = {}
+            for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
+                results[method] |= evaluate_tasks(
+                    domain_path,
+                    [goal],
+                    method,
+                    trials,
+                    objects,
+                    seed,
+                    skills,
+                    model=model,
+                    grounder=grounder,
+                    progress=_advance(bar, job, method),
+                )
+                if out_file is not None:
+                    _merge_results(out_file, {method: {goal.stem: results[method][goal.stem]}})
     if as_json:
         print(json.dumps(results))
         return

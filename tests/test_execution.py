@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from catalog import DOMAIN, ROOT
+from catalog import DOMAIN, ROOT, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
@@ -233,3 +233,37 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
     assert row["trials"] == 1 and row["successes"] in (0, 1) and len(row["steps"]) == 1
     r = runner.invoke(app, ["eval", "tasks", "--methods", "ember-no-replans", "--goals", str(goal)])
     assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr
+
+
+class Quitter(Executor):
+    """An executor that gives up before acting, every time (a detector and a grounding that disagree do the same)."""
+
+    name = "quitter"
+
+    def begin(self, step: Step, spec: object, scene: object) -> None:
+        pass
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        return None
+
+
+def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Path) -> None:
+    """Every attempt costs at least one step, so replanning a skill that never acts ends within the budget."""
+    goal = tmp_path / "open-cabinet.pddl"
+    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
+    service = PlanningService(DOMAIN, goal)
+    calls = 0
+    plan = service.plan
+
+    def counted(state: frozenset[str] | None = None) -> object:
+        nonlocal calls
+        calls += 1
+        assert calls <= 1 + 100, "the executive replans without end"
+        return plan(state)
+
+    service.plan = counted  # type: ignore[method-assign, assignment]
+    with DeskScene() as scene:
+        samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
+        result = Executive(scene, service, SKILLS, Quitter(), grounding="truth").run()  # type: ignore[arg-type]
+    assert not result.success and result.steps == 0
+    assert result.skills_executed == result.budget == 100 and calls == 1 + result.budget

@@ -256,6 +256,16 @@ class Executive:
     def _skill_steps(self, result: RunResult) -> int:
         return sum(s.steps for s in result.skills)
 
+    @staticmethod
+    def _charged_steps(result: RunResult) -> int:
+        """The task's clock: the skills' control steps, and at least one for every attempt.
+
+        An attempt that ends before it acts (the executor gives up at once, or its detector
+        sees the post-condition that the grounding then does not) would otherwise cost
+        nothing, and replanning the same step would repeat it forever.
+        """
+        return sum(max(s.steps, 1) for s in result.skills)
+
     def _run_open_loop(self, plan: Plan, result: RunResult) -> None:
         for step in plan.steps:
             r = self.run_skill(step, SKILL_BUDGET, detect=False)
@@ -269,7 +279,7 @@ class Executive:
     def _run_closed_loop(self, plan: Plan, believed: frozenset[str], budget: int, result: RunResult) -> None:
         i = 0
         while not self.service.satisfies_goal(believed):
-            spent = self._skill_steps(result)
+            spent = self._charged_steps(result)
             if spent >= budget:
                 self.say(f"out of the task's budget of {budget} steps")
                 break

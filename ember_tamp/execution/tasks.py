@@ -1,13 +1,14 @@
 """Table 2: long-horizon tasks, Algorithm 2 from seeded starts, judged by ground truth.
 
 Each trial samples the goal's ``:init`` (all drawers and the cabinet closed in the shipped
-goals) with the seed ``(seed, goal, trial)``, so every method meets the same starts, runs the
-executive within 100 × K* steps and judges the goal by the simulator's ground truth (closed
-means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2.
+goals) with the seed ``(seed, CRC-32 of the goal's name, trial)``, so every method meets the
+same starts, runs the executive within 100 × K* steps and judges the goal by the simulator's
+ground truth (closed means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2.
 """
 
 from __future__ import annotations
 
+import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
@@ -33,7 +34,8 @@ def evaluate_tasks(
     """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
 
     Learned methods act and ground with ``model`` through ``grounder`` (loaded once by the
-    caller); the oracle acts with privileged controllers and grounds with the truth.
+    caller); the oracle acts with privileged controllers and grounds with the truth. A goal's
+    starts are seeded by its name, so it meets the same starts whichever goals run beside it.
     """
     from ember_tamp.execution.executive import Executive
     from ember_tamp.planning.service import PlanningService
@@ -46,7 +48,8 @@ def evaluate_tasks(
     results: dict[str, dict[str, Any]] = {}
     cameras = grounder.cameras if learned else None
     with DeskScene(cameras=cameras) as scene:
-        for g, goal in enumerate(goals):
+        for goal in goals:
+            g = zlib.crc32(goal.stem.encode())
             service = PlanningService(domain, goal)
             types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
             row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
