@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -570,6 +571,9 @@ def test_ember_no_vae_fits_on_another_runs_dataset_read_only_and_resumes(tmp_pat
     model, meta = checkpoint.load(tmp_path / "no-vae" / "model.safetensors", domain.sha256, TINY.cameras)
     assert model.pixels and meta["stages"] == ["close-right-drawer/closed"]
     assert not (tmp_path / "no-vae" / "data").exists(), "the fit collects nothing"
+    shutil.copytree(source, tmp_path / "ember-copy")
+    with pytest.raises(BadInput, match="began on the dataset of"):
+        DatasetTrainer(cfg, tmp_path / "no-vae", tmp_path / "ember-copy", domain, skills)  # type: ignore[arg-type]
     with pytest.raises(BadInput, match="runs on EMBER's weights"):
         DatasetTrainer(cfg.model_copy(update={"method": "bee"}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
     with pytest.raises(BadInput, match="dataset_updates"):

@@ -59,6 +59,9 @@ class DatasetTrainer(Trainer):
             raise BadInput(Problem("--dataset must name another run than --run", source))
         super().__init__(cfg, run, domain, skills, data=source / "data")
         self.source = source
+        fitted_on = self.progress.get("_dataset", {}).get("source")
+        if fitted_on is not None and Path(fitted_on).resolve() != source.resolve():
+            raise BadInput(Problem(f"this fit began on the dataset of {fitted_on}; resume it with that --dataset", run))
 
     def train(self, names: list[str], on_event: Callable[[Event], None] | None = None) -> dict[str, dict[str, Any]]:
         """Fit the named skills' heads in order (resuming any begun); return their progress."""
