@@ -632,6 +632,10 @@ class DeskScene:
         if snap.grasp is not None:
             self._try_grasp()
 
+    def forget(self, snap: Snapshot) -> None:
+        """Free a snapshot's saved physics state (pybullet keeps each until removed)."""
+        p.removeState(snap.state_id, physicsClientId=self.client)
+
     def close(self) -> None:
         if p.isConnected(self.client):
             p.disconnect(self.client)

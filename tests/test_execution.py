@@ -264,6 +264,10 @@ def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Pa
     service.plan = counted  # type: ignore[method-assign, assignment]
     with DeskScene() as scene:
         samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
+        forgotten = []
+        forget = scene.forget
+        scene.forget = lambda snap: (forgotten.append(snap), forget(snap))[-1]  # type: ignore[method-assign]
         result = Executive(scene, service, SKILLS, Quitter(), grounding="truth").run()  # type: ignore[arg-type]
     assert not result.success and result.steps == 0
     assert result.skills_executed == result.budget == 100 and calls == 1 + result.budget
+    assert len(forgotten) == result.skills_executed, "every skill's saved physics state is freed"

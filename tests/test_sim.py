@@ -242,3 +242,12 @@ def test_staged_examples_set_only_a_drawer_or_the_door() -> None:
     assert _settable(("not (opened left-drawer)",)) == [("left-drawer", "shut")]
     assert _settable(("holds (at ? cabinet)", "not (grasped robot)")) == []
     assert _settable(("near-handle left-drawer", "holds (opened left-drawer)")) == []
+
+
+def test_a_forgotten_snapshot_is_freed() -> None:
+    with DeskScene() as scene:
+        snap = scene.snapshot()
+        scene.restore(snap)
+        scene.forget(snap)
+        with pytest.raises(Exception, match="restore state"):
+            scene.restore(snap)

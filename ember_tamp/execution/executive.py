@@ -170,6 +170,12 @@ class Executive:
             raise BadInput(Problem(f"no skill executes action {step.action}: add skills/{step.action}.yaml"))
         snapshot = self.scene.snapshot()
         self.record({"kind": "event", "t": self.t, "what": "snapshot"})
+        try:
+            return self._run_skill(step, spec, budget, detect, snapshot)
+        finally:
+            self.scene.forget(snapshot)  # a saved physics state holds memory until removed
+
+    def _run_skill(self, step: Step, spec: SkillSpec, budget: int, detect: bool, snapshot: Any) -> SkillResult:
         used = 0
         if spec.prelude is not None:  # a scripted skill of its own, run first with its own budget
             prelude = ScriptedPrelude(spec.prelude)
@@ -356,6 +362,8 @@ def replay(trace: Path) -> list[tuple[int, bool]]:
         for rec in lines[1:]:
             if rec["kind"] == "event":
                 if rec["what"] == "snapshot":
+                    if snapshots:
+                        scene.forget(snapshots.pop())
                     snapshots.append(scene.snapshot())
                 elif rec["what"] == "restore":
                     scene.restore(snapshots[-1])
