@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -28,6 +28,9 @@ from ember_tamp.evaluation import judge_goal
 from ember_tamp.execution.executors import Executor, LearnedExecutor, ScriptedPrelude
 from ember_tamp.planning.service import Plan, PlanningService, Step
 from ember_tamp.skillspec import SkillSpec
+
+if TYPE_CHECKING:
+    from sim.scene import Snapshot
 
 SKILL_BUDGET = 100
 
@@ -175,7 +178,7 @@ class Executive:
         finally:
             self.scene.forget(snapshot)  # a saved physics state holds memory until removed
 
-    def _run_skill(self, step: Step, spec: SkillSpec, budget: int, detect: bool, snapshot: Any) -> SkillResult:
+    def _run_skill(self, step: Step, spec: SkillSpec, budget: int, detect: bool, snapshot: Snapshot) -> SkillResult:
         used = 0
         if spec.prelude is not None:  # a scripted skill of its own, run first with its own budget
             prelude = ScriptedPrelude(spec.prelude)
@@ -259,7 +262,9 @@ class Executive:
         result.seconds = time.perf_counter() - t0
         return result
 
-    def _skill_steps(self, result: RunResult) -> int:
+    @staticmethod
+    def _skill_steps(result: RunResult) -> int:
+        """The skills' control steps: what a run reports."""
         return sum(s.steps for s in result.skills)
 
     @staticmethod

@@ -60,6 +60,12 @@ def to_input(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
     return x.permute(0, 1, 4, 2, 3).reshape(b, n * c, h, w).float().div_(255.0)
 
 
+def windows_to_input(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
+    """uint8 windows (B, T, n_cameras, H, W, 3) to float (B, T, 3·n_cameras, H, W): pixel heads' input."""
+    x = torch.as_tensor(obs)
+    return to_input(x.reshape(-1, *x.shape[2:])).view(*x.shape[:2], -1, *x.shape[-3:-1])
+
+
 class Encoder(nn.Module):
     """f_enc: q(z | s), a diagonal Gaussian."""
 

@@ -24,7 +24,7 @@ import torch
 
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import to_input
+from ember_tamp.learning.models import windows_to_input
 from ember_tamp.learning.trainer import Event, Trainer, skill_stages
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -104,7 +104,7 @@ class DatasetTrainer(Trainer):
         totals: dict[str, float] = {}
         for _ in range(steps):
             obs, acts = self.D.sample_windows(B, 1, self.rng, among=episodes)
-            x = to_input(obs.reshape(-1, *obs.shape[2:])).view(B, 2, -1, *obs.shape[-3:-1])
+            x = windows_to_input(obs)
             a = self.space.normalize(torch.as_tensor(acts))
             heads = self._head_losses(stages, x, a, lambda s: model.encode(self._pick(self._examples[s])))
             self._step(heads, totals, steps)

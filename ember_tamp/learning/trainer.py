@@ -33,7 +33,7 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
+from ember_tamp.learning.models import ActionSpace, EmberModel, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -501,7 +501,7 @@ class Trainer:
             a = self.space.normalize(torch.as_tensor(acts))
             if model.pixels:  # ember-no-vae: no VAE, no f_T; the heads see the pixels
                 shared = {"vae": torch.zeros(()), "dynamics": torch.zeros(())}
-                z = to_input(obs_t.reshape(-1, *obs_t.shape[2:])).view(B, L + 1, -1, *obs_t.shape[-3:-1])
+                z = windows_to_input(obs_t)
             else:
                 vd = losses.vae_dynamics_loss(model, obs_t, a, cfg.beta)
                 shared = {"vae": vd["vae"], "dynamics": vd["dynamics"]}
