@@ -871,8 +871,9 @@ def train(
         Path | None,
         typer.Option(
             "--dataset",
-            help="Fit a comparison method's own networks (ember-no-vae) on the dataset D this EMBER run "
-            "collected, read-only, collecting nothing (the paper's protocol for its comparisons).",
+            help="Fit a comparison method's own networks (ember-no-vae), or refit EMBER (method: ember), on "
+            "the dataset D this EMBER run collected, read-only, collecting nothing (the paper's protocol "
+            "for its comparisons).",
         ),
     ] = None,
     objects: ObjectsOpt = "train",
@@ -972,9 +973,10 @@ def _fit_on_dataset(trainer: DatasetTrainer, names: list[str], as_json: bool) ->
             tasks: dict[str, Any] = {}
 
             def show(event: dict[str, Any]) -> None:
-                if event["skill"] not in tasks:
-                    tasks[event["skill"]] = bar.add_task(event["skill"], total=event["of"])
-                bar.update(tasks[event["skill"]], completed=event["updates"])
+                name = "VAE on all of D" if event.get("phase") == "vae" else event["skill"]
+                if name not in tasks:
+                    tasks[name] = bar.add_task(name, total=event["of"])
+                bar.update(tasks[name], completed=event["updates"])
 
             progress = trainer.train(names, on_event=show)
     finally:

@@ -580,3 +580,53 @@ def test_ember_no_vae_fits_on_another_runs_dataset_read_only_and_resumes(tmp_pat
         DatasetTrainer(cfg.model_copy(update={"dataset_updates": 0}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
     with pytest.raises(BadInput, match=r"no data/manifest\.jsonl"):
         DatasetTrainer(cfg, tmp_path / "x", tmp_path / "nowhere", domain, skills)  # type: ignore[arg-type]
+
+
+def test_ember_refits_on_its_runs_dataset_vae_first_then_fresh_heads_and_resumes(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``train --dataset`` with method ember: Eq. 1 on all of D from the run's VAE, then the heads."""
+    from ember_tamp.learning import offline
+    from ember_tamp.learning.offline import DatasetTrainer
+
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain, skills = load_domain(DOMAIN), {spec.name: spec}  # type: ignore[attr-defined]
+    source = tmp_path / "ember"
+    ember = Trainer(FROZEN.model_copy(update={"max_trajectories": 2}), source, domain, skills)  # type: ignore[arg-type]
+    ember.train([spec.name])  # type: ignore[attr-defined]
+    ember.close()
+    before, _ = checkpoint.load(source / "model.safetensors")
+    manifest = (source / "data" / "manifest.jsonl").read_text()
+
+    monkeypatch.setattr(offline, "VAE_CHUNK", 1)
+    cfg = FROZEN.model_copy(update={"dataset_vae_updates": 2, "dataset_updates": 2, "dataset_vae_batch": 3})
+    fit = DatasetTrainer(cfg, tmp_path / "refit", source, domain, skills)  # type: ignore[arg-type]
+
+    def stop_in_the_vae(event: dict[str, object]) -> None:
+        if event.get("phase") == "vae":
+            raise Stop
+
+    with pytest.raises(Stop):
+        fit.train([spec.name], on_event=stop_in_the_vae)  # type: ignore[attr-defined]
+    fit.close()
+    phases: list[object] = []
+    resumed = DatasetTrainer(cfg, tmp_path / "refit", source, domain, skills)  # type: ignore[arg-type]
+    resumed.train([spec.name], on_event=lambda e: phases.append(e.get("phase", e.get("skill"))))  # type: ignore[attr-defined]
+    resumed.close()
+    assert phases == ["vae", spec.name], "the refit resumed after its first VAE update, then fitted the skill"  # type: ignore[attr-defined]
+    progress = json.loads((tmp_path / "refit" / "progress.json").read_text())
+    assert progress["_latent"]["updates"] == 2 and progress[spec.name]["updates"] == 2  # type: ignore[attr-defined]
+    model, meta = checkpoint.load(tmp_path / "refit" / "model.safetensors", domain.sha256, FROZEN.cameras)
+    assert not model.pixels and meta["stages"] == [f"{spec.name}/closed"]  # type: ignore[attr-defined]
+    moved = [
+        not torch.equal(a, b)
+        for a, b in zip(model.f_enc.state_dict().values(), before.f_enc.state_dict().values(), strict=True)
+    ]
+    assert any(moved), "Eq. 1 refitted the run's encoder"
+    assert not any(p.requires_grad for p in resumed.model.f_enc.parameters()), "the heads learn on a frozen latent"
+    assert (source / "data" / "manifest.jsonl").read_text() == manifest
+    assert not (tmp_path / "refit" / "data").exists(), "the refit collects nothing"
+    with pytest.raises(BadInput, match="differs from this configuration in z_dim"):
+        DatasetTrainer(cfg.model_copy(update={"z_dim": 4}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
+    with pytest.raises(BadInput, match="frozen latent"):
+        DatasetTrainer(TINY.model_copy(update={"dataset_updates": 2}), tmp_path / "y", source, domain, skills)  # type: ignore[arg-type]

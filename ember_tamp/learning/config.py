@@ -109,6 +109,13 @@ class LearnerConfig(BaseModel):
         description="`train --dataset`: gradient steps per skill for a comparison method's own heads, fitted on "
         "the dataset D another run collected (ours; ember-no-vae; docs/learning.md)",
     )
+    dataset_vae_updates: int = Field(
+        0,
+        ge=0,
+        description="`train --dataset` with method ember: updates of Eq. 1 refitting the source run's VAE on frames "
+        "of all of its D before the heads are fitted (ours; docs/learning.md)",
+    )
+    dataset_vae_batch: int = Field(64, ge=1, description="`train --dataset`: frames per VAE refit update")
     seed: int = 0
 
     @classmethod
