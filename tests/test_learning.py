@@ -72,6 +72,23 @@ def _toy_batch(b: int = 8) -> tuple[torch.Tensor, torch.Tensor]:
     return obs, SPACE.normalize(SPACE.sample(b * TINY.mpc.L, g)).view(b, TINY.mpc.L, 5)
 
 
+def test_foreground_weighs_only_the_pixels_that_differ_from_the_batchs_median() -> None:
+    """``recon_foreground``: a pixel that moves counts 1 + w times; the static scene counts once."""
+    from types import SimpleNamespace
+
+    model = SimpleNamespace(  # an exact encoder (z = mu = 0) and a decoder that draws grey
+        f_enc=lambda x: (torch.zeros(len(x), TINY.z_dim), torch.full((len(x), TINY.z_dim), -80.0)),
+        f_dec=lambda z: torch.full((len(z), 6, 64, 64), 0.5),
+    )
+    x = torch.full((4, 6, 64, 64), 0.5)
+    x[0, 3:6, 10, 10] = 1.0  # one pixel of the second camera, in one frame: it moves
+    x[:, 0:3, 5, 5] = 0.0  # a pixel that is dark in every frame: the static scene, however wrong
+    plain, weighted = losses.vae_loss(model, x), losses.vae_loss(model, x, foreground=9.0)  # type: ignore[arg-type]
+    static = 3 * 0.25  # the dark pixel's error, in every frame
+    assert float(plain["recon"]) == pytest.approx(static + 3 * 0.25 / 4)
+    assert float(weighted["recon"]) == pytest.approx(static + 10 * 3 * 0.25 / 4)
+
+
 def test_every_loss_decreases_on_a_toy_batch() -> None:
     torch.manual_seed(0)
     model = EmberModel(TINY)

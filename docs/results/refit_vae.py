@@ -2,13 +2,17 @@
 
 Run from the repository root::
 
-    python docs/results/refit_vae.py RUN INIT OUT BETA UPDATES [BATCH]
+    python docs/results/refit_vae.py RUN INIT OUT BETA UPDATES [BATCH [FOREGROUND]]
 
 The frozen-latent schedule fits the VAE on 16 random-action trajectories per skill (1 500
 updates) and freezes it. This refits f_enc and f_dec by Eq. 1 on frames drawn from all of the
 run's D (the robot's own data: no labels, nothing privileged), with KL weight ``BETA``,
 starting from the weights ``INIT`` (a trained model: everything else in it is kept as it is),
 and writes the model to ``OUT`` every 100 updates (atomically; a rerun resumes from ``OUT``).
+``FOREGROUND`` > 0 weighs each pixel's squared error by 1 + FOREGROUND where it differs from
+the batch's per-pixel median (by more than 0.1, summed over the colour channels): the median of
+64 frames from random episodes is the scene's static part, so the weight falls on what moves —
+the arm, the drawers, the door and the items, which cover a few pixels of each camera.
 ``docs/results/probe_latent.py RUN OUT`` then measures what the new latent keeps.
 """
 
@@ -30,7 +34,7 @@ from ember_tamp.learning.models import EmberModel, to_input
 CHUNK = 100
 
 
-def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int) -> None:
+def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int, foreground: float) -> None:
     torch.manual_seed(0)
     source = out if out.exists() else init
     model, meta = checkpoint.load(source)
@@ -55,7 +59,12 @@ def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int
             x = to_input(store.sample_frames(batch, rng))
             mu, logvar = model.f_enc(x)
             z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
-            rec = F.mse_loss(model.f_dec(z), x, reduction="none").sum(dim=(1, 2, 3)).mean()
+            err = F.mse_loss(model.f_dec(z), x, reduction="none")
+            if foreground > 0:
+                moving = (x - x.median(dim=0, keepdim=True).values).abs().view(len(x), -1, 3, *x.shape[2:]).sum(2)
+                weight = 1 + foreground * (moving > 0.1).float().repeat_interleave(3, dim=1)
+                err = err * weight
+            rec = err.sum(dim=(1, 2, 3)).mean()
             kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
             opt.zero_grad(set_to_none=True)
             (rec + beta * kl).backward()  # type: ignore[no-untyped-call]
@@ -65,7 +74,8 @@ def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int
         done += CHUNK
         kept = ("kind", "domain_sha256", "cameras", "input_shape", "stages", "config")
         extra = {k: v for k, v in meta.items() if k not in kept}
-        extra["vae_refit"] = {"updates": done, "beta": beta, "batch": batch, "source": str(run), "init": str(init)}
+        extra["vae_refit"] = {"updates": done, "beta": beta, "batch": batch, "foreground": foreground}
+        extra["vae_refit"] |= {"source": str(run), "init": str(init)}
         checkpoint.save(model, out, meta["domain_sha256"], extra)
         print(
             json.dumps(
@@ -81,4 +91,5 @@ def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int
 
 if __name__ == "__main__":
     a = sys.argv[1:]
-    main(Path(a[0]), Path(a[1]), Path(a[2]), float(a[3]), int(a[4]), int(a[5]) if len(a) > 5 else 64)
+    batch, foreground = int(a[5]) if len(a) > 5 else 64, float(a[6]) if len(a) > 6 else 0.0
+    main(Path(a[0]), Path(a[1]), Path(a[2]), float(a[3]), int(a[4]), batch, foreground)

@@ -44,6 +44,11 @@ class LearnerConfig(BaseModel):
     hidden: int = 256
     head_layers: int = Field(5, description="paper: five-layer classifiers and Q-functions")
     beta: float = Field(1.0, description="weight of the KL term of Eq. 1")
+    recon_foreground: float = Field(
+        0.0,
+        ge=0.0,
+        description="extra weight of moving pixels' error in Eq. 1 (ours; losses.vae_loss; 0: the paper's Eq. 1)",
+    )
     # Reinforcement learning.
     gamma: float = Field(0.98, description="paper: 0.98")
     H_train: int = Field(50, description="paper: 50-step training episodes")

@@ -15,9 +15,31 @@ from torch.nn import functional as F
 
 from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
 
+MOVING = 0.1  # summed colour difference from the batch's per-pixel median that counts as moving
+
+
+def vae_loss(model: EmberModel, x: torch.Tensor, foreground: float = 0.0) -> dict[str, torch.Tensor]:
+    """Eq. 1's two terms on float images x (N, 3·n_cameras, H, W): squared error and KL, batch means.
+
+    ``foreground`` > 0 weighs a pixel's squared error by 1 + foreground where it differs from the
+    batch's per-pixel median by more than ``MOVING`` (ours, docs/learning.md): over frames of
+    many episodes the median is the scene's static part, so the weight falls on what moves (the
+    arm, the drawers, the door, the items, which cover a few pixels of each camera).
+    """
+    mu, logvar = model.f_enc(x)
+    z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
+    err = F.mse_loss(model.f_dec(z), x, reduction="none")
+    if foreground > 0:
+        n, c, h, w = x.shape
+        moving = (x - x.median(dim=0, keepdim=True).values).abs().view(n, c // 3, 3, h, w).sum(2) > MOVING
+        err = err * (1 + foreground * moving.float().repeat_interleave(3, dim=1))
+    rec = err.sum(dim=(1, 2, 3)).mean()
+    kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
+    return {"recon": rec, "kl": kl, "mu": mu}
+
 
 def vae_dynamics_loss(
-    model: EmberModel, obs: torch.Tensor, actions: torch.Tensor, beta: float
+    model: EmberModel, obs: torch.Tensor, actions: torch.Tensor, beta: float, foreground: float = 0.0
 ) -> dict[str, torch.Tensor]:
     """Eqs. 1-2 on a batch of L-step windows.
 
@@ -26,16 +48,13 @@ def vae_dynamics_loss(
         obs: uint8 (B, L + 1, n_cameras, H, W, 3).
         actions: normalised (B, L, 5).
         beta: the weight of the KL term.
+        foreground: the weight of moving pixels' error (``vae_loss``; 0: the paper's Eq. 1).
 
     """
     b, l1 = obs.shape[:2]
-    x = to_input(obs.reshape(b * l1, *obs.shape[2:]))
-    mu, logvar = model.f_enc(x)
-    z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
-    recon = model.f_dec(z)
-    rec = F.mse_loss(recon, x, reduction="none").sum(dim=(1, 2, 3)).mean()
-    kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
-    mu = mu.view(b, l1, -1)
+    vae = vae_loss(model, to_input(obs.reshape(b * l1, *obs.shape[2:])), foreground)
+    rec, kl = vae["recon"], vae["kl"]
+    mu = vae["mu"].view(b, l1, -1)
     predicted = model.f_T.rollout(mu[:, 0], actions)  # f_T(z_t, a_{t:t+l-1}), l = 1..L
     dyn = (predicted - mu[:, 1:].detach()).pow(2).sum(dim=-1).mean()
     return {

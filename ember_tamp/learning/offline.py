@@ -11,8 +11,9 @@ heads on skill-specific data.
 
 With ``method: ember`` (frozen-latent schedule) it refits EMBER itself on the D its run
 collected, as the paper's joint schedule ends with a VAE trained on all of D: first
-``cfg.dataset_vae_updates`` steps of Eq. 1 on frames of all of D, starting from the source
-run's VAE (ours froze it after 16 random-action trajectories per skill); then, the encoder
+``cfg.dataset_vae_updates`` steps of Eq. 1 on frames of all of D (``losses.vae_loss``, with
+``cfg.recon_foreground``), starting from the source run's VAE (ours froze it after 16
+random-action trajectories per skill); then, the encoder
 frozen and every frame's latent cached, per skill ``cfg.dataset_updates`` steps of Eq. 2 for f_T
 (windows of all of D) and Eqs. 3-4 for the skill's fresh heads (windows of its own
 trajectories), exactly the per-skill updates of ``Trainer`` without the collecting.
@@ -30,10 +31,9 @@ from pathlib import Path
 from typing import Any
 
 import torch
-import torch.nn.functional as F
 
 from ember_tamp.errors import BadInput, Problem
-from ember_tamp.learning import checkpoint
+from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import to_input, windows_to_input
 from ember_tamp.learning.trainer import Event, Trainer, skill_stages
@@ -112,11 +112,8 @@ class DatasetTrainer(Trainer):
             totals: dict[str, float] = {}
             for _ in range(chunk):
                 x = to_input(self.D.sample_frames(cfg.dataset_vae_batch, self.rng))
-                mu, logvar = model.f_enc(x)
-                z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
-                rec = F.mse_loss(model.f_dec(z), x, reduction="none").sum(dim=(1, 2, 3)).mean()
-                kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
-                self._step({"recon": rec, "beta_kl": cfg.beta * kl}, totals, chunk)
+                vae = losses.vae_loss(model, x, cfg.recon_foreground)
+                self._step({"recon": vae["recon"], "beta_kl": cfg.beta * vae["kl"]}, totals, chunk)
             state["updates"] += chunk
             state["seconds"] += time.perf_counter() - t0
             self._checkpoint()

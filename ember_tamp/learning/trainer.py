@@ -81,7 +81,7 @@ def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
 # What a run's shared model and its random-action data depend on: a run may start from another
 # run's pretraining only when these agree.
 PRETRAINING_KEYS = (
-    "schedule", "cameras", "image_size", "z_dim", "channels", "hidden", "beta", "lr", "seed",
+    "schedule", "cameras", "image_size", "z_dim", "channels", "hidden", "beta", "recon_foreground", "lr", "seed",
     "pretrain_trajectories", "pretrain_updates", "pretrain_batch", "H_train",
 )  # fmt: skip
 
@@ -224,9 +224,8 @@ class Trainer:
             totals = {"vae": 0.0, "dynamics": 0.0}
             for _ in range(chunk):
                 obs, acts = self.D.sample_windows(B, L, self.rng)
-                vd = losses.vae_dynamics_loss(
-                    self.model, torch.as_tensor(obs), self.space.normalize(torch.as_tensor(acts)), cfg.beta
-                )
+                a = self.space.normalize(torch.as_tensor(acts))
+                vd = losses.vae_dynamics_loss(self.model, torch.as_tensor(obs), a, cfg.beta, cfg.recon_foreground)
                 self.opt.zero_grad(set_to_none=True)
                 vd["total"].backward()
                 self.opt.step()
@@ -503,7 +502,7 @@ class Trainer:
                 shared = {"vae": torch.zeros(()), "dynamics": torch.zeros(())}
                 z = windows_to_input(obs_t)
             else:
-                vd = losses.vae_dynamics_loss(model, obs_t, a, cfg.beta)
+                vd = losses.vae_dynamics_loss(model, obs_t, a, cfg.beta, cfg.recon_foreground)
                 shared = {"vae": vd["vae"], "dynamics": vd["dynamics"]}
                 z = vd["mu"]  # (B, L + 1, z_dim), detached: the heads learn on the latent, not into it
             heads = self._head_losses(stages, z, a, lambda s: model.encode(self._pick(self._examples[s])))
