@@ -2,7 +2,7 @@
 
 Run from the repository root after training::
 
-    python docs/results/probe_latent.py RUN [WEIGHTS ...]
+    python docs/results/probe_latent.py RUN [WEIGHTS | pixels ...]
 
 Eight frames of every episode of the run's D are labelled with the simulator's true atoms (the
 registry's bindings, judged only where the cameras can see them, as in ``eval grounding``).
@@ -10,7 +10,9 @@ For each weights file (default: the run's own checkpoint), the frames are encode
 encoder and one fresh head per atom (the shipped classifier architecture, balanced BCE, 800
 steps) is trained on the *true labels* of three quarters of the episodes and tested on the
 rest. The labels are privileged, so this is a diagnosis, never training: its F1 is a ceiling
-for any classifier on that latent, whatever its examples and negatives.
+for any classifier on that latent, whatever its examples and negatives. ``pixels`` in place of a
+weights file fits a CNN on the pixels instead (``ember-no-vae``'s classifier, channels 16-32-64-128,
+hidden 128), the same way: what the cameras show of the atom, with no latent between.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.learning.losses import classifier_head_loss
-from ember_tamp.learning.models import EmberModel, LatentHead
+from ember_tamp.learning.models import EmberModel, LatentHead, PixelHead, to_input
 
 FRAMES_PER_EPISODE = 8
 STEPS = 800
@@ -84,13 +86,35 @@ def probe(
     return f1(fires, holds[test])
 
 
+def probe_pixels(obs: np.ndarray, holds: torch.Tensor, train: torch.Tensor, test: torch.Tensor) -> dict[str, float]:
+    """A fresh CNN classifier on the pixels, fitted to the true labels of ``train`` like ``probe``."""
+    torch.manual_seed(0)
+    head = PixelHead(3 * obs.shape[1], (16, 32, 64, 128), obs.shape[2], 128, with_action=False)
+    opt = torch.optim.Adam(head.parameters(), 3e-4)
+    pos, neg = train[holds[train]], train[~holds[train]]
+    g = torch.Generator().manual_seed(0)
+    for _ in range(STEPS):
+        p = pos[torch.randint(len(pos), (32,), generator=g)]
+        n = neg[torch.randint(len(neg), (32,), generator=g)]
+        loss = classifier_head_loss(head, to_input(obs[p.numpy()]), to_input(obs[n.numpy()]))
+        opt.zero_grad()
+        loss.backward()  # type: ignore[no-untyped-call]
+        opt.step()
+    with torch.no_grad():
+        fires = torch.cat([head(to_input(obs[test[i : i + 256].numpy()])) > 0 for i in range(0, len(test), 256)])
+    return f1(fires, holds[test])
+
+
 def main(run: Path, weights: list[Path]) -> None:
     torch.manual_seed(0)
     obs, truth, episode = frames(run)
     held_out = torch.from_numpy(episode % 4 == 3)
     print(f"{len(obs)} frames of {len(set(episode.tolist()))} episodes; a quarter of the episodes held out")
-    latents = {}
+    latents: dict[str, tuple[torch.Tensor, LearnerConfig] | None] = {}
     for w in weights:
+        if str(w) == "pixels":
+            latents["pixels"] = None
+            continue
         model, _ = checkpoint.load(w)
         latents[str(w)] = (encode(model, obs), model.cfg)
     print("| atom | positives / judged | " + " | ".join(f"F1 ({name})" for name in latents) + " |")
@@ -104,8 +128,8 @@ def main(run: Path, weights: list[Path]) -> None:
             print(f"| `{b.atom}` | {int(holds[judged].sum())}/{int(judged.sum())} | too few to probe |")
             continue
         cells = []
-        for z, cfg in latents.values():
-            r = probe(z, cfg, holds, train, test)
+        for latent in latents.values():
+            r = probe_pixels(obs, holds, train, test) if latent is None else probe(*latent, holds, train, test)
             cells.append(f"{r['f1']:.2f} (P {r['precision']:.2f}, R {r['recall']:.2f})")
         print(f"| `{b.atom}` | {int(holds[judged].sum())}/{int(judged.sum())} | " + " | ".join(cells) + " |")
 
