@@ -584,6 +584,26 @@ MpcOpt = Annotated[
 OutOpt = Annotated[
     Path | None, typer.Option("--out", help="Merge the results into this JSON file (e.g. docs/results/skills.json).")
 ]
+LogOpt = Annotated[
+    Path | None,
+    typer.Option(
+        "--log",
+        help="Record every trial in this JSONL file as it ends; rerun with it to resume a stopped evaluation "
+        "(trials of the same method, objects, seed and weights are not rerun).",
+    ),
+]
+
+
+def _trial_log(path: Path | None, context: dict[str, Any], weights: Path | None) -> Any:
+    """The ``--log`` of an evaluation (None without one); its unreadable lines are reported."""
+    if path is None:
+        return None
+    from ember_tamp.triallog import TrialLog, file_sha256
+
+    log = TrialLog(path, {**context, "weights": file_sha256(weights) if weights is not None else None})
+    for problem in log.problems:
+        err.print(f"[yellow]log:[/] {problem}")
+    return log
 
 
 def _methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
@@ -662,6 +682,7 @@ def eval_skills(
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     mpc: MpcOpt = None,
     out_file: OutOpt = None,
+    log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
@@ -693,6 +714,7 @@ def eval_skills(
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
         for method in chosen_methods:
+            context = {"table": "skills", "method": method, "objects": objects, "seed": seed, "mpc": mpc_update}
             results[method] = evaluate_skills(
                 spec,
                 chosen,
@@ -704,6 +726,7 @@ def eval_skills(
                 model=model,
                 skills=skills,
                 mpc=mpc_update,
+                log=_trial_log(log_file, context, None if method == "oracle" else _weights(weights)),
             )
     if out_file is not None:
         _merge_results(out_file, results)
@@ -725,6 +748,7 @@ def eval_tasks(
     ] = None,
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     out_file: OutOpt = None,
+    log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
@@ -761,6 +785,8 @@ def eval_tasks(
         job = bar.add_task("trials", total=len(goal_files) * trials * len(chosen_methods))
         for method in chosen_methods:
             results[method] = {}
+            context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
+            log = _trial_log(log_file, context, None if method == "oracle" else _weights(weights))
             for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
                 results[method] |= evaluate_tasks(
                     domain_path,
@@ -773,6 +799,7 @@ def eval_tasks(
                     model=model,
                     grounder=grounder,
                     progress=_advance(bar, job, method),
+                    log=log,
                 )
                 if out_file is not None:
                     _merge_results(out_file, {method: {goal.stem: results[method][goal.stem]}})

@@ -7,10 +7,13 @@ the PDDL action, so a new skill needs no success code of its own.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
+
+if TYPE_CHECKING:
+    from ember_tamp.triallog import TrialLog
 
 ROBOT = "robot"
 
@@ -79,6 +82,7 @@ def evaluate_skills(
     model: Any = None,
     skills: dict[str, Any] | None = None,
     mpc: dict[str, Any] | None = None,
+    log: TrialLog | None = None,
 ) -> dict[str, dict[str, int]]:
     """Run each skill row ``trials`` times from seeded starts; count successes by ground truth.
 
@@ -88,6 +92,7 @@ def evaluate_skills(
     settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
     "trials": n}}``. Trial ``i`` of row ``r`` starts from the seed ``(seed, r, i)``, so a row's
     starts do not depend on which other rows run, and every method meets the same starts.
+    With a ``log`` each trial is recorded as it ends, and trials it already holds are not rerun.
     """
     import numpy as np
 
@@ -109,6 +114,12 @@ def evaluate_skills(
             index = samplers.SKILL_ROWS.index(row)
             wins = 0
             for i in range(trials):
+                recorded = log.get(row, i) if log is not None else None
+                if recorded is not None:
+                    wins += bool(recorded["success"])
+                    if progress is not None:
+                        progress(row, i + 1, wins)
+                    continue
                 rng = np.random.default_rng([seed, index, i])
                 start = samplers.sample_skill(scene, row, rng, split)
                 assert start.action is not None
@@ -117,7 +128,10 @@ def evaluate_skills(
                 else:
                     assert skills is not None
                     run_learned(scene, model, skills[row.split("/")[0]], executor, max_steps, [seed, index, i], mpc)
-                wins += judge_skill(domain, start.action, start.targets, scene)
+                success = judge_skill(domain, start.action, start.targets, scene)
+                wins += success
+                if log is not None:
+                    log.put(row, i, {"success": success})
                 if progress is not None:
                     progress(row, i + 1, wins)
             results[row] = {"successes": wins, "trials": trials}

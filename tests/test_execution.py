@@ -235,6 +235,44 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
     assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr
 
 
+def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp_path: Path) -> None:
+    """``--log``: trials recorded for the same context are read back, never rerun; others run and append."""
+    from ember_tamp.triallog import file_sha256
+
+    log = tmp_path / "trials.jsonl"
+    context = {"table": "skills", "method": "oracle", "objects": "test", "seed": 0, "mpc": None, "weights": None}
+    # Trial 0 as a stopped run left it: a failure, which the oracle would not repeat (it closes the drawer).
+    log.write_text(
+        json.dumps({"context": context, "row": "close-right-drawer", "trial": 0, "result": {"success": False}})
+        + "\n"
+        + json.dumps({"context": {**context, "seed": 1}, "row": "close-right-drawer", "trial": 1, "result": {}})
+        + '\n{"context": {"table": "ski'  # a line cut off mid-write
+    )
+    args = ["eval", "skills", "--methods", "oracle", "--rows", "close-right-drawer", "--log", str(log), "--json"]
+    r = runner.invoke(app, [*args, "--trials", "2"])
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert json.loads(r.stdout)["oracle"]["close-right-drawer"] == {"successes": 1, "trials": 2}
+    assert "unreadable trial record" in r.stderr and f"{log}:3" in " ".join(r.stderr.split())
+    records = [json.loads(line) for line in log.read_text().splitlines()[3:]]
+    assert [(x["trial"], x["result"]) for x in records] == [(1, {"success": True})], "only trial 1 ran"
+    r = runner.invoke(app, [*args, "--trials", "2"])
+    assert json.loads(r.stdout)["oracle"]["close-right-drawer"]["successes"] == 1
+    assert len(log.read_text().splitlines()) == 4, "a finished evaluation reruns nothing"
+
+    goal = tmp_path / "shut.pddl"
+    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
+  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    tasks = ["eval", "tasks", "--methods", "ember-no-replan", "--goals", str(goal), "--weights", str(tiny_weights)]
+    r = runner.invoke(app, [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--json"])
+    assert r.exit_code == 0, r.stdout + r.stderr
+    first = json.loads(r.stdout)["ember-no-replan"]["shut"]
+    (record,) = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
+    assert record["context"]["weights"] == file_sha256(tiny_weights) and record["row"].startswith("shut@")
+    r = runner.invoke(app, [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--json"])
+    assert json.loads(r.stdout)["ember-no-replan"]["shut"] == first
+    assert len((tmp_path / "tasks.jsonl").read_text().splitlines()) == 1
+
+
 class Quitter(Executor):
     """An executor that gives up before acting, every time (a detector and a grounding that disagree do the same)."""
 

@@ -8,15 +8,19 @@ ground truth (closed means shut). ``ember-no-replan`` is EMBER under the paper's
 
 from __future__ import annotations
 
+import hashlib
 import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
 from ember_tamp.skillspec import SkillSpec
+
+if TYPE_CHECKING:
+    from ember_tamp.triallog import TrialLog
 
 
 def evaluate_tasks(
@@ -30,12 +34,15 @@ def evaluate_tasks(
     model: Any = None,
     grounder: Any = None,
     progress: Callable[[str, int, int], None] | None = None,
+    log: TrialLog | None = None,
 ) -> dict[str, dict[str, Any]]:
     """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
 
     Learned methods act and ground with ``model`` through ``grounder`` (loaded once by the
     caller); the oracle acts with privileged controllers and grounds with the truth. A goal's
     starts are seeded by its name, so it meets the same starts whichever goals run beside it.
+    With a ``log`` each trial is recorded as it ends (keyed by the goal's name and the SHA-256 of
+    its file), and trials it already holds are not rerun.
     """
     from ember_tamp.execution.executive import Executive
     from ember_tamp.planning.service import PlanningService
@@ -53,23 +60,33 @@ def evaluate_tasks(
             service = PlanningService(domain, goal)
             types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
             row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
+            key = f"{goal.stem}@{hashlib.sha256(goal.read_bytes()).hexdigest()[:16]}"
             for i in range(trials):
-                cls = executor_class(executor)
-                ex = cls(None, service.domain.sha256, method=executor, seed=seed + i, model=model) if learned else cls()
-                samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
-                result = Executive(
-                    scene,
-                    service,
-                    skills,
-                    ex,
-                    grounding="classifiers" if learned else "truth",
-                    grounder=grounder if learned else None,
-                    replan=replan,
-                    seed=seed + i,
-                ).run()
-                row["successes"] += int(result.success)
-                row["believed"] += int(result.believed_success)
-                row["steps"].append(result.steps)
+                trial = log.get(key, i) if log is not None else None
+                if trial is None:
+                    cls = executor_class(executor)
+                    ex = (
+                        cls(None, service.domain.sha256, method=executor, seed=seed + i, model=model)
+                        if learned
+                        else cls()
+                    )
+                    samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
+                    result = Executive(
+                        scene,
+                        service,
+                        skills,
+                        ex,
+                        grounding="classifiers" if learned else "truth",
+                        grounder=grounder if learned else None,
+                        replan=replan,
+                        seed=seed + i,
+                    ).run()
+                    trial = {"success": result.success, "believed": result.believed_success, "steps": result.steps}
+                    if log is not None:
+                        log.put(key, i, trial)
+                row["successes"] += int(trial["success"])
+                row["believed"] += int(trial["believed"])
+                row["steps"].append(trial["steps"])
                 if progress is not None:
                     progress(goal.stem, i + 1, row["successes"])
             results[goal.stem] = row
