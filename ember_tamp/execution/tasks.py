@@ -64,23 +64,18 @@ def evaluate_tasks(
             for i in range(trials):
                 trial = log.get(key, i) if log is not None else None
                 if trial is None:
-                    cls = executor_class(executor)
-                    ex = (
-                        cls(None, service.domain.sha256, method=executor, seed=seed + i, model=model)
-                        if learned
-                        else cls()
-                    )
                     samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
-                    result = Executive(
+                    executive = Executive(
                         scene,
                         service,
                         skills,
-                        ex,
+                        _executor(executor, service.domain.sha256, seed + i, model),
                         grounding="classifiers" if learned else "truth",
                         grounder=grounder if learned else None,
                         replan=replan,
                         seed=seed + i,
-                    ).run()
+                    )
+                    result = executive.run()
                     trial = {"success": result.success, "believed": result.believed_success, "steps": result.steps}
                     if log is not None:
                         log.put(key, i, trial)
@@ -91,3 +86,9 @@ def evaluate_tasks(
                     progress(goal.stem, i + 1, row["successes"])
             results[goal.stem] = row
     return results
+
+
+def _executor(name: str, domain_sha256: str, seed: int, model: Any) -> Any:
+    """A fresh executor for one trial: a learned one on the loaded ``model``, or the oracle."""
+    cls = executor_class(name)
+    return cls(None, domain_sha256, method=name, seed=seed, model=model) if name in LEARNED_METHODS else cls()
