@@ -603,6 +603,8 @@ def _trial_log(path: Path | None, context: dict[str, Any], weights: Path | None)
     log = TrialLog(path, {**context, "weights": file_sha256(weights) if weights is not None else None})
     for problem in log.problems:
         err.print(f"[yellow]log:[/] {problem}")
+    if len(log):
+        err.print(f"{path}: {len(log)} trials of {context['method']} recorded there are not rerun")
     return log
 
 

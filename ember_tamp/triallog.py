@@ -2,10 +2,11 @@
 
 ``eval skills --log PATH`` and ``eval tasks --log PATH`` append each trial as it ends and, run
 again with the same log, skip the trials it already holds for the same context: the table, the
-method, the object split, the seed, the weights (their SHA-256), the MPC override and the step
-budget. A trial's start depends only on (seed, row, trial index), so a resumed evaluation meets
-exactly the starts the stopped one would have. The log is opt-in: results measured before a
-change to the code are not told apart from new ones, so after such a change use a new log.
+method, the object split, the seed, the weights (their SHA-256) and, for ``eval skills``, the
+MPC override (a goal's row names the SHA-256 of its file too). A trial's start depends only on
+(seed, row, trial index), so a resumed evaluation meets exactly the starts the stopped one
+would have. The log is opt-in: results measured before a change to the code are not told apart
+from new ones, so after such a change use a new log.
 """
 
 from __future__ import annotations

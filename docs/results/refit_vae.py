@@ -10,7 +10,7 @@ run's D (the robot's own data: no labels, nothing privileged), with KL weight ``
 starting from the weights ``INIT`` (a trained model: everything else in it is kept as it is),
 and writes the model to ``OUT`` every 100 updates (atomically; a rerun resumes from ``OUT``).
 ``FOREGROUND`` > 0 weighs each pixel's squared error by 1 + FOREGROUND where it differs from
-the batch's per-pixel median (by more than 0.1, summed over the colour channels): the median of
+the batch's per-pixel median (``losses.vae_loss``, as ``recon_foreground`` does): the median of
 64 frames from random episodes is the scene's static part, so the weight falls on what moves —
 the arm, the drawers, the door and the items, which cover a few pixels of each camera.
 ``docs/results/probe_latent.py RUN OUT`` then measures what the new latent keeps.
@@ -25,9 +25,8 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
-from ember_tamp.learning import checkpoint
+from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.learning.models import EmberModel, to_input
 
@@ -57,20 +56,13 @@ def main(run: Path, init: Path, out: Path, beta: float, updates: int, batch: int
         totals = {"recon": 0.0, "kl": 0.0}
         for _ in range(CHUNK):
             x = to_input(store.sample_frames(batch, rng))
-            mu, logvar = model.f_enc(x)
-            z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
-            err = F.mse_loss(model.f_dec(z), x, reduction="none")
-            if foreground > 0:
-                moving = (x - x.median(dim=0, keepdim=True).values).abs().view(len(x), -1, 3, *x.shape[2:]).sum(2)
-                weight = 1 + foreground * (moving > 0.1).float().repeat_interleave(3, dim=1)
-                err = err * weight
-            rec = err.sum(dim=(1, 2, 3)).mean()
-            kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
+            vae = losses.vae_loss(model, x, foreground)
+            rec, kl = vae["recon"], vae["kl"]
             opt.zero_grad(set_to_none=True)
             (rec + beta * kl).backward()  # type: ignore[no-untyped-call]
             opt.step()
-            totals["recon"] += float(rec) / CHUNK
-            totals["kl"] += float(kl) / CHUNK
+            totals["recon"] += float(rec.detach()) / CHUNK
+            totals["kl"] += float(kl.detach()) / CHUNK
         done += CHUNK
         kept = ("kind", "domain_sha256", "cameras", "input_shape", "stages", "config")
         extra = {k: v for k, v in meta.items() if k not in kept}
