@@ -24,7 +24,6 @@ optimiser, the progress and a JSONL log, so an interrupted fit resumes where it 
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -118,11 +117,8 @@ class DatasetTrainer(Trainer):
             state["seconds"] += time.perf_counter() - t0
             self._checkpoint()
             event = {"phase": "vae", "updates": state["updates"], "of": cfg.dataset_vae_updates, **totals}
-            with open(self.run / "metrics.jsonl", "a") as fh:
-                fh.write(json.dumps(event) + "\n")
-            emit(event)
-        model.f_enc.requires_grad_(False)
-        model.f_dec.requires_grad_(False)
+            self._record(event, emit)
+        self._freeze_latent()
 
     def _fit_skill(self, spec: SkillSpec, emit: Callable[[Event], None]) -> None:
         cfg = self.cfg
@@ -147,9 +143,7 @@ class DatasetTrainer(Trainer):
             state["done"] = state["updates"] >= cfg.dataset_updates
             self._checkpoint()
             event = {"skill": spec.name, "updates": state["updates"], "of": cfg.dataset_updates, **metrics}
-            with open(self.run / "metrics.jsonl", "a") as fh:
-                fh.write(json.dumps(event) + "\n")
-            emit(event)
+            self._record(event, emit)
         if not state["done"]:  # a budget already spent when the run resumed
             state["done"] = True
             self._checkpoint()

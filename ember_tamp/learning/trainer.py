@@ -235,11 +235,19 @@ class Trainer:
             state["seconds"] += time.perf_counter() - t0
             self._checkpoint()
             event = {"phase": "pretrain", "updates": state["updates"], "of": cfg.pretrain_updates, **totals}
-            with open(self.run / "metrics.jsonl", "a") as fh:
-                fh.write(json.dumps(event) + "\n")
-            emit(event)
+            self._record(event, emit)
+        self._freeze_latent()
+
+    def _freeze_latent(self) -> None:
+        """The encoder and decoder learn no more: the heads and f_T train on cached latents."""
         self.model.f_enc.requires_grad_(False)
         self.model.f_dec.requires_grad_(False)
+
+    def _record(self, event: Event, emit: Callable[[Event], None]) -> None:
+        """One line of the run's ``metrics.jsonl``, then the observer's event."""
+        with open(self.run / "metrics.jsonl", "a") as fh:
+            fh.write(json.dumps(event) + "\n")
+        emit(event)
 
     def _latent(self, index: int) -> tuple[torch.Tensor, torch.Tensor]:
         """The cached latents (T + 1, z) and normalised actions (T, 5) of one episode of D."""
@@ -293,9 +301,7 @@ class Trainer:
                 "done": state["done"],
                 **metrics,
             }
-            with open(self.run / "metrics.jsonl", "a") as fh:
-                fh.write(json.dumps(event) + "\n")
-            emit(event)
+            self._record(event, emit)
 
     def _budget_grew(self, state: dict[str, Any]) -> bool:
         """A skill stopped at its budget resumes when the budget has since been raised."""
