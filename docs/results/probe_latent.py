@@ -18,6 +18,7 @@ hidden 128), the same way: what the cameras show of the atom, with no latent bet
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -66,43 +67,42 @@ def encode(model: EmberModel, obs: np.ndarray, batch: int = 256) -> torch.Tensor
     return torch.cat([model.encode(obs[i : i + batch]) for i in range(0, len(obs), batch)])
 
 
+def fit_and_test(
+    head: torch.nn.Module,
+    features: Callable[[torch.Tensor], torch.Tensor],
+    holds: torch.Tensor,
+    train: torch.Tensor,
+    test: torch.Tensor,
+) -> dict[str, float]:
+    """``head`` fitted to the true labels of ``train`` by Eq. 3's balanced loss, tested on ``test``."""
+    opt = torch.optim.Adam(head.parameters(), 3e-4)
+    pos, neg = train[holds[train]], train[~holds[train]]
+    g = torch.Generator().manual_seed(0)
+    for _ in range(STEPS):
+        p = pos[torch.randint(len(pos), (32,), generator=g)]
+        n = neg[torch.randint(len(neg), (32,), generator=g)]
+        loss = classifier_head_loss(head, features(p), features(n))
+        opt.zero_grad()
+        loss.backward()  # type: ignore[no-untyped-call]
+        opt.step()
+    with torch.no_grad():
+        fires = torch.cat([head(features(test[i : i + 256])) > 0 for i in range(0, len(test), 256)])
+    return f1(fires, holds[test])
+
+
 def probe(
     z: torch.Tensor, cfg: LearnerConfig, holds: torch.Tensor, train: torch.Tensor, test: torch.Tensor
 ) -> dict[str, float]:
-    """A fresh classifier head fitted to the true labels of ``train`` by Eq. 3's balanced loss."""
+    """A fresh classifier head on the latent (the shipped architecture)."""
     head = LatentHead(z.shape[1], cfg.hidden, cfg.head_layers, with_action=False)
-    opt = torch.optim.Adam(head.parameters(), 3e-4)
-    pos, neg = train[holds[train]], train[~holds[train]]
-    g = torch.Generator().manual_seed(0)
-    for _ in range(STEPS):
-        p = pos[torch.randint(len(pos), (32,), generator=g)]
-        n = neg[torch.randint(len(neg), (32,), generator=g)]
-        loss = classifier_head_loss(head, z[p], z[n])
-        opt.zero_grad()
-        loss.backward()  # type: ignore[no-untyped-call]
-        opt.step()
-    with torch.no_grad():
-        fires = head(z[test]) > 0
-    return f1(fires, holds[test])
+    return fit_and_test(head, lambda i: z[i], holds, train, test)
 
 
 def probe_pixels(obs: np.ndarray, holds: torch.Tensor, train: torch.Tensor, test: torch.Tensor) -> dict[str, float]:
-    """A fresh CNN classifier on the pixels, fitted to the true labels of ``train`` like ``probe``."""
+    """A fresh CNN classifier on the pixels (``ember-no-vae``'s size), fitted like ``probe``."""
     torch.manual_seed(0)
     head = PixelHead(3 * obs.shape[1], (16, 32, 64, 128), obs.shape[2], 128, with_action=False)
-    opt = torch.optim.Adam(head.parameters(), 3e-4)
-    pos, neg = train[holds[train]], train[~holds[train]]
-    g = torch.Generator().manual_seed(0)
-    for _ in range(STEPS):
-        p = pos[torch.randint(len(pos), (32,), generator=g)]
-        n = neg[torch.randint(len(neg), (32,), generator=g)]
-        loss = classifier_head_loss(head, to_input(obs[p.numpy()]), to_input(obs[n.numpy()]))
-        opt.zero_grad()
-        loss.backward()  # type: ignore[no-untyped-call]
-        opt.step()
-    with torch.no_grad():
-        fires = torch.cat([head(to_input(obs[test[i : i + 256].numpy()])) > 0 for i in range(0, len(test), 256)])
-    return f1(fires, holds[test])
+    return fit_and_test(head, lambda i: to_input(obs[i.numpy()]), holds, train, test)
 
 
 def main(run: Path, weights: list[Path]) -> None:
