@@ -170,10 +170,13 @@ def test_bench_sim_runs() -> None:
 
 def test_train_dataset_bad_input(tmp_path: Path) -> None:
     """`train --dataset` refuses, with exit 2, a method without networks of its own and a missing dataset."""
-    no_vae = tmp_path / "no-vae.yaml"
+    no_vae, bee = tmp_path / "no-vae.yaml", tmp_path / "bee.yaml"
     no_vae.write_text("method: ember-no-vae\ndataset_updates: 1\n")
-    code, _, stderr = invoke("train", "--all", "--run", str(tmp_path / "r"), "--dataset", str(tmp_path / "nowhere"))
+    bee.write_text("method: bee\ndataset_updates: 1\n")
+    code, _, stderr = invoke("train", "--all", "--config", str(bee), "--run", str(tmp_path / "r"), "--dataset", "x")
     assert code == 2 and "runs on EMBER's weights" in stderr
+    code, _, stderr = invoke("train", "--all", "--run", str(tmp_path / "r"), "--dataset", str(tmp_path / "nowhere"))
+    assert code == 2 and "frozen latent" in stderr, "EMBER is refitted on a frozen latent only"
     args = ("train", "--all", "--config", str(no_vae), "--run", str(tmp_path / "r"), "--dataset", str(tmp_path / "x"))
     code, _, stderr = invoke(*args)
     assert code == 2 and "no data/manifest.jsonl" in stderr
