@@ -446,6 +446,15 @@ def test_a_resumed_run_may_raise_its_budget_but_not_change_the_model(tmp_path: P
     assert state["trajectories"] == 3 and state["done"]
     with pytest.raises(BadInput, match="differs in lr"):
         Trainer(more.model_copy(update={"lr": 1e-3}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    # A run begun before a setting existed (its checkpoint's configuration lacks the key) resumes.
+    from safetensors import safe_open
+    from safetensors.torch import load_file, save_file
+
+    with safe_open(str(run / "model.safetensors"), framework="pt") as f:
+        meta = json.loads(f.metadata()["ember"])
+    del meta["config"]["recon_foreground"]
+    save_file(load_file(str(run / "model.safetensors")), str(run / "model.safetensors"), {"ember": json.dumps(meta)})
+    Trainer(more, run, domain, {spec.name: spec}).close()  # type: ignore[attr-defined, dict-item]
 
 
 def test_the_shipped_weights_hold_every_stage_for_this_domain() -> None:

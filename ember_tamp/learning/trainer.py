@@ -162,7 +162,10 @@ class Trainer:
             self.progress = json.loads((run / "progress.json").read_text())
         if self.weights.exists():
             self.model, meta = checkpoint.load(self.weights, domain.sha256, cfg.cameras)
-            saved, wanted = (_without_budget(c) for c in (meta["config"], cfg.model_dump(mode="json")))
+            # The saved configuration read with today's defaults: a setting added since the run began
+            # takes its default (the behaviour the run had), so an older run still resumes.
+            then = LearnerConfig.model_validate(meta["config"]).model_dump(mode="json")
+            saved, wanted = (_without_budget(c) for c in (then, cfg.model_dump(mode="json")))
             if saved != wanted:
                 changed = sorted(k for k in saved.keys() | wanted.keys() if saved.get(k) != wanted.get(k))
                 raise BadInput(
