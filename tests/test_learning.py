@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -558,19 +559,26 @@ def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
     assert state["close-right-drawer"]["done"]
 
 
+def _source_run(tmp_path: Path, cfg: LearnerConfig) -> tuple[Any, Any, dict[str, Any], Path]:
+    """An EMBER run of two close-right-drawer trajectories in ``tmp_path/ember``: a D to fit on."""
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain, skills = load_domain(DOMAIN), {spec.name: spec}  # type: ignore[attr-defined]
+    source = tmp_path / "ember"
+    ember = Trainer(cfg.model_copy(update={"max_trajectories": 2}), source, domain, skills)  # type: ignore[arg-type]
+    ember.train([spec.name])  # type: ignore[attr-defined]
+    ember.close()
+    return spec, domain, skills, source
+
+
 def test_ember_no_vae_fits_on_another_runs_dataset_read_only_and_resumes(tmp_path: Path) -> None:
     """``train --dataset``: pixel heads fitted on the skill's own trajectories of an EMBER run's D."""
     from ember_tamp.learning.offline import DatasetTrainer
 
-    spec = _examples(tmp_path, "close-right-drawer")
-    domain, skills = load_domain(DOMAIN), {spec.name: spec}  # type: ignore[attr-defined]
-    source = tmp_path / "ember"
-    ember = Trainer(TINY.model_copy(update={"max_trajectories": 2}), source, domain, skills)  # type: ignore[arg-type]
-    ember.train([spec.name])  # type: ignore[attr-defined]
-    ember.close()
+    spec, domain, skills, source = _source_run(tmp_path, TINY)
     T = 6  # another skill's trajectory, all white: the fit must never see it
     white = np.full((T + 1, 2, 64, 64, 3), 255, np.uint8)
-    ember.D.append(Episode("other", white, np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16)))
+    other = Episode("other", white, np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16))
+    EpisodeStore(source / "data").append(other)
     (source / "data" / ".000009.tmp").mkdir()  # an episode being written by the source run: left alone
     manifest = (source / "data" / "manifest.jsonl").read_text()
 
@@ -615,12 +623,7 @@ def test_ember_refits_on_its_runs_dataset_vae_first_then_fresh_heads_and_resumes
     from ember_tamp.learning import offline
     from ember_tamp.learning.offline import DatasetTrainer
 
-    spec = _examples(tmp_path, "close-right-drawer")
-    domain, skills = load_domain(DOMAIN), {spec.name: spec}  # type: ignore[attr-defined]
-    source = tmp_path / "ember"
-    ember = Trainer(FROZEN.model_copy(update={"max_trajectories": 2}), source, domain, skills)  # type: ignore[arg-type]
-    ember.train([spec.name])  # type: ignore[attr-defined]
-    ember.close()
+    spec, domain, skills, source = _source_run(tmp_path, FROZEN)
     before, _ = checkpoint.load(source / "model.safetensors")
     manifest = (source / "data" / "manifest.jsonl").read_text()
 
