@@ -26,6 +26,7 @@ from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvabl
 
 if TYPE_CHECKING:  # the learner imports torch: only where a command needs it
     from ember_tamp.learning.offline import DatasetTrainer
+    from ember_tamp.skillspec import SkillSpec
 
 app = typer.Typer(
     name="ember-tamp",
@@ -540,6 +541,7 @@ def examples(
 
     _check_split(objects)
     spec = find_skill(skill, paths.resolve(skills))
+    _check_when(spec)
     if spec.action not in oracle_actions():
         raise BadInput(
             Problem(
@@ -565,6 +567,25 @@ def examples(
         return
     for name, n in counts.items():
         out.print(f"{name:>16}: {n} examples in {dirs[name]}")
+
+
+def _check_when(spec: SkillSpec) -> None:
+    """Every stage's ``when`` lines in sim/stages.py's vocabulary, or BadInput naming each bad line."""
+    from ember_tamp.errors import closest
+    from sim.stages import CONDITIONS, check_when
+
+    text = spec.path.read_text().splitlines() if spec.path and spec.path.exists() else []
+    problems = []
+    for stage in spec.stages:
+        for line in stage.when:
+            message = check_when(line)
+            if message:
+                at = next((i + 1 for i, t in enumerate(text) if line in t), None)
+                head = line.split(" ", 1)[0]
+                hint = None if head in CONDITIONS else closest(head, CONDITIONS)
+                problems.append(Problem(f"stage {stage.name}: {message}", spec.path, at, hint))
+    if problems:
+        raise BadInput(problems)
 
 
 MethodsOpt = Annotated[

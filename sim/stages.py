@@ -11,6 +11,8 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
   opening.
 - ``lifted``: the held item is at least 5 cm above the surface it was taken from.
 - ``shut LOC``: the drawer pushed all the way in, or the door down (not merely ajar).
+- ``past LOC Q``: the drawer pulled out further than Q metres, or the door lifted past Q
+  radians (a stage on the way to open: ``past left-drawer 0.06``).
 
 This module serves ``ember-tamp examples`` alone: it is how the simulator stands in for the
 person who photographs successes. Nothing learned reads it.
@@ -25,7 +27,9 @@ import numpy as np
 from sim import oracle, truth
 from sim.scene import DeskScene
 
-CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut")
+CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut", "past")
+#: The locations with a joint (a drawer's slide, the door's hinge), which ``past`` reads.
+JOINTED = ("left-drawer", "right-drawer", "cabinet")
 
 
 def check_when(line: str) -> str | None:
@@ -35,6 +39,10 @@ def check_when(line: str) -> str | None:
         return f"unknown stage condition {head!r}; conditions are {', '.join(CONDITIONS)}"
     if head in {"holds", "not"} and not re.fullmatch(r"(holds|not) \([a-z-]+( [a-z0-9?-]+)*\)", line):
         return f"expected '{head} (predicate arg ...)', got {line!r}"
+    if head == "past":
+        where, _, q = line.removeprefix("past ").partition(" ")
+        if where not in JOINTED or not re.fullmatch(r"\d+(\.\d+)?", q):
+            return f"expected 'past LOCATION Q' with LOCATION one of {', '.join(JOINTED)} and Q a number, got {line!r}"
     return None
 
 
@@ -54,6 +62,9 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
         return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, arg))) < 0.03
     if head == "shut":
         return truth.shut(scene, arg)
+    if head == "past":
+        where, _, q = arg.partition(" ")
+        return scene.location_q(where) > float(q)
     if head == "holding-handle":
         return scene.grasp is not None and scene.grasp.handle == arg
     if head == "around-item":

@@ -8,6 +8,7 @@ from pathlib import Path
 import imageio.v3 as iio
 from typer.testing import CliRunner
 
+from ember_tamp import paths
 from ember_tamp.cli import app
 from ember_tamp.observation import read_frame
 
@@ -125,6 +126,22 @@ def test_examples_staged(tmp_path: Path) -> None:
 def test_examples_unknown_skill() -> None:
     code, _, stderr = invoke("examples", "--skill", "open-drawer")
     assert code == 2 and "unknown skill" in stderr
+
+
+def test_examples_bad_stage_condition(tmp_path: Path) -> None:
+    """A ``when`` line outside sim/stages.py's vocabulary is refused before anything renders,
+    with the file, the line and the closest condition."""
+    text = (paths.SKILLS / "open-right-drawer.yaml").read_text()
+    bad = text.replace("near-handle right-drawer", "neer-handle right-drawer").replace(
+        "holds (opened right-drawer)", "past right-drawer far"
+    )
+    (tmp_path / "open-right-drawer.yaml").write_text(bad)
+    code, _, stderr = invoke("examples", "--skill", "open-right-drawer", "--skills", str(tmp_path), "--count", "1")
+    assert code == 2, stderr
+    assert "unknown stage condition 'neer-handle'" in stderr and "near-handle" in stderr
+    assert "Q a number" in stderr
+    lines = bad.splitlines()
+    assert f":{lines.index('  - neer-handle right-drawer') + 1}" in stderr
 
 
 def test_eval_skills_oracle_json() -> None:

@@ -251,3 +251,17 @@ def test_a_forgotten_snapshot_is_freed() -> None:
         scene.forget(snap)
         with pytest.raises(Exception, match="restore state"):
             scene.restore(snap)
+
+
+def test_a_stage_part_way_open_reads_the_joint(scene: DeskScene) -> None:
+    from sim import stages
+
+    scene.reset_world()
+    assert stages.check_when("past left-drawer 0.06") is None
+    assert "LOCATION one of" in (stages.check_when("past desk 0.06") or "")
+    assert "Q a number" in (stages.check_when("past cabinet far") or "")
+    scene.set_location("left-drawer", 0.05)
+    assert not stages.holds(scene, "past left-drawer 0.06")
+    scene.set_location("left-drawer", 0.08)
+    assert stages.holds(scene, "past left-drawer 0.06") and not truth.opened(scene, "left-drawer")
+    assert not stages.holds(scene, "past right-drawer 0.06")

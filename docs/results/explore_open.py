@@ -13,7 +13,8 @@ as the trainer's random actions) or ``stickyP`` (the last command kept with prob
 the skill's reset (the real robot's protocol), the arm going home between them.
 
 N trajectories of 50 uniformly random actions; per stage, the trajectories in which it held at
-some step, and those that ended in the skill's success. The simulator's state is read
+some step, those that ended in the skill's success, and (``furthest``) how far each trajectory
+pulled the drawer (or lifted the door) at most, longest first. The simulator's state is read
 throughout: this measures exploration, it trains nothing.
 """
 
@@ -48,7 +49,7 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
     where = spec.action.partition("-")[2]
     rng = np.random.default_rng(0)
     reached = {s.name: 0 for s in spec.stages}
-    ended = 0
+    ended, travel = 0, []
     with DeskScene() as scene:
         targets: tuple[str, ...] = ()
         for i in range(n):
@@ -62,7 +63,7 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
             elif start == "handle":
                 oracle.run(scene, at_handle(scene, where, rng), 100)
             seen: set[str] = set()
-            grip = 0.0
+            grip, furthest = 0.0, 0.0
             for _ in range(50):
                 action = rng.uniform(LOW, HIGH)
                 if gripper == "uniform":
@@ -73,6 +74,8 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
                     action[4] = grip
                 scene.step(action)
                 seen |= {s.name for s in spec.stages if stages.stage_holds(scene, s.when)}
+                furthest = max(furthest, scene.location_q(where))
+            travel.append(furthest)
             for name in seen:
                 reached[name] += 1
             success = judge_skill(domain, spec.action, targets, scene)
@@ -81,7 +84,7 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
                 scene.release()
                 oracle.run(scene, resets.RESETS[spec.action](scene, targets), 100)
     return {"skill": skill, "start": start, "gripper": gripper, "persist": persist, "n": n, "reached": reached,
-            "success_at_end": ended}  # fmt: skip
+            "success_at_end": ended, "furthest": np.round(np.sort(travel)[::-1], 3).tolist()}  # fmt: skip
 
 
 if __name__ == "__main__":
