@@ -1046,6 +1046,14 @@ def _fit_on_dataset(trainer: DatasetTrainer, names: list[str], as_json: bool) ->
 def export(
     run_dir: Annotated[Path, typer.Option("--run", help="The training run to export.")] = Path("runs/ember"),
     out_path: Annotated[Path, typer.Option("--out", help="Where the shipped weights go.")] = DEFAULT_WEIGHTS,
+    skills_from: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--skills-from",
+            help="RUN:SKILL[,SKILL...]: those skills' heads from another run begun with --pretrained-from this "
+            "one (same encoder); repeatable.",
+        ),
+    ] = None,
     fp32: Annotated[bool, typer.Option("--fp32", help="Keep float32 (default: fp16).")] = False,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
@@ -1055,13 +1063,39 @@ def export(
     from ember_tamp.planning.domain import load_domain
 
     sha = load_domain(paths.resolve(domain)).sha256
+    model, meta = checkpoint.load(_run_weights(run_dir), sha)
+    skills, training = dict(meta.get("skills", {})), _training_record(run_dir)
+    for spec in skills_from or []:
+        donor_dir, _, names = spec.rpartition(":")
+        wanted = [n for n in names.split(",") if n]
+        if not donor_dir or not wanted:
+            raise BadInput(Problem(f"expected --skills-from RUN:SKILL[,SKILL...], got {spec!r}"))
+        donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
+        model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
+        record = _training_record(Path(donor_dir))
+        for name in wanted:
+            skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
+            training[name] = {**record.get(name, {}), "run": donor_dir}
+    checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
+    size = out_path.stat().st_size
+    if as_json:
+        print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
+        return
+    out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
+
+
+def _run_weights(run_dir: Path) -> Path:
     source = run_dir / "model.safetensors"
     if not source.exists():
         raise BadInput(Problem("no weights in this run directory; train with `ember-tamp train --all`", source))
-    model, meta = checkpoint.load(source, sha)
+    return source
+
+
+def _training_record(run_dir: Path) -> dict[str, Any]:
+    """Per skill of a run: trajectories, seconds and whether it finished; the pretraining's totals."""
     progress_file = run_dir / "progress.json"
     record = json.loads(progress_file.read_text()) if progress_file.exists() else {}
-    training = {
+    training: dict[str, Any] = {
         name: {"trajectories": p["trajectories"], "seconds": round(p["seconds"], 1), "done": p["done"]}
         for name, p in record.items()
         if not name.startswith("_")
@@ -1070,12 +1104,7 @@ def export(
         training["_pretrain"] = {k: record["_pretrain"][k] for k in ("updates", "seconds")} | {
             "trajectories": sum(record["_pretrain"]["trajectories"].values())
         }
-    checkpoint.save(model, out_path, sha, {"skills": meta.get("skills", {}), "training": training}, not fp32, True)
-    size = out_path.stat().st_size
-    if as_json:
-        print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
-        return
-    out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
+    return training
 
 
 @app.command()

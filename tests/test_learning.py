@@ -659,3 +659,62 @@ def test_ember_refits_on_its_runs_dataset_vae_first_then_fresh_heads_and_resumes
         DatasetTrainer(cfg.model_copy(update={"z_dim": 4}), tmp_path / "x", source, domain, skills)  # type: ignore[arg-type]
     with pytest.raises(BadInput, match="frozen latent"):
         DatasetTrainer(TINY.model_copy(update={"dataset_updates": 2}), tmp_path / "y", source, domain, skills)  # type: ignore[arg-type]
+
+
+def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path: Path) -> None:
+    """``export --skills-from RUN:SKILL``: that skill's heads (all of its stages, a new one
+    included) from RUN, the rest of the model and every other skill's heads the base's; a donor
+    on another encoder, or without the skill, is refused with exit 2."""
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    sha = load_domain(DOMAIN).sha256
+    torch.manual_seed(0)
+    base = EmberModel(TINY)
+    for stage in ("open-left-drawer/at-handle", "open-left-drawer/opened", "close-left-drawer/closed"):
+        base.add_stage(stage)
+    donor = EmberModel(TINY)  # fresh heads and f_T, base's encoder
+    donor.f_enc.load_state_dict(base.f_enc.state_dict())
+    for stage in ("open-left-drawer/at-handle", "open-left-drawer/pulled", "open-left-drawer/opened"):
+        donor.add_stage(stage)
+    stranger = EmberModel(TINY)  # another encoder
+    stranger.add_stage("open-left-drawer/opened")
+    for name, model in (("base", base), ("donor", donor), ("stranger", stranger)):
+        (tmp_path / name).mkdir()
+        checkpoint.save(model, tmp_path / name / "model.safetensors", sha)
+    progress = {"open-left-drawer": {"trajectories": 7, "seconds": 1.0, "done": True, "classifier": [], "truth": []}}
+    (tmp_path / "donor" / "progress.json").write_text(json.dumps(progress))
+    out = tmp_path / "merged.safetensors"
+
+    def export(*args: str) -> Any:
+        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+
+    result = export("--skills-from", f"{tmp_path / 'donor'}:open-left-drawer")
+    assert result.exit_code == 0, result.output
+    merged, meta = checkpoint.load(out, sha)
+    assert sorted(merged.stages) == sorted(
+        ["close-left-drawer/closed", "open-left-drawer/at-handle", "open-left-drawer/pulled", "open-left-drawer/opened"]
+    )
+    assert meta["training"]["open-left-drawer"] == {
+        "trajectories": 7,
+        "seconds": 1.0,
+        "done": True,
+        "run": str(tmp_path / "donor"),
+    }
+
+    def same(a: torch.nn.Module, b: torch.nn.Module) -> bool:
+        return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
+
+    assert same(merged.Q("open-left-drawer/pulled"), donor.Q("open-left-drawer/pulled"))
+    assert same(merged.R("open-left-drawer/opened"), donor.R("open-left-drawer/opened"))
+    assert not same(merged.R("open-left-drawer/opened"), base.R("open-left-drawer/opened"))
+    assert same(merged.R("close-left-drawer/closed"), base.R("close-left-drawer/closed"))
+    assert same(merged.f_T, base.f_T) and same(merged.f_enc, base.f_enc)
+
+    result = export("--skills-from", f"{tmp_path / 'stranger'}:open-left-drawer")
+    assert result.exit_code == 2 and "another encoder" in result.output
+    result = export("--skills-from", f"{tmp_path / 'donor'}:close-left-drawer")
+    assert result.exit_code == 2 and "no heads for skill 'close-left-drawer'" in result.output
+    result = export("--skills-from", "open-left-drawer")
+    assert result.exit_code == 2 and "expected --skills-from RUN:SKILL" in result.output

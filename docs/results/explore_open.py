@@ -74,7 +74,8 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
                     action[4] = grip
                 scene.step(action)
                 seen |= {s.name for s in spec.stages if stages.stage_holds(scene, s.when)}
-                furthest = max(furthest, scene.location_q(where))
+                if where in stages.JOINTED:
+                    furthest = max(furthest, scene.location_q(where))
             travel.append(furthest)
             for name in seen:
                 reached[name] += 1

@@ -7,6 +7,7 @@ for, and the configuration that trained them. Loading refuses a mismatch and nam
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import tempfile
@@ -119,3 +120,41 @@ def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
     os.close(fd)
     torch.save(opt.state_dict(), tmp)
     os.replace(tmp, path)
+
+
+#: What the heads' shapes and inputs depend on: a donor of heads must agree on all of it.
+HEAD_KEYS = ("method", "cameras", "image_size", "z_dim", "channels", "hidden", "head_layers")
+
+
+def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Path) -> EmberModel:
+    """``base`` with the stage heads of ``skills`` taken from ``donor`` (base's own for them dropped).
+
+    Each skill's heads (classifier, Q-function, value) read the latent of f_enc and nothing
+    else of the model, so they move between two models that share the encoder: a run begun
+    with ``--pretrained-from`` the base's run under ``schedule: frozen-latent``. f_T stays the
+    base's, so the grafted skill plans with another f_T than the one it trained beside; measure
+    the result (``eval skills``), as for any weights. BadInput if the encoders or the head
+    shapes differ, or the donor has no heads for a skill.
+    """
+    differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]
+    if differ:
+        raise BadInput(Problem(f"these heads were trained with another {', '.join(differ)}", donor_path))
+    ours, theirs = base.f_enc.state_dict(), donor.f_enc.state_dict()
+    if any(not torch.allclose(ours[k], theirs[k], rtol=1e-3, atol=1e-4) for k in ours):
+        raise BadInput(
+            Problem("these heads read another encoder's latent (start the run with --pretrained-from)", donor_path)
+        )
+    model = copy.deepcopy(base)
+    for skill in skills:
+        given = [s for s in donor.stages if s.split("/")[0] == skill]
+        if not given:
+            raise BadInput(Problem(f"no heads for skill {skill!r} here; it has {_skills(donor)}", donor_path))
+        for stage in [s for s in model.stages if s.split("/")[0] == skill]:
+            model.remove_stage(stage)
+        for stage in given:
+            model.copy_stage(stage, donor)
+    return model
+
+
+def _skills(model: EmberModel) -> str:
+    return ", ".join(sorted({s.split("/")[0] for s in model.stages})) or "none"

@@ -164,6 +164,10 @@ class PixelHead(nn.Module):
         return self.net(feature).squeeze(-1)
 
 
+#: The ModuleDicts that hold one head per stage.
+HEAD_PARTS = ("f_R", "f_Q", "f_Q_target", "f_V")
+
+
 def _key(stage: str) -> str:
     return stage.replace("/", "__")  # ModuleDict keys may not contain dots; slashes are fine but explicit
 
@@ -206,6 +210,16 @@ class EmberModel(nn.Module):
             self.f_Q[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=True)
         self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
         self.f_V[k] = LatentHead(c.z_dim, c.hidden, 3, with_action=False)
+
+    def remove_stage(self, stage: str) -> None:
+        for part in HEAD_PARTS:
+            del getattr(self, part)[_key(stage)]
+
+    def copy_stage(self, stage: str, other: EmberModel) -> None:
+        """Give a stage the heads ``other`` has for it (same shapes), replacing any it has."""
+        self.add_stage(stage)
+        for part in HEAD_PARTS:
+            getattr(self, part)[_key(stage)].load_state_dict(getattr(other, part)[_key(stage)].state_dict())
 
     def R(self, stage: str) -> LatentHead | PixelHead:
         return self.f_R[_key(stage)]  # type: ignore[return-value]
