@@ -661,10 +661,26 @@ def test_ember_refits_on_its_runs_dataset_vae_first_then_fresh_heads_and_resumes
         DatasetTrainer(TINY.model_copy(update={"dataset_updates": 2}), tmp_path / "y", source, domain, skills)  # type: ignore[arg-type]
 
 
+def test_mpc_rolls_a_skills_own_dynamics_where_it_has_one() -> None:
+    model = EmberModel(TINY)
+    for stage in ("a/s", "b/s"):
+        model.add_stage(stage)
+    model.set_dynamics("a", model.f_T)
+    rolled: list[str] = []
+    for name, f_T in (("own", model.f_T_own["a"]), ("shared", model.f_T)):
+        f_T.register_forward_hook(lambda *_, name=name: rolled.append(name))  # type: ignore[misc]
+    z = torch.zeros(1, TINY.z_dim)
+    select_action(model, z, "a/s", TINY.mpc, ActionSpace())
+    assert set(rolled) == {"own"}
+    rolled.clear()
+    select_action(model, z, "b/s", TINY.mpc, ActionSpace())
+    assert set(rolled) == {"shared"}
+
+
 def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path: Path) -> None:
     """``export --skills-from RUN:SKILL``: that skill's heads (all of its stages, a new one
-    included) from RUN, the rest of the model and every other skill's heads the base's; a donor
-    on another encoder, or without the skill, is refused with exit 2."""
+    included) and RUN's f_T as that skill's own, the rest of the model and every other skill's
+    heads the base's; a donor on another encoder, or without the skill, is refused with exit 2."""
     from typer.testing import CliRunner
 
     from ember_tamp.cli import app
@@ -711,6 +727,8 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     assert not same(merged.R("open-left-drawer/opened"), base.R("open-left-drawer/opened"))
     assert same(merged.R("close-left-drawer/closed"), base.R("close-left-drawer/closed"))
     assert same(merged.f_T, base.f_T) and same(merged.f_enc, base.f_enc)
+    assert same(merged.dynamics("open-left-drawer/opened"), donor.f_T) and not same(donor.f_T, base.f_T)
+    assert merged.dynamics("close-left-drawer/closed") is merged.f_T and merged.own_dynamics == ["open-left-drawer"]
 
     result = export("--skills-from", f"{tmp_path / 'stranger'}:open-left-drawer")
     assert result.exit_code == 2 and "another encoder" in result.output

@@ -52,6 +52,7 @@ def save(
         "cameras": list(model.cfg.cameras),
         "input_shape": [len(model.cfg.cameras), model.cfg.image_size, model.cfg.image_size, 3],
         "stages": model.stages,
+        "dynamics": model.own_dynamics,
         "config": model.cfg.model_dump(mode="json"),
         **(extra or {}),
     }
@@ -107,6 +108,8 @@ def load(
     model = EmberModel(cfg)
     for stage in meta["stages"]:
         model.add_stage(stage)
+    for skill in meta.get("dynamics", []):
+        model.set_dynamics(skill, model.f_T)  # the shape; its weights are loaded below
     state = {k: v.float() if v.is_floating_point() else v for k, v in load_file(str(path)).items()}
     if not any(k.startswith(TARGET_PREFIX) for k in state):  # shipped weights: targets from Q
         state.update({TARGET_PREFIX + k[len("f_Q.") :]: v for k, v in state.items() if k.startswith("f_Q.")})
@@ -129,12 +132,13 @@ HEAD_KEYS = ("method", "cameras", "image_size", "z_dim", "channels", "hidden", "
 def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Path) -> EmberModel:
     """``base`` with the stage heads of ``skills`` taken from ``donor`` (base's own for them dropped).
 
-    Each skill's heads (classifier, Q-function, value) read the latent of f_enc and nothing
-    else of the model, so they move between two models that share the encoder: a run begun
-    with ``--pretrained-from`` the base's run under ``schedule: frozen-latent``. f_T stays the
-    base's, so the grafted skill plans with another f_T than the one it trained beside; measure
-    the result (``eval skills``), as for any weights. BadInput if the encoders or the head
-    shapes differ, or the donor has no heads for a skill.
+    Each skill's heads (classifier, Q-function, value) read the latent of f_enc, so they move
+    between two models that share the encoder: a run begun with ``--pretrained-from`` the base's
+    run under ``schedule: frozen-latent``. A skill's heads and the f_T its MPC rolls go together
+    (docs/results.md measured the donor's heads with the base's f_T: they lost most of their
+    successes), so the grafted skill also takes the donor's f_T as its own
+    (``EmberModel.dynamics``); every other skill keeps the base's heads and shared f_T. BadInput
+    if the encoders or the head shapes differ, or the donor has no heads for a skill.
     """
     differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]
     if differ:
@@ -153,6 +157,7 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
             model.remove_stage(stage)
         for stage in given:
             model.copy_stage(stage, donor)
+        model.set_dynamics(skill, donor.dynamics(given[0]))
     return model
 
 

@@ -182,6 +182,9 @@ class EmberModel(nn.Module):
         self.f_enc = Encoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
         self.f_dec = Decoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
         self.f_T = Dynamics(cfg.z_dim, cfg.hidden)
+        #: Per skill, the f_T a grafted skill trained beside (``checkpoint.graft``); a skill not
+        #: here plans with the shared f_T. Training never fills it.
+        self.f_T_own = nn.ModuleDict()
         #: ``ember-no-vae``: the heads work on pixels through CNNs; there is no latent and no f_T.
         self.pixels = cfg.method == "ember-no-vae"
         self.f_R = nn.ModuleDict()
@@ -210,6 +213,20 @@ class EmberModel(nn.Module):
             self.f_Q[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=True)
         self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
         self.f_V[k] = LatentHead(c.z_dim, c.hidden, 3, with_action=False)
+
+    def dynamics(self, stage: str) -> Dynamics:
+        """The f_T that MPC rolls for a stage ``"<skill>/<stage>"``: the skill's own, else the shared one."""
+        skill = stage.split("/")[0]
+        own = self.f_T_own
+        return own[skill] if skill in own else self.f_T  # type: ignore[return-value]  # noqa: SIM401 (ModuleDict has no .get)
+
+    @property
+    def own_dynamics(self) -> list[str]:
+        return list(self.f_T_own)
+
+    def set_dynamics(self, skill: str, f_T: Dynamics) -> None:
+        """Give a skill its own f_T (a copy of ``f_T``)."""
+        self.f_T_own[skill] = copy.deepcopy(f_T)
 
     def remove_stage(self, stage: str) -> None:
         for part in HEAD_PARTS:

@@ -43,7 +43,7 @@ def select_action(
     # 1. m0 candidate sequences of L actions.
     seqs = space.sample(m0 * L, generator).view(m0, L, 5)
     # 2. Roll the latent dynamics L steps from z_t through each.
-    z_L = model.f_T.rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
+    z_L = model.dynamics(stage).rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
     # 3. Score each predicted z_{t+L}.
     if method == "bee":
         score = torch.sigmoid(model.R(stage)(z_L))
