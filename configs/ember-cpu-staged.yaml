@@ -7,6 +7,16 @@
 #   ember-tamp examples --skill NAME --count 100                # the other eight, as shipped
 #   ember-tamp train --all --config configs/ember-cpu-staged.yaml --run runs/ember-staged \
 #       --pretrained-from runs/ember-noise                      # (or without it: its own pretraining)
+# Two skills were then trained again with this same file on that run's pretraining and chosen
+# on validation objects ("A seventh session"); their heads and f_T replace the fourth training's:
+#   ember-tamp train --skill open-left-drawer --config configs/ember-cpu-staged.yaml --run runs/open-control \
+#       --pretrained-from runs/ember-staged
+#   ember-tamp train --skill open-right-drawer --config configs/ember-cpu-staged.yaml --run runs/open-control
+#   ember-tamp train --skill close-right-drawer --config configs/ember-cpu-staged.yaml --run runs/retrain-a \
+#       --pretrained-from runs/ember-staged
+#   ember-tamp train --skill place-in-right-drawer --config configs/ember-cpu-staged.yaml --run runs/retrain-a
+#   ember-tamp export --run runs/ember-staged --skills-from runs/open-control:open-left-drawer \
+#       --skills-from runs/retrain-a:close-right-drawer --out weights/ember.safetensors
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

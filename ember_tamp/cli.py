@@ -1050,15 +1050,15 @@ def export(
         list[str] | None,
         typer.Option(
             "--skills-from",
-            help="RUN:SKILL[,SKILL...]: those skills' heads from another run begun with --pretrained-from this "
-            "one (same encoder); repeatable.",
+            help="RUN:SKILL[,SKILL...]: those skills' heads, and RUN's f_T as their own, from another run begun "
+            "with --pretrained-from this one (same encoder); repeatable.",
         ),
     ] = None,
     fp32: Annotated[bool, typer.Option("--fp32", help="Keep float32 (default: fp16).")] = False,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
-    """Ship a run's weights: fp16, without the Q target networks, with the training record."""
+    """Ship a run's weights: fp16, no Q target networks, the training record; skills grafted with --skills-from."""
     from ember_tamp.learning import checkpoint
     from ember_tamp.planning.domain import load_domain
 
