@@ -268,6 +268,7 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp
     first = json.loads(r.stdout)["ember-no-replan"]["shut"]
     (record,) = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
     assert record["context"]["weights"] == file_sha256(tiny_weights) and record["row"].startswith("shut@")
+    assert isinstance(record["result"]["events"], list), "why the trial ended, for the record"
     r = runner.invoke(app, [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--json"])
     assert json.loads(r.stdout)["ember-no-replan"]["shut"] == first
     assert len((tmp_path / "tasks.jsonl").read_text().splitlines()) == 1

@@ -76,7 +76,12 @@ def evaluate_tasks(
                         seed=seed + i,
                     )
                     result = executive.run()
-                    trial = {"success": result.success, "believed": result.believed_success, "steps": result.steps}
+                    trial = {
+                        "success": result.success,
+                        "believed": result.believed_success,
+                        "steps": result.steps,
+                        "events": result.events,  # why it ended early: the planner's last word, a drawer left ajar
+                    }
                     if log is not None:
                         log.put(key, i, trial)
                 row["successes"] += int(trial["success"])
