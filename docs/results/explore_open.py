@@ -47,6 +47,7 @@ def at_handle(scene: DeskScene, where: str, rng: np.random.Generator) -> Iterato
 def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[str, object]:
     spec, domain = find_skill(skill), load_domain(paths.DOMAIN)
     where = spec.action.partition("-")[2]
+    jointed = where in stages.JOINTED  # a drawer or the door, whose travel ``furthest`` reports
     rng = np.random.default_rng(0)
     reached = {s.name: 0 for s in spec.stages}
     ended, travel = 0, []
@@ -74,7 +75,7 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
                     action[4] = grip
                 scene.step(action)
                 seen |= {s.name for s in spec.stages if stages.stage_holds(scene, s.when)}
-                if where in stages.JOINTED:
+                if jointed:
                     furthest = max(furthest, scene.location_q(where))
             travel.append(furthest)
             for name in seen:

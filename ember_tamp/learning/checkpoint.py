@@ -20,7 +20,7 @@ from safetensors.torch import load_file, save_file
 from ember_tamp.atomic import publish
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import EmberModel
+from ember_tamp.learning.models import EmberModel, skill_of
 
 KIND = "ember-tamp learner"
 
@@ -150,16 +150,13 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
         )
     model = copy.deepcopy(base)
     for skill in skills:
-        given = [s for s in donor.stages if s.split("/")[0] == skill]
+        given = donor.stages_of(skill)
         if not given:
-            raise BadInput(Problem(f"no heads for skill {skill!r} here; it has {_skills(donor)}", donor_path))
-        for stage in [s for s in model.stages if s.split("/")[0] == skill]:
+            has = ", ".join(sorted({skill_of(s) for s in donor.stages})) or "none"
+            raise BadInput(Problem(f"no heads for skill {skill!r} here; it has {has}", donor_path))
+        for stage in model.stages_of(skill):
             model.remove_stage(stage)
         for stage in given:
             model.copy_stage(stage, donor)
         model.set_dynamics(skill, donor.dynamics(given[0]))
     return model
-
-
-def _skills(model: EmberModel) -> str:
-    return ", ".join(sorted({s.split("/")[0] for s in model.stages})) or "none"

@@ -168,6 +168,11 @@ class PixelHead(nn.Module):
 HEAD_PARTS = ("f_R", "f_Q", "f_Q_target", "f_V")
 
 
+def skill_of(stage: str) -> str:
+    """The skill of a stage key ``"<skill>/<stage>"``."""
+    return stage.split("/")[0]
+
+
 def _key(stage: str) -> str:
     return stage.replace("/", "__")  # ModuleDict keys may not contain dots; slashes are fine but explicit
 
@@ -216,9 +221,11 @@ class EmberModel(nn.Module):
 
     def dynamics(self, stage: str) -> Dynamics:
         """The f_T that MPC rolls for a stage ``"<skill>/<stage>"``: the skill's own, else the shared one."""
-        skill = stage.split("/")[0]
-        own = self.f_T_own
+        skill, own = skill_of(stage), self.f_T_own
         return own[skill] if skill in own else self.f_T  # type: ignore[return-value]  # noqa: SIM401 (ModuleDict has no .get)
+
+    def stages_of(self, skill: str) -> list[str]:
+        return [s for s in self.stages if skill_of(s) == skill]
 
     @property
     def own_dynamics(self) -> list[str]:
