@@ -843,6 +843,9 @@ def eval_grounding(
         "runs/grounding-errors"
     ),
     domain: DomainOpt = Path("domain/ember.pddl"),
+    uncalibrated: Annotated[
+        bool, typer.Option("--uncalibrated", help="Ignore the calibration beside the weights (the raw logits).")
+    ] = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
@@ -854,8 +857,11 @@ def eval_grounding(
     _check_split(objects)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
-    grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
+    grounder = Grounder.from_checkpoint(
+        _weights(weights), load_domain(domain_path).sha256, load_registry(), calibrated=not uncalibrated
+    )
     report = audit(grounder, collect(grounder.cameras, objects, seed, trials), errors)
+    report["calibration"] = {a: vars(m) for a, m in grounder.calibration.items()} or None
     if as_json:
         print(json.dumps(report))
         return
@@ -870,6 +876,55 @@ def eval_grounding(
         table.add_row(
             atom, f"{r['precision']:.3f}", f"{r['recall']:.3f}", f"{r['f1']:.3f}", str(r["positives"]), str(r["judged"])
         )
+    out.print(table)
+
+
+@app.command("calibrate")
+@handles_errors
+def calibrate(
+    weights: WeightsOpt = DEFAULT_WEIGHTS,
+    objects: ObjectsOpt = "val",
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the held-out states (the audit's is 0).")] = 1,
+    trials: Annotated[int, typer.Option("--trials", help="Episodes per skill row and task.", min=1)] = 6,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Fit each atom's calibration (Platt scaling) on labelled states; write <weights>.calibration.json."""
+    from ember_tamp import atomic
+    from ember_tamp.grounding import calibration as calib
+    from ember_tamp.grounding.audit import calibrate as fit_states
+    from ember_tamp.grounding.audit import collect
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import load_registry
+    from ember_tamp.learning import checkpoint
+    from ember_tamp.planning.domain import load_domain
+    from ember_tamp.triallog import file_sha256
+
+    _check_split(objects)
+    if objects == "test":
+        raise BadInput(
+            Problem("the audit reads the test objects; calibrating on them would grade the fit on itself", hint="val")
+        )
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    path = _weights(weights)
+    model, _ = checkpoint.load(path, load_domain(domain_path).sha256)
+    grounder = Grounder(model, load_registry())  # the classifiers' own logits, whatever file is beside them
+    states = collect(grounder.cameras, objects, seed, trials)
+    maps = fit_states(grounder, states)
+    target = calib.calibration_path(path)
+    provenance = {"objects": objects, "seed": seed, "trials": trials, "states": len(states)}
+    atomic.write_text(target, calib.document(maps, file_sha256(path), **provenance))
+    if as_json:
+        print(json.dumps({"calibration": str(target), **provenance, "atoms": {a: vars(m) for a, m in maps.items()}}))
+        return
+    from rich.table import Table
+
+    table = Table(title=f"calibration on {len(states)} {objects} states, written to {target}", title_justify="left")
+    for col in ("atom", "scale", "bias", "positives", "judged"):
+        table.add_column(col)
+    for atom, m in maps.items():
+        table.add_row(atom, f"{m.scale:.3f}", f"{m.bias:+.3f}", str(m.positives), str(m.judged))
     out.print(table)
 
 
@@ -1078,6 +1133,12 @@ def export(
             training[name] = {**record.get(name, {}), "run": donor_dir}
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
+    from ember_tamp.grounding.calibration import calibration_path
+
+    stale = calibration_path(out_path)
+    if stale.exists():  # fitted for the weights this file replaced
+        stale.unlink()
+        err.print(f"removed {stale}, fitted for the weights replaced; fit it again: ember-tamp calibrate -w {out_path}")
     if as_json:
         print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
         return

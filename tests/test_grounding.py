@@ -13,13 +13,16 @@ from typer.testing import CliRunner
 
 from ember_tamp.check import check
 from ember_tamp.cli import app
+from ember_tamp.grounding import calibration
 from ember_tamp.grounding.belief import revise
+from ember_tamp.grounding.calibration import calibration_path
 from ember_tamp.grounding.grounder import Grounder, Reading, literal_probability
 from ember_tamp.grounding.registry import load_registry, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import EmberModel
 from ember_tamp.planning.domain import load_domain
+from ember_tamp.triallog import file_sha256
 
 runner = CliRunner()
 SPEC = load_domain(DOMAIN)
@@ -220,3 +223,66 @@ def test_eval_grounding_runs(weights: Path, tmp_path: Path) -> None:
         assert 0 <= r["f1"] <= 1 and r["judged"] > 0
     for e in report["errors"][:3]:
         assert Path(e["frame"]).exists()
+
+
+def test_platt_scaling_recovers_a_known_map_and_only_rescales() -> None:
+    rng = np.random.default_rng(0)
+    logits = rng.normal(0.0, 20.0, 20_000)  # an overconfident classifier: its true log-odds are 0.25 l - 1
+    labels = rng.random(logits.size) < 1 / (1 + np.exp(-(0.25 * logits - 1.0)))
+    fitted = calibration.fit_platt(logits, labels)
+    assert fitted.scale == pytest.approx(0.25, rel=0.1) and fitted.bias == pytest.approx(-1.0, abs=0.15)
+    assert not fitted.inverted and fitted.positives == labels.sum() and fitted.judged == logits.size
+    # A classifier that ranks the atom's states below the others is not turned around.
+    reversed_ = calibration.fit_platt(logits, ~labels)
+    assert reversed_.inverted and (reversed_.scale, reversed_.bias) == (1.0, 0.0)
+    # Separable data keep a finite map that still separates them; one class keeps the identity.
+    separable = calibration.fit_platt(np.array([-30.0, -20.0, 20.0, 30.0]), np.array([False, False, True, True]))
+    assert np.isfinite(separable.scale) and separable.apply(-20.0) < 0 < separable.apply(20.0)
+    assert calibration.fit_platt(logits, np.zeros(logits.size, bool)) == calibration.Platt(judged=logits.size)
+
+
+def test_calibrate_writes_a_map_that_ground_applies_and_refuses_a_stale_one(weights: Path, tmp_path: Path) -> None:
+    local = tmp_path / "tiny.safetensors"
+    local.write_bytes(weights.read_bytes())
+    code, _, stderr = invoke("calibrate", "--weights", str(local), "--objects", "test")
+    assert (
+        code == 2
+        and "grade the fit on itself" in " ".join(stderr.split())
+        and "did you mean 'val'" in " ".join(stderr.split())
+    )
+    code, stdout, stderr = invoke("calibrate", "--weights", str(local), "--trials", "1", "--json")
+    assert code == 0, stderr
+    written = calibration_path(local)
+    doc = json.loads(written.read_text())
+    assert doc["format"] == calibration.FORMAT and doc["weights_sha256"] == file_sha256(local)
+    assert doc["objects"] == "val" and set(doc["atoms"]) == {b.atom for b in load_registry()}
+    # ground reads through the map: a bias of +50 on one atom makes it hold.
+    doc["atoms"]["(opened cabinet)"] = {"scale": 1.0, "bias": 50.0}
+    written.write_text(json.dumps(doc))
+    frame = _frame(tmp_path)
+    code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(local), "--json")
+    assert code == 0, stderr
+    assert {a["atom"]: a["holds"] for a in json.loads(stdout)["atoms"]}["(opened cabinet)"] is True
+    # The map names the weights it was fitted for; other weights, a typo'd atom, bad JSON are refused.
+    cases = {
+        "other weights": ({**doc, "weights_sha256": "0" * 64}, "fitted for other weights"),
+        "unknown atom": ({**doc, "atoms": {"(opened cabinett)": {"scale": 1.0}}}, "did you mean '(opened cabinet)'"),
+        "not a number": ({**doc, "atoms": {"(opened cabinet)": {"scale": "x"}}}, "must be finite numbers"),
+    }
+    for name, (content, message) in cases.items():
+        written.write_text(json.dumps(content))
+        code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(local))
+        assert code == 2 and message in " ".join(stderr.split()), (name, stderr)
+        assert "Traceback" not in stdout + stderr
+    written.write_text('{"format": "ember-tamp calibration 1",\n  "atoms": oops}')
+    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(local))
+    assert code == 2 and f"{written}:2: not JSON" in " ".join(stderr.split())
+    # The older {atom: temperature} form reads as a scale of 1 / temperature.
+    assert calibration.load(_write(tmp_path / "t.json", {"(opened cabinet)": 4.0}), "", ["(opened cabinet)"]) == {
+        "(opened cabinet)": calibration.Platt(scale=0.25)
+    }
+
+
+def _write(path: Path, doc: object) -> Path:
+    path.write_text(json.dumps(doc))
+    return path

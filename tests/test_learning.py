@@ -706,8 +706,11 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     def export(*args: str) -> Any:
         return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
 
+    stale = out.with_suffix(".calibration.json")  # fitted for the weights the export replaces
+    stale.write_text("{}")
     result = export("--skills-from", f"{tmp_path / 'donor'}:open-left-drawer")
     assert result.exit_code == 0, result.output
+    assert not stale.exists() and "fit it again" in result.output
     merged, meta = checkpoint.load(out, sha)
     assert sorted(merged.stages) == sorted(
         ["close-left-drawer/closed", "open-left-drawer/at-handle", "open-left-drawer/pulled", "open-left-drawer/opened"]

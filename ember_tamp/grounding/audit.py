@@ -5,6 +5,8 @@ and every task start, with objects of the chosen split. Each registry atom is ju
 cameras can see it: ``(at ? X)`` for a drawer or the cabinet only while it is open, and
 ``(inserted ?)`` only while the left drawer (the holder's) is open. Per atom: precision, recall
 and F1 of "holds", and the frames where the classifiers err, saved for a person to look at.
+The same states of the validation objects, with their truth, fit the atoms' calibration
+(``calibrate``).
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from ember_tamp.grounding import calibration
+from ember_tamp.grounding.calibration import Platt
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.observation import tile, write_image
 
@@ -99,3 +103,20 @@ def audit(
             "judged": sum(c.values()),
         }
     return {"states": len(states), "atoms": atoms, "errors": errors}
+
+
+def calibrate(
+    grounder: Grounder, states: list[tuple[np.ndarray, frozenset[str], str]], batch: int = 64
+) -> dict[str, Platt]:
+    """Fit each atom's Platt map on the states where the cameras can see it (their truth known)."""
+    logits: dict[str, list[float]] = {b.atom: [] for b in grounder.bindings}
+    labels: dict[str, list[bool]] = {b.atom: [] for b in grounder.bindings}
+    for start in range(0, len(states), batch):
+        chunk = states[start : start + batch]
+        values = grounder.atom_logits(np.stack([s[0] for s in chunk]))
+        for (_, true_atoms, _), row in zip(chunk, values, strict=True):
+            for b, logit in zip(grounder.bindings, row, strict=True):
+                if visible(b.atom, true_atoms):
+                    logits[b.atom].append(float(logit))
+                    labels[b.atom].append(any(b.matches(a) for a in true_atoms))
+    return calibration.fit(logits, labels)

@@ -1,15 +1,17 @@
 """A checkpoint's classifiers applied to an observation: every bound atom with its probability.
 
 The observation is encoded once; each stage classifier the registry uses is evaluated once on
-that latent; each atom's probability is the largest of its stages' (any of them firing), after
-the atom's calibration temperature. An atom holds at the paper's 0.5 threshold; with an
+that latent; each atom's logit is the largest of its stages' (any of them firing), and its
+probability that logit's sigmoid after the atom's calibration (Platt scaling, fitted on labelled
+validation states by ``ember-tamp calibrate``; the identity without it). An atom holds at the
+paper's 0.5 threshold; with an
 ``unknown`` band, a probability inside it reads as unknown, so the executive looks again
 instead of acting on a guess.
 """
 
 from __future__ import annotations
 
-import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,9 +19,12 @@ import numpy as np
 import torch
 
 from ember_tamp.errors import BadInput, Problem
+from ember_tamp.grounding import calibration
+from ember_tamp.grounding.calibration import Platt, calibration_path
 from ember_tamp.grounding.registry import Binding, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import EmberModel
+from ember_tamp.triallog import file_sha256
 
 
 @dataclass(frozen=True)
@@ -43,7 +48,7 @@ class Grounder:
         bindings: list[Binding],
         threshold: float = 0.5,
         unknown: tuple[float, float] | None = None,
-        temperatures: dict[str, float] | None = None,
+        calibration: dict[str, Platt] | None = None,
     ) -> None:
         missing = [s for s in stage_keys(bindings) if s not in model.stages]
         if missing:
@@ -54,15 +59,20 @@ class Grounder:
                 )
             )
         self.model, self.bindings, self.threshold, self.unknown = model.eval(), bindings, threshold, unknown
-        self.temperatures = temperatures or {}
+        self.calibration = calibration or {}
         self.stages = stage_keys(bindings)
 
     @classmethod
-    def from_checkpoint(cls, path: Path, domain_sha256: str, bindings: list[Binding], **kwargs: object) -> Grounder:
+    def from_checkpoint(
+        cls, path: Path, domain_sha256: str, bindings: list[Binding], calibrated: bool = True, **kwargs: object
+    ) -> Grounder:
+        """The weights' classifiers, with the calibration file beside them unless ``calibrated`` is False."""
         model, _ = checkpoint.load(path, domain_sha256)
-        calib = path.with_suffix(".calibration.json")
-        temps = json.loads(calib.read_text()) if calib.exists() else None
-        return cls(model, bindings, temperatures=temps, **kwargs)  # type: ignore[arg-type]
+        calib = calibration_path(path)
+        maps = None
+        if calibrated and calib.exists():
+            maps = calibration.load(calib, file_sha256(path), [b.atom for b in bindings])
+        return cls(model, bindings, calibration=maps, **kwargs)  # type: ignore[arg-type]
 
     @property
     def cameras(self) -> tuple[str, ...]:
@@ -74,15 +84,23 @@ class Grounder:
         z = self.model.encode(obs)
         return {s: self.model.R(s)(z) for s in self.stages}
 
+    def atom_logits(self, obs: np.ndarray) -> np.ndarray:
+        """Each bound atom's uncalibrated logit (the largest of its stages'): (B, n_bindings)."""
+        logits = self.logits(obs)
+        return np.stack(
+            [torch.stack([logits[s] for s in b.stages]).amax(0).reshape(-1).numpy() for b in self.bindings], axis=1
+        )
+
     def read(self, obs: np.ndarray) -> list[list[Reading]]:
         """Readings of every bound atom, for each observation of a batch."""
-        logits = self.logits(obs)
+        logits = self.atom_logits(obs)
+        identity = Platt()
         out: list[list[Reading]] = []
         for i in range(len(obs)):
             readings = []
-            for b in self.bindings:
-                t = self.temperatures.get(b.atom, 1.0)
-                p = max(float(torch.sigmoid(logits[s][i] / t)) for s in b.stages)
+            for j, b in enumerate(self.bindings):
+                z = self.calibration.get(b.atom, identity).apply(float(logits[i, j]))
+                p = 1.0 / (1.0 + math.exp(-max(-60.0, min(60.0, z))))
                 holds: bool | None = p > self.threshold
                 if self.unknown is not None and self.unknown[0] < p < self.unknown[1]:
                     holds = None
