@@ -221,6 +221,7 @@ def ground(
     as_json: JsonOpt = False,
 ) -> None:
     """Every grounded atom of an observation, with its probability and truth value."""
+    from ember_tamp.grounding.calibration import calibration_path
     from ember_tamp.grounding.grounder import Grounder
     from ember_tamp.grounding.registry import load_registry
     from ember_tamp.learning.checkpoint import read_metadata
@@ -238,12 +239,14 @@ def ground(
         err.print(f"note: {image}: {note}")
     grounder = Grounder.from_checkpoint(path, load_domain(domain_path).sha256, load_registry(), unknown=band)
     readings = grounder.ground(obs)
+    calibrated = str(calibration_path(path)) if grounder.calibration else None
     if as_json:
         print(
             json.dumps(
                 {
                     "image": str(image),
                     "cameras": meta["cameras"],
+                    "calibration": calibrated,
                     "notes": notes,
                     "atoms": [r.to_json() for r in readings],
                 }
@@ -252,7 +255,8 @@ def ground(
         return
     from rich.table import Table
 
-    table = Table(title=f"{image} ({', '.join(meta['cameras'])})", title_justify="left")
+    title = f"{image} ({', '.join(meta['cameras'])}; {'calibrated by ' + calibrated if calibrated else 'uncalibrated'})"
+    table = Table(title=title, title_justify="left")
     for col in ("atom", "p", "holds"):
         table.add_column(col)
     for r in readings:

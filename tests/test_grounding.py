@@ -150,6 +150,7 @@ def test_ground_json(weights: Path, tmp_path: Path) -> None:
     atoms = json.loads(stdout)["atoms"]
     names = [a["atom"] for a in atoms]
     assert names == [b.atom for b in load_registry()]
+    assert json.loads(stdout)["calibration"] is None  # none beside these weights
     assert set(truth["location_level"]) <= set(names)
     for a in atoms:
         assert 0 <= a["p"] <= 1 and a["holds"] == (a["p"] > 0.5)
@@ -262,6 +263,7 @@ def test_calibrate_writes_a_map_that_ground_applies_and_refuses_a_stale_one(weig
     frame = _frame(tmp_path)
     code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(local), "--json")
     assert code == 0, stderr
+    assert json.loads(stdout)["calibration"] == str(written)
     assert {a["atom"]: a["holds"] for a in json.loads(stdout)["atoms"]}["(opened cabinet)"] is True
     # The map names the weights it was fitted for; other weights, a typo'd atom, bad JSON are refused.
     cases = {
