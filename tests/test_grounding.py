@@ -270,6 +270,7 @@ def test_calibrate_writes_a_map_that_ground_applies_and_refuses_a_stale_one(weig
         "other weights": ({**doc, "weights_sha256": "0" * 64}, "fitted for other weights"),
         "unknown atom": ({**doc, "atoms": {"(opened cabinett)": {"scale": 1.0}}}, "did you mean '(opened cabinet)'"),
         "not a number": ({**doc, "atoms": {"(opened cabinet)": {"scale": "x"}}}, "must be finite numbers"),
+        "atoms not a map": ({**doc, "atoms": [1, 2]}, "expected 'atoms' to map each atom"),
     }
     for name, (content, message) in cases.items():
         written.write_text(json.dumps(content))

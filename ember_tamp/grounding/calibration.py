@@ -132,6 +132,8 @@ def load(path: Path, weights_sha256: str, atoms: Sequence[str]) -> dict[str, Pla
                 )
             )
         entries = doc.get("atoms", {})
+        if not isinstance(entries, dict):
+            raise BadInput(Problem("expected 'atoms' to map each atom to its scale and bias", path))
     maps = {}
     for atom, entry in entries.items():
         if atom not in atoms:
