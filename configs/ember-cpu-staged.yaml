@@ -7,16 +7,21 @@
 #   ember-tamp examples --skill NAME --count 100                # the other eight, as shipped
 #   ember-tamp train --all --config configs/ember-cpu-staged.yaml --run runs/ember-staged \
 #       --pretrained-from runs/ember-noise                      # (or without it: its own pretraining)
-# Two skills were then trained again with this same file on that run's pretraining and chosen
-# on validation objects ("A seventh session"); their heads and f_T replace the fourth training's:
+# Skills were then trained again with this same file on that run's pretraining, one new run
+# each (the first skill of a run decides its draws), and chosen on validation objects (20
+# trials; replaced when more successes than the shipped skill, unless the classifier it brings
+# grounds an atom worse by more than 0.05 F1 on validation states: docs/results.md, "A seventh
+# session" and "An eighth session"); the chosen skills' heads and f_T replace the fourth training's:
 #   ember-tamp train --skill open-left-drawer --config configs/ember-cpu-staged.yaml --run runs/open-control \
 #       --pretrained-from runs/ember-staged
-#   ember-tamp train --skill open-right-drawer --config configs/ember-cpu-staged.yaml --run runs/open-control
-#   ember-tamp train --skill close-right-drawer --config configs/ember-cpu-staged.yaml --run runs/retrain-a \
-#       --pretrained-from runs/ember-staged
-#   ember-tamp train --skill place-in-right-drawer --config configs/ember-cpu-staged.yaml --run runs/retrain-a
+#   for s in open-right-drawer open-left-drawer close-right-drawer; do   # runs/retrain-e
+#   for s in place-in-cabinet place-in-left-drawer place-in-right-drawer; do   # runs/retrain-h
+#       ember-tamp train --skill $s --config configs/ember-cpu-staged.yaml --run RUN --pretrained-from runs/ember-staged
+#   done   # (--pretrained-from matters only for a run's first skill)
 #   ember-tamp export --run runs/ember-staged --skills-from runs/open-control:open-left-drawer \
-#       --skills-from runs/retrain-a:close-right-drawer --out weights/ember.safetensors
+#       --skills-from runs/retrain-e:close-right-drawer --skills-from runs/retrain-h:place-in-left-drawer \
+#       --out weights/ember.safetensors
+#   ember-tamp calibrate --weights weights/ember.safetensors     # weights/ember.calibration.json
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
