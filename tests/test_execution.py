@@ -55,6 +55,7 @@ def test_oracle_reaches_the_paper_goals(task: str, seed: int) -> None:
     result = run_goal(task, seed)
     assert result.success and result.believed_success, result.to_json()
     assert result.steps <= result.budget
+    assert f"believed the goal reached after {result.steps} steps" in result.events
 
 
 def test_a_drop_is_recovered_by_replanning() -> None:

@@ -327,6 +327,8 @@ class Executive:
             if plan is None:
                 break
         result.steps = self._skill_steps(result)
+        if self.service.satisfies_goal(believed):  # the one exit no other line records
+            result.events.append(f"believed the goal reached after {result.steps} steps")
 
     def _replan(self, believed: frozenset[str], result: RunResult, why: str) -> tuple[Any, int]:
         result.replans += 1
