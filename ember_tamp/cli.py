@@ -853,6 +853,7 @@ def eval_grounding(
     as_json: JsonOpt = False,
 ) -> None:
     """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
+    from ember_tamp.grounding import calibration
     from ember_tamp.grounding.audit import audit, collect
     from ember_tamp.grounding.grounder import Grounder
     from ember_tamp.grounding.registry import load_registry
@@ -865,7 +866,7 @@ def eval_grounding(
         _weights(weights), load_domain(domain_path).sha256, load_registry(), calibrated=not uncalibrated
     )
     report = audit(grounder, collect(grounder.cameras, objects, seed, trials), errors)
-    report["calibration"] = {a: vars(m) for a, m in grounder.calibration.items()} or None
+    report["calibration"] = calibration.to_json(grounder.calibration) or None
     if as_json:
         print(json.dumps(report))
         return
@@ -920,7 +921,7 @@ def calibrate(
     provenance = {"objects": objects, "seed": seed, "trials": trials, "states": len(states)}
     atomic.write_text(target, calib.document(maps, file_sha256(path), **provenance))
     if as_json:
-        print(json.dumps({"calibration": str(target), **provenance, "atoms": {a: vars(m) for a, m in maps.items()}}))
+        print(json.dumps({"calibration": str(target), **provenance, "atoms": calib.to_json(maps)}))
         return
     from rich.table import Table
 

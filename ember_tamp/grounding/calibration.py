@@ -96,14 +96,14 @@ def fit(atom_logits: Mapping[str, Sequence[float]], atom_labels: Mapping[str, Se
     return {a: fit_platt(np.asarray(atom_logits[a]), np.asarray(atom_labels[a])) for a in atom_logits}
 
 
+def to_json(maps: Mapping[str, Platt]) -> dict[str, dict[str, Any]]:
+    """Each atom's map as the file and ``--json`` write it."""
+    return {a: {k: _round(v) for k, v in asdict(m).items()} for a, m in maps.items()}
+
+
 def document(maps: dict[str, Platt], weights_sha256: str, **provenance: Any) -> str:
     """The calibration file's text."""
-    doc = {
-        "format": FORMAT,
-        "weights_sha256": weights_sha256,
-        **provenance,
-        "atoms": {a: {k: _round(v) for k, v in asdict(m).items()} for a, m in maps.items()},
-    }
+    doc = {"format": FORMAT, "weights_sha256": weights_sha256, **provenance, "atoms": to_json(maps)}
     return json.dumps(doc, indent=2) + "\n"
 
 

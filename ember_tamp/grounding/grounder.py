@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from ember_tamp.errors import BadInput, Problem
-from ember_tamp.grounding import calibration
+from ember_tamp.grounding import calibration as calib
 from ember_tamp.grounding.calibration import Platt, calibration_path
 from ember_tamp.grounding.registry import Binding, stage_keys
 from ember_tamp.learning import checkpoint
@@ -68,10 +68,10 @@ class Grounder:
     ) -> Grounder:
         """The weights' classifiers, with the calibration file beside them unless ``calibrated`` is False."""
         model, _ = checkpoint.load(path, domain_sha256)
-        calib = calibration_path(path)
+        file = calibration_path(path)
         maps = None
-        if calibrated and calib.exists():
-            maps = calibration.load(calib, file_sha256(path), [b.atom for b in bindings])
+        if calibrated and file.exists():
+            maps = calib.load(file, file_sha256(path), [b.atom for b in bindings])
         return cls(model, bindings, calibration=maps, **kwargs)  # type: ignore[arg-type]
 
     @property
