@@ -158,9 +158,9 @@ def run_learned(
 
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
-    from ember_tamp.learning.trainer import skill_stages
+    from ember_tamp.learning.trainer import skill_config, skill_stages
 
-    cfg = model.cfg.model_copy(update={"method": method})
+    cfg = skill_config(spec, model.cfg.model_copy(update={"method": method}))
     if mpc:
         cfg = cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=mpc)})
     stages = skill_stages(spec, cfg)

@@ -10,9 +10,10 @@ are read only by ``ember-tamp examples`` (see ``sim/stages.py`` for the vocabula
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem
@@ -39,7 +40,25 @@ class SkillSpec(BaseModel):
     examples: str | None = Field(default=None, description="folder of example images (default skills/<name>/examples)")
     executor: str | None = Field(default=None, description="executor for this skill (default: the run's --executor)")
     prelude: str | None = Field(default=None, description="a scripted controller run first (e.g. reorient-marker)")
+    mpc: dict[str, Any] = Field(
+        default_factory=dict,
+        description="this skill's MPC settings over the run's, in training and at test (MPCConfig's fields: "
+        "m0, m1, L, fast, gripper_keep); a command line's --mpc settings still come last",
+    )
     path: Path | None = Field(default=None, exclude=True)
+
+    @field_validator("mpc")
+    @classmethod
+    def _known_mpc(cls, value: dict[str, Any]) -> dict[str, Any]:
+        from ember_tamp.errors import closest
+        from ember_tamp.learning.config import MPCConfig
+
+        for key in value:
+            if key not in MPCConfig.model_fields:
+                hint = closest(key, list(MPCConfig.model_fields))
+                raise ValueError(f"unknown MPC setting {key!r}" + (f" (did you mean {hint!r}?)" if hint else ""))
+        MPCConfig.model_validate(value)
+        return value
 
     def examples_dir(self, stage: str) -> Path:
         """Where the examples of a stage live (a user's own folder, or the generated ones)."""

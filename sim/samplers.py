@@ -195,11 +195,15 @@ SKILL_ROWS: tuple[str, ...] = (
 """The rows of the paper's Table 1: one per skill, two (single, clutter) for each grasp."""
 
 
-def sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: str = "train") -> Start:
+def sample_skill(
+    scene: DeskScene, row: str, rng: np.random.Generator, split: str = "train", items: int | None = None
+) -> Start:
     """Set the scene to a start of one skill row, as the paper's skill descriptions say.
 
-    A layout that leaves no room for an item is drawn again from the same generator (at most
-    ten times), so every seed gives a start.
+    ``items`` (grasp rows only) puts up to that many objects at the site instead of the row's one
+    or three, as many as fit: the paper's training reset for the grasps, "a clutter of many
+    training objects" thrown onto the desk or into the drawer. A layout that leaves no room for
+    an item is drawn again from the same generator (at most ten times), so every seed gives a start.
     """
     if row not in SKILL_ROWS:
         from ember_tamp.errors import closest
@@ -208,13 +212,13 @@ def sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: st
         raise ValueError(f"unknown skill row {row!r}" + (f" (did you mean {hint!r}?)" if hint else ""))
     for _ in range(9):
         try:
-            return _sample_skill(scene, row, rng, split)
+            return _sample_skill(scene, row, rng, split, items)
         except NoRoom:
             continue
-    return _sample_skill(scene, row, rng, split)
+    return _sample_skill(scene, row, rng, split, items)
 
 
-def _sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: str) -> Start:
+def _sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: str, items: int | None) -> Start:
     action, _, variant = row.partition("/")
     scene.reset_world()
     place = Placer(scene, rng, split)
@@ -226,9 +230,16 @@ def _sample_skill(scene: DeskScene, row: str, rng: np.random.Generator, split: s
             scene.set_location(where, scene.cfg.chest.drawer.travel)
             if where == "left-drawer":
                 scene.park_holder()  # as on the paper's desk: nothing is graspable beside the holder
-            targets = tuple(place.in_drawer(f"object{i}", where) for i in range(1, n + 1))
-        else:
-            targets = tuple(place.on_desk(f"object{i}") for i in range(1, n + 1))
+        placed: list[str] = []
+        for i in range(1, max(n, items or 0) + 1):
+            try:
+                name = f"object{i}"
+                placed.append(place.in_drawer(name, where) if where in DRAWERS else place.on_desk(name))
+            except NoRoom:
+                if i <= n:
+                    raise
+                break  # a crowd: as many as fit
+        targets = tuple(placed)
     elif action.startswith("place-"):
         where = action.removeprefix("place-").removeprefix("on-").removeprefix("in-")
         if where in DRAWERS:

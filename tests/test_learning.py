@@ -739,3 +739,43 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     assert result.exit_code == 2 and "no heads for skill 'close-left-drawer'" in result.output
     result = export("--skills-from", "open-left-drawer")
     assert result.exit_code == 2 and "expected --skills-from RUN:SKILL" in result.output
+
+
+def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
+    """keep = 0 is the paper's uniform sampling, draw for draw; keep = 1 repeats the executed command."""
+    g = lambda: torch.Generator().manual_seed(5)  # noqa: E731
+    assert torch.equal(SPACE.sample_sequences(40, 3, 0.0, 1.0, g()), SPACE.sample(120, g()).view(40, 3, 5))
+    assert torch.all(SPACE.sample_sequences(40, 3, 1.0, 0.0, g())[..., 4] == 0.0)
+    seqs = SPACE.sample_sequences(4000, 5, 0.8, 1.0, g())
+    assert abs(float(seqs[:, 0, 4].mean()) - 0.9) < 0.03, "kept with p 0.8, else a fair coin: 0.9 closed"
+    assert abs(float((seqs[:, 1:, 4] == seqs[:, :-1, 4]).float().mean()) - 0.9) < 0.02
+    assert torch.equal(seqs[..., :4], SPACE.sample(20000, g()).view(4000, 5, 5)[..., :4]), "only the gripper changes"
+    # The policy feeds back what it executed, MPC's choices and exploration's random actions alike.
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"gripper_keep": 1.0}), "epsilon": 0.5})
+    model = EmberModel(cfg)
+    model.add_stage("open-cabinet/opened")
+    policy = EmberPolicy(model, ["open-cabinet/opened"], cfg, SPACE, seed=2, explore=True)
+    obs = np.zeros((2, 64, 64, 3), np.uint8)
+    grips = [float(policy.act(obs)[4]) for _ in range(12)]
+    assert len(set(grips)) == 1, grips
+
+
+def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
+    from ember_tamp.learning.trainer import skill_config
+    from ember_tamp.skillspec import load_skill
+
+    spec = find_skill("grasp-from-desk")
+    assert skill_config(spec, TINY) is TINY, "no settings of its own: the run's"
+    tuned = spec.model_copy(update={"mpc": {"gripper_keep": 0.7, "m0": 9}})
+    got = skill_config(tuned, TINY)
+    assert (got.mpc.gripper_keep, got.mpc.m0, got.mpc.m1) == (0.7, 9, TINY.mpc.m1)
+    text = spec.path.read_text() if spec.path else ""
+    for bad, said in [
+        ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),
+        ("gripper_keep: 2", "less than or equal to 1"),
+    ]:
+        path = tmp_path / "grasp-from-desk.yaml"
+        path.write_text(text + f"mpc:\n  {bad}\n")
+        with pytest.raises(BadInput) as e:
+            load_skill(path)
+        assert said in str(e.value) and "grasp-from-desk.yaml" in str(e.value)

@@ -265,3 +265,19 @@ def test_a_stage_part_way_open_reads_the_joint(scene: DeskScene) -> None:
     scene.set_location("left-drawer", 0.08)
     assert stages.holds(scene, "past left-drawer 0.06") and not truth.opened(scene, "left-drawer")
     assert not stages.holds(scene, "past right-drawer 0.06")
+
+
+@pytest.mark.parametrize(
+    "row, where", [("grasp-from-desk/single", "desk"), ("grasp-from-right-drawer/clutter", "right-drawer")]
+)
+def test_a_training_crowd_puts_many_objects_at_the_grasp_site(scene: DeskScene, row: str, where: str) -> None:
+    start = samplers.sample_skill(scene, row, np.random.default_rng(3), "train", items=6)
+    atoms = truth.ground_truth(scene)
+    assert len(start.targets) > 3, "more than the row's own one or three"
+    assert all(f"(at {t} {where})" in atoms for t in start.targets)
+    assert not skill_success(SPEC, start.action, start.targets, atoms)  # nothing held yet
+    # Rows other than the grasps ignore it, and the row's own count is unchanged without it.
+    assert samplers.sample_skill(scene, "place-on-desk", np.random.default_rng(3), "train", items=6).targets == (
+        "object1",
+    )
+    assert len(samplers.sample_skill(scene, row, np.random.default_rng(3), "train").targets) in (1, 3)

@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python docs/results/explore_open.py SKILL START GRIPPER N [persist]
+    python docs/results/explore_open.py SKILL START GRIPPER N [persist] [items=K]
 
 ``START``: ``site`` (``sim/resets.py``'s ``approach``, as ``reset_start`` does in training:
 5 cm above the handle, jittered by ±4 cm) or ``handle`` (the fingers open around the handle,
@@ -10,7 +10,8 @@ jittered by ±1 cm, ±0.5 cm in height: where the paper's reset leaves the hand 
 drawer shut). ``GRIPPER``: ``uniform`` (each action's gripper command drawn from {open, close},
 as the trainer's random actions) or ``stickyP`` (the last command kept with probability P).
 ``persist``: the desk is not set again between the N trajectories; only a success is undone by
-the skill's reset (the real robot's protocol), the arm going home between them.
+the skill's reset (the real robot's protocol), the arm going home between them. ``items=K``
+(grasps): up to K objects at the site, as many as fit (``samplers.sample_skill``'s ``items``).
 
 N trajectories of 50 uniformly random actions; per stage, the trajectories in which it held at
 some step, those that ended in the skill's success, and (``furthest``) how far each trajectory
@@ -44,7 +45,7 @@ def at_handle(scene: DeskScene, where: str, rng: np.random.Generator) -> Iterato
     yield from oracle.go(scene, h, 0.0, oracle.OPEN, tol=0.005, max_steps=30)
 
 
-def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[str, object]:
+def main(skill: str, start: str, gripper: str, n: int, persist: bool, items: int | None = None) -> dict[str, object]:
     spec, domain = find_skill(skill), load_domain(paths.DOMAIN)
     where = spec.action.partition("-")[2]
     jointed = where in stages.JOINTED  # a drawer or the door, whose travel ``furthest`` reports
@@ -58,7 +59,8 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
                 scene.release()
                 oracle.run(scene, oracle.go_home(scene), 60)
             else:
-                targets = samplers.sample_skill(scene, spec.rows[0], np.random.default_rng([7, i]), "train").targets
+                rng_i = np.random.default_rng([7, i])
+                targets = samplers.sample_skill(scene, spec.rows[0], rng_i, "train", items).targets
             if start == "site":
                 oracle.run(scene, resets.approach(scene, spec.action, targets, rng), 80)
             elif start == "handle":
@@ -85,10 +87,13 @@ def main(skill: str, start: str, gripper: str, n: int, persist: bool) -> dict[st
             if persist and spec.stages[-1].name in seen:
                 scene.release()
                 oracle.run(scene, resets.RESETS[spec.action](scene, targets), 100)
-    return {"skill": skill, "start": start, "gripper": gripper, "persist": persist, "n": n, "reached": reached,
-            "success_at_end": ended, "furthest": np.round(np.sort(travel)[::-1], 3).tolist()}  # fmt: skip
+    return {"skill": skill, "start": start, "gripper": gripper, "persist": persist, "items": items, "n": n,
+            "reached": reached, "success_at_end": ended,
+            "furthest": np.round(np.sort(travel)[::-1], 3).tolist()}  # fmt: skip
 
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    print(json.dumps(main(args[0], args[1], args[2], int(args[3]), args[4:] == ["persist"])))
+    flags = {a.partition("=")[0]: a.partition("=")[2] for a in args[4:]}
+    items = int(flags["items"]) if flags.get("items") else None
+    print(json.dumps(main(args[0], args[1], args[2], int(args[3]), "persist" in flags, items)))

@@ -84,7 +84,7 @@ class LearnedExecutor(Executor):
 
     def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
         from ember_tamp.learning.policy import EmberPolicy
-        from ember_tamp.learning.trainer import skill_stages
+        from ember_tamp.learning.trainer import skill_config, skill_stages
 
         stages = skill_stages(spec, self.cfg)
         missing = [s for s in stages if s not in self.model.stages]
@@ -95,7 +95,7 @@ class LearnedExecutor(Executor):
                     f"train them with `ember-tamp train --skill {spec.name}`"
                 )
             )
-        self._policy = EmberPolicy(self.model, stages, self.cfg, self.space, seed=self.seed)
+        self._policy = EmberPolicy(self.model, stages, skill_config(spec, self.cfg), self.space, seed=self.seed)
         self.seed += 1
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:

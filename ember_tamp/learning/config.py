@@ -29,6 +29,14 @@ class MPCConfig(BaseModel):
     fast: bool = Field(
         False, description="score sequences with the distilled value head V^k instead of max over m1 of Q^k"
     )
+    gripper_keep: float = Field(
+        0.0,
+        ge=0.0,
+        le=1.0,
+        description="each sampled action's gripper command repeats the one before it (the executed action's, for "
+        "a sequence's first) with this probability, else is drawn uniformly from {open, close}; also the "
+        "exploration's random actions (ours; 0: the paper's uniform samples; docs/learning.md)",
+    )
 
 
 class LearnerConfig(BaseModel):
@@ -68,6 +76,12 @@ class LearnerConfig(BaseModel):
         le=1.0,
         description="probability that a training trajectory starts where the paper's reset motion leaves the arm "
         "(at the skill's site, sim/resets.py approach) instead of at home",
+    )
+    grasp_items: int = Field(
+        0,
+        ge=0,
+        description="training starts of the grasp skills put up to this many objects at the site, as many as fit "
+        "(the paper's reset: 'a clutter of many training objects'; 0: the row's one or three)",
     )
     skill_negatives: float = Field(
         0.0,

@@ -38,6 +38,24 @@ class ActionSpace:
         grip = torch.randint(0, 2, (n, 1), generator=generator).float()
         return torch.cat([cont, grip], dim=1)
 
+    def sample_sequences(
+        self, n: int, length: int, keep: float, previous: float | None, generator: torch.Generator | None = None
+    ) -> torch.Tensor:
+        """``n`` sequences (n, length, 5) of ``sample``'s actions whose gripper commands persist.
+
+        Each step's gripper command is the step before's (``previous`` for the first, when given)
+        with probability ``keep``, else drawn uniformly; ``keep = 0`` is ``sample`` itself.
+        """
+        seqs = self.sample(n * length, generator).view(n, length, 5)
+        if keep <= 0.0:
+            return seqs
+        kept = torch.rand(n, length, generator=generator) < keep
+        for t in range(length):
+            before = seqs[:, t - 1, 4] if t else (None if previous is None else torch.full((n,), float(previous)))
+            if before is not None:
+                seqs[:, t, 4] = torch.where(kept[:, t], before, seqs[:, t, 4])
+        return seqs
+
     def normalize(self, a: torch.Tensor) -> torch.Tensor:
         return torch.cat([a[..., :4] / self.scale, a[..., 4:] * 2 - 1], dim=-1)
 

@@ -22,8 +22,12 @@ def select_action(
     space: ActionSpace,
     method: str = "ember",
     generator: torch.Generator | None = None,
+    previous_grip: float | None = None,
 ) -> torch.Tensor:
     """The action (5,) to execute from latent z (1, z_dim) while working on ``stage``.
+
+    ``previous_grip`` is the gripper command last executed; with ``cfg.gripper_keep`` > 0 the
+    sampled candidates tend to keep it (``ActionSpace.sample_sequences``).
 
     ``method``: ``ember`` (Eq. 5; with ``cfg.fast`` the distilled value head scores the
     sequences instead of the max over m1 of Q), ``ember-no-dynamics`` (argmax over m1 sampled
@@ -34,14 +38,14 @@ def select_action(
     """
     m0, m1, L = cfg.m0, cfg.m1, cfg.L
     if method in ("ember-no-dynamics", "ember-no-vae"):
-        a = space.sample(m1, generator)
+        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator)[:, 0]
         if model.pixels:  # z is the image (1, C, H, W): one CNN pass, m1 actions scored against it
             q = model.Q(stage)(z, space.normalize(a)[None])[0]
         else:
             q = model.Q(stage)(z.expand(m1, -1), space.normalize(a))
         return a[int(q.argmax())]
     # 1. m0 candidate sequences of L actions.
-    seqs = space.sample(m0 * L, generator).view(m0, L, 5)
+    seqs = space.sample_sequences(m0, L, cfg.gripper_keep, previous_grip, generator)
     # 2. Roll the latent dynamics L steps from z_t through each.
     z_L = model.dynamics(stage).rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
     # 3. Score each predicted z_{t+L}.

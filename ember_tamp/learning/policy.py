@@ -51,6 +51,7 @@ class EmberPolicy:
 
     def reset(self) -> None:
         self.k = 0
+        self.grip: float | None = None  # the gripper command last chosen
         self.probs: list[float] = [0.0] * len(self.stages)
         self.succeeded = False
 
@@ -69,8 +70,14 @@ class EmberPolicy:
         return z
 
     def random_action(self) -> np.ndarray:
-        """A uniformly random action (exploration, and the random-action data of frozen-latent)."""
-        random: np.ndarray = self.space.sample(1, self.generator)[0].numpy()
+        """A uniformly random action (exploration, and the random-action data of frozen-latent).
+
+        With ``mpc.gripper_keep`` > 0 its gripper command tends to keep the last one.
+        """
+        random: np.ndarray = self.space.sample_sequences(1, 1, self.cfg.mpc.gripper_keep, self.grip, self.generator)[
+            0, 0
+        ].numpy()
+        self.grip = float(random[4])
         return random
 
     def act(self, obs: np.ndarray) -> np.ndarray:
@@ -81,8 +88,11 @@ class EmberPolicy:
         """The next action from an already observed latent (``observe``'s return)."""
         if self.explore and self.rng.random() < self.cfg.epsilon:
             return self.random_action()
-        chosen = select_action(self.model, z, self.stage, self.cfg.mpc, self.space, self.cfg.method, self.generator)
+        chosen = select_action(
+            self.model, z, self.stage, self.cfg.mpc, self.space, self.cfg.method, self.generator, self.grip
+        )
         action: np.ndarray = chosen.numpy().copy()
+        self.grip = float(action[4])
         if self.explore and self.cfg.noise_cm > 0:
             action[:3] += self.rng.normal(0.0, self.cfg.noise_cm, size=3)
         return action

@@ -49,6 +49,13 @@ def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
     return [f"{spec.name}/{n}" for n in names]
 
 
+def skill_config(spec: SkillSpec, cfg: LearnerConfig) -> LearnerConfig:
+    """The run's configuration with the skill's own MPC settings (``skills/<name>.yaml``'s ``mpc``) over it."""
+    if not spec.mpc:
+        return cfg
+    return cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=spec.mpc)})
+
+
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
 
 
@@ -333,13 +340,18 @@ class Trainer:
         scene = self.scene()
         row = spec.rows[index % len(spec.rows)]
         start = samplers.sample_skill(
-            scene, row, np.random.default_rng([self.cfg.seed, index, len(self.D)]), self.split
+            scene,
+            row,
+            np.random.default_rng([self.cfg.seed, index, len(self.D)]),
+            self.split,
+            self.cfg.grasp_items or None,
         )
         if not random_actions and self.rng.random() < self.cfg.reset_start:
             from sim import oracle, resets
 
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
-        cfg = self.cfg.model_copy(update={"epsilon": 1.0}) if random_actions else self.cfg
+        cfg = skill_config(spec, self.cfg)
+        cfg = cfg.model_copy(update={"epsilon": 1.0}) if random_actions else cfg
         policy = EmberPolicy(self.model, stages or ["-"], cfg, self.space, seed=cfg.seed + len(self.D), explore=True)
         obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
         for _ in range(cfg.H_train):
