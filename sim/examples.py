@@ -30,7 +30,9 @@ the gripper at the handle, a drawer pushed shut with the arm at its front). Wher
 stage is about a drawer or the door alone (``shut LOC``, ``holds (opened LOC)``) and the
 roll-out did not reach it, the person then stages the success: slides the drawer shut or open
 (swings the door) with the arm left where it is, and takes the photograph unless the arm would
-be inside the furniture (source ``staged``). The oracle's frames fill what is left. Of the generated example sets this
+be inside the furniture (source ``staged``). Where the final stage is an item held (the
+grasps), the person hands one of the start's items into the robot's fingers where the arm is,
+and photographs it if it is then lifted far enough (source ``staged``). The oracle's frames fill what is left. Of the generated example sets this
 is the one drawn like the robot's own frames of the skill (docs/results.md, "A fourth
 training").
 
@@ -155,12 +157,16 @@ def _staged(
 
     Every stage takes, from each roll-out, up to ``PER_EPISODE`` of the frames in which it
     holds by itself (source ``own``); a final stage about a drawer or the door alone that the
-    roll-out did not reach is staged at its end (source ``staged``). At most ``2 · n`` roll-outs.
+    roll-out did not reach is staged at its end (source ``staged``), and so is a final stage
+    that is an item held (``HANDABLE``): one of the start's items is handed into the fingers
+    where the arm is (``DeskScene.hand_over``), photographed if the stage then holds (lifted
+    far enough). At most ``2 · n`` roll-outs.
     """
     from sim import resets
 
     final = spec.stages[-1]
     settable = _settable(final.when)
+    handable = set(final.when) <= HANDABLE
     out: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}
     for _ in range(2 * n):
         if all(len(v) >= n for v in out.values()):
@@ -183,13 +189,20 @@ def _staged(
             if found:
                 picks = rng.choice(len(found), size=min(PER_EPISODE, len(found), n - len(out[name])), replace=False)
                 out[name].extend((found[int(i)], "own") for i in sorted(picks))
-        if natural[final.name] or not settable or len(out[final.name]) >= n:
+        if natural[final.name] or len(out[final.name]) >= n:
             continue
-        for location, want in settable:
-            scene.set_location(location, _success_q(scene, location, want, rng))
+        if settable:
+            for location, want in settable:
+                scene.set_location(location, _success_q(scene, location, want, rng))
+        elif not (handable and start.targets and scene.hand_over(str(rng.choice(list(start.targets))))):
+            continue
         if not scene.arm_in_furniture() and stages.stage_holds(scene, final.when):
             out[final.name].append((scene.render(), "staged"))
     return out
+
+
+HANDABLE = {"holds (in ? robot)", "holds (grasped robot)", "lifted"}
+"""A final stage that is an item held (and lifted) alone: a person can stage it by handing one over."""
 
 
 def _settable(when: tuple[str, ...]) -> list[tuple[str, str]]:

@@ -534,6 +534,29 @@ class DeskScene:
             self.release()
             raise RuntimeError(f"could not close the gripper on {item}")
 
+    def hand_over(self, item: str) -> bool:
+        """Set-up: a person puts an item between the robot's fingers where the hand is now and they close on it.
+
+        The fingers open first (letting go of anything held); the item keeps its orientation.
+        False, the item let go, if the fingers cannot close on it there.
+        """
+        c = self.client
+        self.release()
+        self.gripper = 0.0
+        self._command()
+        for _ in range(40):
+            p.stepSimulation(physicsClientId=c)
+        body = self.items[item].body
+        ee, _ = self.ee_pose()
+        _, orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
+        p.resetBasePositionAndOrientation(body, ee.tolist(), orn, physicsClientId=c)
+        p.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=c)
+        try:
+            self.hold(item)
+        except RuntimeError:
+            return False
+        return True
+
     # -- privileged reads (ground truth, samplers, oracles; never a learned skill) --------------
 
     def ee_pose(self) -> tuple[np.ndarray, float]:

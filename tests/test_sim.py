@@ -281,3 +281,18 @@ def test_a_training_crowd_puts_many_objects_at_the_grasp_site(scene: DeskScene, 
         "object1",
     )
     assert len(samplers.sample_skill(scene, row, np.random.default_rng(3), "train").targets) in (1, 3)
+
+
+def test_a_grasps_success_is_staged_by_handing_an_item_over(scene: DeskScene) -> None:
+    """The person puts one of the start's items into the fingers where the arm is: held, and held fast."""
+    from sim.examples import HANDABLE
+
+    start = samplers.sample_skill(scene, "grasp-from-desk/clutter", np.random.default_rng(4))
+    oracle.run(scene, oracle.go(scene, np.array([0.45, 0.1, 0.3]), 0.0, oracle.CLOSE, tol=0.01, max_steps=40), 40)
+    assert scene.hand_over(start.targets[1])
+    atoms = truth.ground_truth(scene)
+    assert f"(in {start.targets[1]} robot)" in atoms and f"(at {start.targets[0]} desk)" in atoms
+    for _ in range(5):
+        scene.step(np.array([0.0, 0.0, 2.0, 0.0, 1.0]))
+    assert f"(in {start.targets[1]} robot)" in truth.ground_truth(scene)
+    assert {"holds (in ? robot)", "lifted"} <= HANDABLE and "around-item desk" not in HANDABLE
