@@ -779,3 +779,25 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
         with pytest.raises(BadInput) as e:
             load_skill(path)
         assert said in str(e.value) and "grasp-from-desk.yaml" in str(e.value)
+
+
+def test_another_draw_redraws_the_skill_phase_on_the_same_pretraining(tmp_path: Path) -> None:
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    source = Trainer(FROZEN, tmp_path / "source", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    with pytest.raises(Stop):
+        source.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
+    source.close()
+    actions = {}
+    for draw in (0, 1):
+        run, cfg = tmp_path / f"draw{draw}", FROZEN.model_copy(update={"draw": draw, "max_trajectories": 2})
+        adopt_pretraining(tmp_path / "source", run, cfg, domain)
+        trainer = Trainer(cfg, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+        trainer.train([spec.name])  # type: ignore[attr-defined]
+        trainer.close()
+        D = EpisodeStore(run / "data")
+        assert np.array_equal(np.asarray(D.obs(1)), np.asarray(EpisodeStore(tmp_path / "source" / "data").obs(1)))
+        actions[draw] = D.steps(len(D) - 1)["actions"]
+    assert not np.array_equal(actions[0], actions[1]), "the skill's own trajectories are drawn anew"

@@ -136,6 +136,13 @@ class LearnerConfig(BaseModel):
     )
     dataset_vae_batch: int = Field(64, ge=1, description="`train --dataset`: frames per VAE refit update")
     seed: int = 0
+    draw: int = Field(
+        0,
+        ge=0,
+        description="another independent draw of the run's randomness (starts, exploration, minibatches, the heads' "
+        "initial weights) under the same seed; 0 is the draw every run had before it existed. A run started "
+        "--pretrained-from another keeps that run's pretraining, so there it redraws the skill phase alone (ours)",
+    )
 
     @classmethod
     def load(cls, path: Path | None) -> LearnerConfig:

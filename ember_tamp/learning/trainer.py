@@ -87,6 +87,8 @@ def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
 
 # What a run's shared model and its random-action data depend on: a run may start from another
 # run's pretraining only when these agree.
+DRAW_STRIDE = 1_000_003  # seeds of draw d: the seed + d · this (draw 0: the seed itself)
+
 PRETRAINING_KEYS = (
     "schedule", "cameras", "image_size", "z_dim", "channels", "hidden", "beta", "recon_foreground", "lr", "seed",
     "pretrain_trajectories", "pretrain_updates", "pretrain_batch", "H_train",
@@ -159,9 +161,9 @@ class Trainer:
         _check_priors(cfg, skills)
         run.mkdir(parents=True, exist_ok=True)
         self.weights = run / "model.safetensors"
-        torch.manual_seed(cfg.seed)
-        self.rng = np.random.default_rng(cfg.seed)
-        self.generator = torch.Generator().manual_seed(cfg.seed)
+        torch.manual_seed(cfg.seed + DRAW_STRIDE * cfg.draw)
+        self.rng = np.random.default_rng([cfg.seed, cfg.draw] if cfg.draw else cfg.seed)
+        self.generator = torch.Generator().manual_seed(cfg.seed + DRAW_STRIDE * cfg.draw)
         self.D = EpisodeStore(run / "data") if data is None else EpisodeStore(data, readonly=True)
         self.space = ActionSpace()
         self.progress: dict[str, dict[str, Any]] = {}
@@ -342,7 +344,7 @@ class Trainer:
         start = samplers.sample_skill(
             scene,
             row,
-            np.random.default_rng([self.cfg.seed, index, len(self.D)]),
+            np.random.default_rng([self.cfg.seed, index, len(self.D), *([self.cfg.draw] if self.cfg.draw else [])]),
             self.split,
             self.cfg.grasp_items or None,
         )
@@ -352,7 +354,14 @@ class Trainer:
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
         cfg = skill_config(spec, self.cfg)
         cfg = cfg.model_copy(update={"epsilon": 1.0}) if random_actions else cfg
-        policy = EmberPolicy(self.model, stages or ["-"], cfg, self.space, seed=cfg.seed + len(self.D), explore=True)
+        policy = EmberPolicy(
+            self.model,
+            stages or ["-"],
+            cfg,
+            self.space,
+            seed=cfg.seed + len(self.D) + DRAW_STRIDE * cfg.draw,
+            explore=True,
+        )
         obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
         for _ in range(cfg.H_train):
             a = policy.random_action() if random_actions else policy.act(obs[-1])
