@@ -32,9 +32,9 @@ roll-out did not reach it, the person then stages the success: slides the drawer
 (swings the door) with the arm left where it is, and takes the photograph unless the arm would
 be inside the furniture (source ``staged``). Where the final stage is an item held (the
 grasps), the person hands one of the start's items into the robot's fingers where the arm is,
-and photographs it if it is then lifted far enough (source ``staged``). The oracle's frames fill what is left. Of the generated example sets this
-is the one drawn like the robot's own frames of the skill (docs/results.md, "A fourth
-training").
+and photographs it if it is then lifted far enough (source ``staged``). The oracle's frames
+fill what is left. Of the generated example sets this is the one drawn like the robot's own
+frames of the skill (docs/results.md, "A fourth training").
 
 Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
 folder of a user's own photographs in that layout is read the same way.

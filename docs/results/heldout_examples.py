@@ -50,7 +50,9 @@ def main(argv: list[str]) -> dict[str, object]:
                 z_d.append(model.encode(np.array(D.obs(e.index))))
                 held += ["(grasped robot)" in atoms for atoms in D.record(e.index)["truth"]]
     zd, mask = torch.cat(z_d), torch.tensor(held)
-    out: dict[str, object] = {"examples": len(z_train), "heldout": len(z_held), "D_frames": len(zd), "D_held": int(mask.sum())}
+    out: dict[str, object] = {
+        "examples": len(z_train), "heldout": len(z_held), "D_frames": len(zd), "D_held": int(mask.sum())
+    }  # fmt: skip
 
     def report(head: torch.nn.Module) -> dict[str, float]:
         return {"train": rate(head, z_train), "heldout": rate(head, z_held),
