@@ -303,6 +303,7 @@ def run(
     ] = None,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
+    skills_dir: SkillsOpt = Path("skills"),
     as_json: JsonOpt = False,
 ) -> None:
     """Algorithm 2: ground, plan, run a skill, ground again, replan when the world surprises, until the goal holds."""
@@ -326,7 +327,7 @@ def run(
             )
         )
     domain_path = paths.resolve(domain)
-    _require_clean(domain_path, as_json=False)
+    _require_clean(domain_path, as_json=False, skills=paths.resolve(skills_dir))
     service = PlanningService(domain_path, paths.resolve(goal))
     cls = executor_class(executor)
     learned = executor in LEARNED_METHODS
@@ -387,7 +388,7 @@ def run(
         executive = Executive(
             scene,
             service,
-            load_skills(),
+            load_skills(paths.resolve(skills_dir)),
             ex,
             grounding=grounding,
             grounder=grounder,
@@ -711,6 +712,15 @@ def eval_skills(
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
+    skill: Annotated[
+        str | None,
+        typer.Option(
+            "--skill",
+            "-s",
+            help="Evaluate this skill (e.g. a new one) on its own rows (or --rows), judged by its own action.",
+        ),
+    ] = None,
+    skills_dir: SkillsOpt = Path("skills"),
     as_json: JsonOpt = False,
 ) -> None:
     """Table 1: successes per skill row from seeded starts, by the simulator's ground truth."""
@@ -725,7 +735,11 @@ def eval_skills(
     _check_split(objects)
     chosen_methods = _methods(methods)
     mpc_update = _mpc(mpc)
-    chosen = tuple(r.strip() for r in rows.split(",")) if rows else SKILL_ROWS
+    skills = load_skills(paths.resolve(skills_dir))
+    if skill is not None and skill not in skills:
+        raise BadInput(Problem(f"no skill {skill!r} in {skills_dir}", hint=closest(skill, skills)))
+    default_rows = skills[skill].rows if skill is not None else SKILL_ROWS
+    chosen = tuple(r.strip() for r in rows.split(",")) if rows else default_rows
     for wanted in chosen:
         if wanted not in SKILL_ROWS:
             raise BadInput(Problem(f"unknown skill row {wanted!r}", hint=closest(wanted, SKILL_ROWS)))
@@ -736,7 +750,6 @@ def eval_skills(
 
         model = checkpoint.load(_weights(weights), spec.sha256)[0]
         _check_methods(model, chosen_methods)
-    skills = load_skills()
     results: dict[str, dict[str, dict[str, int]]] = {}
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
@@ -754,6 +767,7 @@ def eval_skills(
                 skills=skills,
                 mpc=mpc_update,
                 log=_trial_log(log_file, context, None if method == "oracle" else _weights(weights)),
+                skill=skill,
             )
     if out_file is not None:
         _merge_results(out_file, results)
@@ -777,6 +791,7 @@ def eval_tasks(
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
+    skills_dir: SkillsOpt = Path("skills"),
     as_json: JsonOpt = False,
 ) -> None:
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
@@ -796,7 +811,7 @@ def eval_tasks(
         if not g.exists():
             raise BadInput(Problem("no such goal file", g))
     domain_path = paths.resolve(domain)
-    _require_clean(domain_path, as_json=False)
+    _require_clean(domain_path, as_json=False, skills=paths.resolve(skills_dir))
     grounder = model = None
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.grounding.grounder import Grounder
@@ -806,7 +821,7 @@ def eval_tasks(
         grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
         model = grounder.model
         _check_methods(model, chosen_methods)
-    skills = load_skills()
+    skills = load_skills(paths.resolve(skills_dir))
     results: dict[str, dict[str, dict[str, Any]]] = {}
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(goal_files) * trials * len(chosen_methods))

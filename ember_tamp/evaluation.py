@@ -70,6 +70,11 @@ def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
     return holds and not left, left
 
 
+def start_action(row: str) -> str:
+    """The action whose start a Table 1 row sets (``grasp-from-desk/clutter``: ``grasp-from-desk``)."""
+    return row.split("/")[0]
+
+
 def evaluate_skills(
     domain: DomainSpec,
     rows: Iterable[str],
@@ -83,8 +88,14 @@ def evaluate_skills(
     skills: dict[str, Any] | None = None,
     mpc: dict[str, Any] | None = None,
     log: TrialLog | None = None,
+    skill: str | None = None,
 ) -> dict[str, dict[str, int]]:
     """Run each skill row ``trials`` times from seeded starts; count successes by ground truth.
+
+    With ``skill`` (a name in ``skills``) that skill runs from each of ``rows``' starts and is
+    judged by its own action's effects, as in training (a new skill may practise on another
+    action's row); its results are keyed ``<row>`` where the row is its own action's, else
+    ``<skill>@<row>``.
 
     ``executor`` is ``oracle`` (privileged, a reference) or a learned method run on ``model``
     (EMBER's trained weights, loaded once): it acts from pixels until its skill's last-stage
@@ -107,18 +118,22 @@ def evaluate_skills(
         )
     if executor != "oracle" and (model is None or skills is None):
         raise ValueError("a learned executor needs the trained model and the skill specs")
+    if skill is not None and executor == "oracle":
+        raise BadInput(Problem("the oracle runs the rows' own actions; --skill needs a learned executor"))
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
     with DeskScene(cameras=cameras) as scene:
         for row in rows:
             index = samplers.SKILL_ROWS.index(row)
+            own = skill is None or skills is None or start_action(row) == skills[skill].action
+            key = row if own else f"{skill}@{row}"
             wins = 0
             for i in range(trials):
-                recorded = log.get(row, i) if log is not None else None
+                recorded = log.get(key, i) if log is not None else None
                 if recorded is not None:
                     wins += bool(recorded["success"])
                     if progress is not None:
-                        progress(row, i + 1, wins)
+                        progress(key, i + 1, wins)
                     continue
                 rng = np.random.default_rng([seed, index, i])
                 start = samplers.sample_skill(scene, row, rng, split)
@@ -127,14 +142,15 @@ def evaluate_skills(
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 else:
                     assert skills is not None
-                    run_learned(scene, model, skills[row.split("/")[0]], executor, max_steps, [seed, index, i], mpc)
-                success = judge_skill(domain, start.action, start.targets, scene)
+                    run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)
+                action = skills[skill].action if skills is not None and skill is not None else start.action
+                success = judge_skill(domain, action, start.targets, scene)
                 wins += success
                 if log is not None:
-                    log.put(row, i, {"success": success})
+                    log.put(key, i, {"success": success})
                 if progress is not None:
-                    progress(row, i + 1, wins)
-            results[row] = {"successes": wins, "trials": trials}
+                    progress(key, i + 1, wins)
+            results[key] = {"successes": wins, "trials": trials}
     return results
 
 

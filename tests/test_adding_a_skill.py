@@ -94,6 +94,20 @@ def test_adding_a_skill_end_to_end(tmp_path: Path) -> None:
     assert r.exit_code == 0, r.stdout + r.stderr
     summary = json.loads(r.stdout)["skills"]["nudge-left-drawer"]
     assert summary["trajectories"] >= 1 and summary["done"]
+    # ... and evaluate it from its row's starts, judged by its own action's effects.
+    weights = tmp_path / "run" / "model.safetensors"
+    r = runner.invoke(
+        app,
+        ["eval", "skills", "--skill", "nudge-left-drawer", "--skills", str(skills), "--domain", str(domain),
+         "--weights", str(weights), "--trials", "1", "--objects", "val", "--json"],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.stdout + r.stderr
+    (key, result), *others = json.loads(r.stdout)["ember"].items()
+    assert key == "nudge-left-drawer@close-left-drawer" and result["trials"] == 1 and not others
+    r = runner.invoke(
+        app, ["eval", "skills", "--skill", "nudge-left-drawr", "--skills", str(skills), "--weights", str(weights)]
+    )
+    assert r.exit_code == 2 and "nudge-left-drawer" in r.stderr
     # 6. Use it in a goal.
     goal = tmp_path / "goal.pddl"
     goal.write_text("""(define (problem shut-it) (:domain ember)
