@@ -801,3 +801,24 @@ def test_another_draw_redraws_the_skill_phase_on_the_same_pretraining(tmp_path: 
         assert np.array_equal(np.asarray(D.obs(1)), np.asarray(EpisodeStore(tmp_path / "source" / "data").obs(1)))
         actions[draw] = D.steps(len(D) - 1)["actions"]
     assert not np.array_equal(actions[0], actions[1]), "the skill's own trajectories are drawn anew"
+
+
+def test_gripper_from_q_takes_the_command_q_prefers_at_z_t() -> None:
+    """mpc.gripper = q: the best sequence's motion, with the gripper command Q^k(z_t, a) ranks higher."""
+    cfg = TINY.model_copy(update={"z_dim": 2, "mpc": MPCConfig(m0=16, m1=4, L=2, fast=True)})
+    model = EmberModel(cfg)
+    stage = "toy/goal"
+    model.add_stage(stage)
+
+    class Closing(torch.nn.Module):  # Q rewards a closed gripper (the normalised gripper is +1 closed)
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return x[..., -1:]
+
+    model.Q(stage).net = Closing()  # type: ignore[assignment]
+    for i in range(6):
+        plain = select_action(
+            model, torch.zeros(1, 2), stage, cfg.mpc, SPACE, generator=torch.Generator().manual_seed(i)
+        )
+        mpc = cfg.mpc.model_copy(update={"gripper": "q"})
+        chosen = select_action(model, torch.zeros(1, 2), stage, mpc, SPACE, generator=torch.Generator().manual_seed(i))
+        assert float(chosen[4]) == 1.0 and torch.equal(chosen[:4], plain[:4]), "only the gripper is Q's"

@@ -29,6 +29,11 @@ class MPCConfig(BaseModel):
     fast: bool = Field(
         False, description="score sequences with the distilled value head V^k instead of max over m1 of Q^k"
     )
+    gripper: Literal["sequence", "q"] = Field(
+        "sequence",
+        description="the executed gripper command: the best sequence's own (Eq. 5), or the one of {open, close} "
+        "that the stage's Q-function prefers at z_t for the best sequence's first motion (ours; docs/learning.md)",
+    )
     gripper_keep: float = Field(
         0.0,
         ge=0.0,

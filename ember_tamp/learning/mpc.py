@@ -56,5 +56,10 @@ def select_action(
     else:
         a = space.normalize(space.sample(m0 * m1, generator)).view(m0, m1, 5)
         score = model.Q(stage)(z_L.unsqueeze(1).expand(m0, m1, -1), a).amax(dim=1)
-    # 4. Execute the first action of the best sequence.
-    return seqs[int(score.argmax()), 0]
+    # 4. Execute the first action of the best sequence (its gripper command from Q at z_t, if asked).
+    first = seqs[int(score.argmax()), 0]
+    if cfg.gripper == "q" and method != "bee":
+        both = first.repeat(2, 1)
+        both[:, 4] = torch.tensor([0.0, 1.0])
+        first = both[int(model.Q(stage)(z.expand(2, -1), space.normalize(both)).argmax())]
+    return first
