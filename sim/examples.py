@@ -30,9 +30,10 @@ the gripper at the handle, a drawer pushed shut with the arm at its front). Wher
 stage is about a drawer or the door alone (``shut LOC``, ``holds (opened LOC)``) and the
 roll-out did not reach it, the person then stages the success: slides the drawer shut or open
 (swings the door) with the arm left where it is, and takes the photograph unless the arm would
-be inside the furniture (source ``staged``). Where the final stage is an item held (the
-grasps), the person hands one of the start's items into the robot's fingers where the arm is,
-and photographs it if it is then lifted far enough (source ``staged``). The oracle's frames
+be inside the furniture (source ``staged``). Where a stage is an item held (the grasps'
+final stage, or a middle one), the person hands one of the start's items into the robot's
+fingers where the arm is, and photographs it for each such stage that then holds (source
+``staged``). The oracle's frames
 fill what is left. Of the generated example sets this is the one drawn like the robot's own
 frames of the skill (docs/results.md, "A fourth training").
 
@@ -157,16 +158,17 @@ def _staged(
 
     Every stage takes, from each roll-out, up to ``PER_EPISODE`` of the frames in which it
     holds by itself (source ``own``); a final stage about a drawer or the door alone that the
-    roll-out did not reach is staged at its end (source ``staged``), and so is a final stage
-    that is an item held (``HANDABLE``): one of the start's items is handed into the fingers
-    where the arm is (``DeskScene.hand_over``), photographed if the stage then holds (lifted
-    far enough). At most ``2 · n`` roll-outs.
+    roll-out did not reach is staged at its end (source ``staged``), and so is any stage that
+    is an item held (``HANDABLE``) and that the roll-out did not reach: one of the start's items
+    is handed into the fingers where the arm is (``DeskScene.hand_over``), and the photograph
+    counts for each such stage that then holds (a final stage that needs it lifted, only when
+    it is). At most ``2 · n`` roll-outs.
     """
     from sim import resets
 
     final = spec.stages[-1]
     settable = _settable(final.when)
-    handable = set(final.when) <= HANDABLE
+    handable = [st for st in spec.stages if set(st.when) <= HANDABLE]
     out: dict[str, list[tuple[np.ndarray, str]]] = {s.name: [] for s in spec.stages}
     for _ in range(2 * n):
         if all(len(v) >= n for v in out.values()):
@@ -189,20 +191,28 @@ def _staged(
             if found:
                 picks = rng.choice(len(found), size=min(PER_EPISODE, len(found), n - len(out[name])), replace=False)
                 out[name].extend((found[int(i)], "own") for i in sorted(picks))
-        if natural[final.name] or len(out[final.name]) >= n:
-            continue
         if settable:
+            if natural[final.name] or len(out[final.name]) >= n:
+                continue
             for location, want in settable:
                 scene.set_location(location, _success_q(scene, location, want, rng))
-        elif not (handable and start.targets and scene.hand_over(str(rng.choice(list(start.targets))))):
+            if not scene.arm_in_furniture() and stages.stage_holds(scene, final.when):
+                out[final.name].append((scene.render(), "staged"))
             continue
-        if not scene.arm_in_furniture() and stages.stage_holds(scene, final.when):
-            out[final.name].append((scene.render(), "staged"))
+        lacking = [st for st in handable if not natural[st.name] and len(out[st.name]) < n]
+        if not (lacking and start.targets and scene.hand_over(str(rng.choice(list(start.targets))))):
+            continue
+        if not scene.arm_in_furniture():
+            shown = [st for st in lacking if stages.stage_holds(scene, st.when)]
+            if shown:
+                obs = scene.render()
+                for st in shown:
+                    out[st.name].append((obs, "staged"))
     return out
 
 
 HANDABLE = {"holds (in ? robot)", "holds (grasped robot)", "lifted"}
-"""A final stage that is an item held (and lifted) alone: a person can stage it by handing one over."""
+"""A stage that is an item held (and lifted) alone: a person can stage it by handing one over."""
 
 
 def _settable(when: tuple[str, ...]) -> list[tuple[str, str]]:

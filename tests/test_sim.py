@@ -296,3 +296,22 @@ def test_a_grasps_success_is_staged_by_handing_an_item_over(scene: DeskScene) ->
         scene.step(np.array([0.0, 0.0, 2.0, 0.0, 1.0]))
     assert f"(in {start.targets[1]} robot)" in truth.ground_truth(scene)
     assert {"holds (in ? robot)", "lifted"} <= HANDABLE and "around-item desk" not in HANDABLE
+
+
+def test_staged_examples_hand_an_item_over_for_every_held_stage(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A middle stage that is an item held is staged by a hand-over too, not only the final one."""
+    import json
+
+    from ember_tamp.skillspec import SkillSpec, StageSpec, find_skill
+    from sim.examples import generate
+
+    base = find_skill("grasp-from-desk")
+    held = StageSpec(name="closed-on-object", description="an item held", when=("holds (in ? robot)",))
+    spec = SkillSpec.model_validate(
+        {**base.model_dump(), "stages": [base.stages[0], held, base.stages[1]], "examples": str(tmp_path)}
+    )
+    with DeskScene() as scene:
+        counts = generate(spec, 3, scene, staged=3)
+    assert counts == {"around-object": 3, "closed-on-object": 3, "grasped": 3}
+    sources = json.loads((tmp_path / "closed-on-object" / "cameras.json").read_text())["sources"]
+    assert sources["staged"] >= 1, sources
