@@ -526,15 +526,21 @@ def test_classifier_priors_are_checked(tmp_path: Path) -> None:
         Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})
 
 
-def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
-    from ember_tamp.learning.trainer import adopt_pretraining
-
+def _pretrained_source(tmp_path: Path) -> tuple[Any, Any, Any]:
+    """A frozen-latent run in ``tmp_path/source`` stopped after its first skill trajectory: a pretraining to adopt."""
     spec = _examples(tmp_path, "close-right-drawer")
     domain = load_domain(DOMAIN)
     source = Trainer(FROZEN, tmp_path / "source", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
     with pytest.raises(Stop):
         source.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
     source.close()
+    return spec, domain, source
+
+
+def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec, domain, source = _pretrained_source(tmp_path)
     cfg = FROZEN.model_copy(update={"classifier_priors": {"close-right-drawer/closed": 0.8}})
     with pytest.raises(BadInput, match="z_dim"):
         adopt_pretraining(tmp_path / "source", tmp_path / "other", cfg.model_copy(update={"z_dim": 4}), domain)
@@ -784,12 +790,7 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
 def test_another_draw_redraws_the_skill_phase_on_the_same_pretraining(tmp_path: Path) -> None:
     from ember_tamp.learning.trainer import adopt_pretraining
 
-    spec = _examples(tmp_path, "close-right-drawer")
-    domain = load_domain(DOMAIN)
-    source = Trainer(FROZEN, tmp_path / "source", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
-    with pytest.raises(Stop):
-        source.train([spec.name], on_event=stop_after_the_first_trajectory)  # type: ignore[attr-defined]
-    source.close()
+    spec, domain, _ = _pretrained_source(tmp_path)
     actions = {}
     for draw in (0, 1):
         run, cfg = tmp_path / f"draw{draw}", FROZEN.model_copy(update={"draw": draw, "max_trajectories": 2})
