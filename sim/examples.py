@@ -33,9 +33,8 @@ roll-out did not reach it, the person then stages the success: slides the drawer
 be inside the furniture (source ``staged``). Where a stage is an item held (the grasps'
 final stage, or a middle one), the person hands one of the start's items into the robot's
 fingers where the arm is, and photographs it for each such stage that then holds (source
-``staged``). The oracle's frames
-fill what is left. Of the generated example sets this is the one drawn like the robot's own
-frames of the skill (docs/results.md, "A fourth training").
+``staged``). The oracle's frames fill what is left. Of the generated example sets this is the
+one drawn like the robot's own frames of the skill (docs/results.md, "A fourth training").
 
 Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
 folder of a user's own photographs in that layout is read the same way.
