@@ -99,9 +99,12 @@ def test_adding_a_skill_end_to_end(tmp_path: Path) -> None:
     r = runner.invoke(
         app,
         ["eval", "skills", "--skill", "nudge-left-drawer", "--skills", str(skills), "--domain", str(domain),
-         "--weights", str(weights), "--trials", "1", "--objects", "val", "--json"],
+         "--weights", str(weights), "--trials", "1", "--objects", "val", "--log", str(tmp_path / "log.jsonl"),
+         "--json"],
     )  # fmt: skip
     assert r.exit_code == 0, r.stdout + r.stderr
+    context = json.loads((tmp_path / "log.jsonl").read_text().splitlines()[0])["context"]
+    assert context["skill"] == "nudge-left-drawer" and context["skills"] == str(skills), "not mixed with other logs"
     (key, result), *others = json.loads(r.stdout)["ember"].items()
     assert key == "nudge-left-drawer@close-left-drawer" and result["trials"] == 1 and not others
     r = runner.invoke(
