@@ -755,10 +755,9 @@ def eval_skills(
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
         for method in chosen_methods:
             context = {"table": "skills", "method": method, "objects": objects, "seed": seed, "mpc": mpc_update}
-            if (
-                skill is not None or paths.resolve(skills_dir) != paths.SKILLS
-            ):  # a log of the shipped skills reads as before
-                context |= {"skill": skill, "skills": str(paths.resolve(skills_dir))}
+            folder = paths.resolve(skills_dir).resolve()
+            if skill is not None or folder != paths.SKILLS.resolve():  # the shipped skills' logs read as before
+                context |= {"skill": skill, "skills": str(folder)}
             results[method] = evaluate_skills(
                 spec,
                 chosen,
