@@ -120,13 +120,13 @@ def evaluate_skills(
         raise ValueError("a learned executor needs the trained model and the skill specs")
     if skill is not None and executor == "oracle":
         raise BadInput(Problem("the oracle runs the rows' own actions; --skill needs a learned executor"))
+    judged = skills[skill].action if skills is not None and skill is not None else None  # else the row's own
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
     with DeskScene(cameras=cameras) as scene:
         for row in rows:
             index = samplers.SKILL_ROWS.index(row)
-            own = skill is None or skills is None or start_action(row) == skills[skill].action
-            key = row if own else f"{skill}@{row}"
+            key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
             wins = 0
             for i in range(trials):
                 recorded = log.get(key, i) if log is not None else None
@@ -143,8 +143,7 @@ def evaluate_skills(
                 else:
                     assert skills is not None
                     run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)
-                action = skills[skill].action if skills is not None and skill is not None else start.action
-                success = judge_skill(domain, action, start.targets, scene)
+                success = judge_skill(domain, judged or start.action, start.targets, scene)
                 wins += success
                 if log is not None:
                     log.put(key, i, {"success": success})

@@ -31,23 +31,27 @@ def longest(run: np.ndarray) -> int:
 
 def main(run: Path, first: int) -> dict[str, dict[str, object]]:
     D = EpisodeStore(run / "data", readonly=True)
-    out: dict[str, dict[str, object]] = {}
+    holds: dict[str, list[int]] = {}  # per skill, per episode: its longest hold (0: none)
+    ends: dict[str, int] = {}
+    flips: dict[str, list[float]] = {}
     for e in D.entries[first:]:
         if not e.skill.startswith("grasp-"):
             continue
         held = np.array(["(grasped robot)" in atoms for atoms in D.record(e.index)["truth"]])
         grip = D.steps(e.index)["actions"][:, 4] >= 0.5
-        row = out.setdefault(e.skill, {"episodes": 0, "held_ever": 0, "held_at_end": 0, "holds": [], "flips": []})
-        row["episodes"] += 1  # type: ignore[operator]
-        row["held_ever"] += bool(held.any())  # type: ignore[operator]
-        row["held_at_end"] += bool(held[-1])  # type: ignore[operator]
-        if held.any():
-            row["holds"].append(longest(held))  # type: ignore[union-attr]
-        row["flips"].append(float(np.mean(grip[1:] != grip[:-1])))  # type: ignore[union-attr]
-    for row in out.values():
-        row["holds"] = sorted(row["holds"], reverse=True)  # type: ignore[call-overload]
-        row["gripper_flip_rate"] = round(float(np.mean(row.pop("flips"))), 3)  # type: ignore[call-overload]
-    return out
+        holds.setdefault(e.skill, []).append(longest(held))
+        ends[e.skill] = ends.get(e.skill, 0) + bool(held[-1])
+        flips.setdefault(e.skill, []).append(float(np.mean(grip[1:] != grip[:-1])))
+    return {
+        skill: {
+            "episodes": len(h),
+            "held_ever": sum(x > 0 for x in h),
+            "held_at_end": ends[skill],
+            "holds": sorted((x for x in h if x), reverse=True),
+            "gripper_flip_rate": round(float(np.mean(flips[skill])), 3),
+        }
+        for skill, h in holds.items()
+    }
 
 
 if __name__ == "__main__":
