@@ -15,21 +15,31 @@
 bindings:
   - atom: (opened left-drawer)
     stages: [open-left-drawer/opened]
+    head: true
   - atom: (opened right-drawer)
     stages: [open-right-drawer/opened]
+    head: true
   - atom: (opened cabinet)
     stages: [open-cabinet/opened]
+    head: true
   - atom: (grasped robot)
     stages: [grasp-from-desk/grasped, grasp-from-left-drawer/grasped, grasp-from-right-drawer/grasped]
+    head: true
   - atom: (in ? robot)
     stages: [grasp-from-desk/grasped, grasp-from-left-drawer/grasped, grasp-from-right-drawer/grasped]
+    head: true
   - atom: (at ? desk)
     stages: [place-on-desk/placed]
+    head: true
   - atom: (at ? cabinet)
     stages: [place-in-cabinet/placed]
+    head: true
   - atom: (at ? left-drawer)
     stages: [place-in-left-drawer/placed]
+    head: true
   - atom: (at ? right-drawer)
     stages: [place-in-right-drawer/placed]
+    head: true
   - atom: (inserted ?)
     stages: [insert-marker/inserted]
+    head: true

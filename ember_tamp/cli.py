@@ -196,6 +196,32 @@ def _require_clean(domain: Path, as_json: bool, report_clean: bool = False, skil
 
 WeightsOpt = Annotated[Path, typer.Option("--weights", "-w", help="Trained weights (safetensors).")]
 DEFAULT_WEIGHTS = Path("weights/ember.safetensors")
+HeadsOpt = Annotated[
+    Path, typer.Option("--heads", help="Grounding heads for the registry's `head: true` atoms (train-grounding).")
+]
+DEFAULT_HEADS = Path("weights/grounding.safetensors")
+StagesOpt = Annotated[
+    bool,
+    typer.Option("--stages", help="Read every atom by the skills' stage classifiers (the paper's binding), no heads."),
+]
+
+
+def _grounder(weights: Path, domain_sha256: str, heads: Path, stages: bool, **kwargs: Any) -> Any:
+    """The grounder of the weights' classifiers and, unless ``stages``, the grounding heads."""
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import load_registry
+
+    return Grounder.from_checkpoint(
+        weights, domain_sha256, load_registry(), heads=None if stages else paths.resolve(heads), **kwargs
+    )
+
+
+def _grounding_context(heads: Path, stages: bool) -> dict[str, Any]:
+    """What a trial log records of the grounding, so that trials read another way are not mixed in."""
+    from ember_tamp.triallog import file_sha256
+
+    path = paths.resolve(heads)
+    return {"grounding": "stages" if stages else (file_sha256(path) if path.exists() else str(path))}
 
 
 def _weights(path: Path) -> Path:
@@ -218,12 +244,12 @@ def ground(
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     domain: DomainOpt = Path("domain/ember.pddl"),
     unknown: Annotated[str | None, typer.Option("--unknown", help="An unknown band, e.g. 0.35,0.65.")] = None,
+    heads: HeadsOpt = DEFAULT_HEADS,
+    stages: StagesOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Every grounded atom of an observation, with its probability and truth value."""
     from ember_tamp.grounding.calibration import calibration_path
-    from ember_tamp.grounding.grounder import Grounder
-    from ember_tamp.grounding.registry import load_registry
     from ember_tamp.learning.checkpoint import read_metadata
     from ember_tamp.observation import read_frame
     from ember_tamp.planning.domain import load_domain
@@ -237,7 +263,7 @@ def ground(
     obs, notes = read_frame(image, n, size)
     for note in notes:
         err.print(f"note: {image}: {note}")
-    grounder = Grounder.from_checkpoint(path, load_domain(domain_path).sha256, load_registry(), unknown=band)
+    grounder = _grounder(path, load_domain(domain_path).sha256, heads, stages, unknown=band)
     readings = grounder.ground(obs)
     calibrated = str(calibration_path(path)) if grounder.calibration else None
     if as_json:
@@ -247,8 +273,9 @@ def ground(
                     "image": str(image),
                     "cameras": meta["cameras"],
                     "calibration": calibrated,
+                    "heads": None if grounder.heads is None else str(heads),
                     "notes": notes,
-                    "atoms": [r.to_json() for r in readings],
+                    "atoms": [{**r.to_json(), "by": by} for r, by in zip(readings, grounder.sources, strict=True)],
                 }
             )
         )
@@ -257,10 +284,10 @@ def ground(
 
     title = f"{image} ({', '.join(meta['cameras'])}; {'calibrated by ' + calibrated if calibrated else 'uncalibrated'})"
     table = Table(title=title, title_justify="left")
-    for col in ("atom", "p", "holds"):
+    for col in ("atom", "p", "holds", "read by"):
         table.add_column(col)
-    for r in readings:
-        table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower())
+    for r, by in zip(readings, grounder.sources, strict=True):
+        table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower(), by)
     out.print(table)
 
 
@@ -293,6 +320,8 @@ def run(
         ),
     ] = None,
     weights: WeightsOpt = DEFAULT_WEIGHTS,
+    heads: HeadsOpt = DEFAULT_HEADS,
+    stages: StagesOpt = False,
     perturb: Annotated[str | None, typer.Option("--perturb", help="drop, close or move, applied mid-task.")] = None,
     no_replan: Annotated[
         bool,
@@ -336,11 +365,8 @@ def run(
     grounder = None
     ex = None if learned else cls()
     if learned or grounding == "classifiers":
-        from ember_tamp.grounding.grounder import Grounder
-        from ember_tamp.grounding.registry import load_registry
-
         path = _weights(weights)
-        grounder = Grounder.from_checkpoint(path, service.domain.sha256, load_registry())
+        grounder = _grounder(path, service.domain.sha256, heads, stages)
         cameras = grounder.cameras
         if learned:  # the same weights hold the skills: load them once
             ex = cls(path, service.domain.sha256, method=executor, seed=seed, model=grounder.model)
@@ -791,6 +817,8 @@ def eval_tasks(
         str | None, typer.Option("--goals", help="Comma-separated goal files (default: the three in goals/).")
     ] = None,
     weights: WeightsOpt = DEFAULT_WEIGHTS,
+    heads: HeadsOpt = DEFAULT_HEADS,
+    stages: StagesOpt = False,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
@@ -817,11 +845,9 @@ def eval_tasks(
     _require_clean(domain_path, as_json=False, skills=paths.resolve(skills_dir))
     grounder = model = None
     if any(m != "oracle" for m in chosen_methods):
-        from ember_tamp.grounding.grounder import Grounder
-        from ember_tamp.grounding.registry import load_registry
         from ember_tamp.planning.domain import load_domain
 
-        grounder = Grounder.from_checkpoint(_weights(weights), load_domain(domain_path).sha256, load_registry())
+        grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages)
         model = grounder.model
         _check_methods(model, chosen_methods)
     skills = load_skills(paths.resolve(skills_dir))
@@ -831,6 +857,8 @@ def eval_tasks(
         for method in chosen_methods:
             results[method] = {}
             context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
+            if method != "oracle":
+                context |= _grounding_context(heads, stages)
             log = _trial_log(log_file, context, None if method == "oracle" else _weights(weights))
             for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
                 results[method] |= evaluate_tasks(
@@ -868,23 +896,23 @@ def eval_grounding(
     uncalibrated: Annotated[
         bool, typer.Option("--uncalibrated", help="Ignore the calibration beside the weights (the raw logits).")
     ] = False,
+    heads: HeadsOpt = DEFAULT_HEADS,
+    stages: StagesOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
     from ember_tamp.grounding import calibration
     from ember_tamp.grounding.audit import audit, collect
-    from ember_tamp.grounding.grounder import Grounder
-    from ember_tamp.grounding.registry import load_registry
     from ember_tamp.planning.domain import load_domain
 
     _check_split(objects)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
-    grounder = Grounder.from_checkpoint(
-        _weights(weights), load_domain(domain_path).sha256, load_registry(), calibrated=not uncalibrated
-    )
+    grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages, calibrated=not uncalibrated)
     report = audit(grounder, collect(grounder.cameras, objects, seed, trials), errors)
     report["calibration"] = calibration.to_json(grounder.calibration) or None
+    report["heads"] = None if grounder.heads is None else str(heads)
+    report["read_by"] = {b.atom: by for b, by in zip(grounder.bindings, grounder.sources, strict=True)}
     if as_json:
         print(json.dumps(report))
         return
@@ -893,11 +921,17 @@ def eval_grounding(
     table = Table(
         title=f"grounding on {report['states']} {objects} states; misread frames in {errors}", title_justify="left"
     )
-    for col in ("atom", "precision", "recall", "F1", "positives", "judged"):
+    for col in ("atom", "read by", "precision", "recall", "F1", "positives", "judged"):
         table.add_column(col)
     for atom, r in report["atoms"].items():
         table.add_row(
-            atom, f"{r['precision']:.3f}", f"{r['recall']:.3f}", f"{r['f1']:.3f}", str(r["positives"]), str(r["judged"])
+            atom,
+            report["read_by"][atom],
+            f"{r['precision']:.3f}",
+            f"{r['recall']:.3f}",
+            f"{r['f1']:.3f}",
+            str(r["positives"]),
+            str(r["judged"]),
         )
     out.print(table)
 
@@ -912,7 +946,10 @@ def calibrate(
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
-    """Fit each atom's calibration (Platt scaling) on labelled states; write <weights>.calibration.json."""
+    """Fit each atom's calibration (Platt scaling) of the skills' classifiers; write <weights>.calibration.json.
+
+    The grounding heads carry their own calibration (train-grounding).
+    """
     from ember_tamp import atomic
     from ember_tamp.grounding import calibration as calib
     from ember_tamp.grounding.audit import calibrate as fit_states
@@ -951,10 +988,94 @@ def calibrate(
     out.print(table)
 
 
+@app.command("train-grounding")
+@handles_errors
+def train_grounding(
+    run_dir: Annotated[Path, typer.Option("--run", help="Run directory: labelled frames, checkpoint.")] = Path(
+        "runs/grounding"
+    ),
+    out_path: Annotated[Path, typer.Option("--out", help="Where to write the heads.")] = DEFAULT_HEADS,
+    config: Annotated[Path | None, typer.Option("--config", "-c", help="HeadsConfig YAML (default: shipped).")] = None,
+    episodes: Annotated[int | None, typer.Option("--episodes", help="Override: train episodes per row.", min=1)] = None,
+    steps: Annotated[int | None, typer.Option("--steps", help="Override: fitting steps.", min=1)] = None,
+    workers: Annotated[int, typer.Option("--workers", help="Processes recording the frames.", min=1)] = 1,
+    fresh: Annotated[bool, typer.Option("--fresh", help="Start over instead of resuming the run directory.")] = False,
+    domain: DomainOpt = Path("domain/ember.pddl"),
+    as_json: JsonOpt = False,
+) -> None:
+    """Fit the grounding heads on labelled frames, calibrate them on validation objects; resumes.
+
+    The frames are scripted runs of every skill row and task start (train objects), labelled by
+    the simulator's truth, standing in for frames a person labels.
+    """
+    import shutil
+    import time
+
+    from ember_tamp import atomic
+    from ember_tamp.grounding import heads as hd
+    from ember_tamp.grounding.registry import load_registry
+    from ember_tamp.planning.domain import load_domain
+    from sim.config import load_config
+
+    domain_path = paths.resolve(domain)
+    _require_clean(domain_path, as_json=False)
+    overrides = {k: v for k, v in (("episodes", episodes), ("steps", steps)) if v is not None}
+    cfg = hd.HeadsConfig.load(None if config is None else paths.resolve(config), **overrides)
+    run = paths.resolve(run_dir)
+    if fresh and run.exists():
+        shutil.rmtree(run)
+    stored = run / "heads-config.json"
+    old = json.loads(stored.read_text()) if stored.exists() else None
+    now = cfg.model_dump(mode="json")
+    changed = [k for k in hd.FRAME_FIELDS if old is not None and old.get(k) != now[k]]
+    if changed:
+        raise BadInput(
+            Problem(f"this run's frames were recorded with another {', '.join(changed)}; pass --fresh", stored)
+        )
+    atomic.write_text(stored, json.dumps(now, indent=1) + "\n")
+    bindings = [b for b in load_registry() if not b.entry_point]  # every atom; `head: true` picks who reads
+    cameras = tuple(load_config().cameras.default)
+    t0 = time.time()
+    for split, n in (("train", cfg.episodes), ("val", cfg.val_episodes)):
+        for name, frames, new in hd.collect(run, split, n, cfg, cameras, workers):
+            if new:
+                err.print(f"{split}: {name}: {frames} frames")
+    net = hd.fit(
+        run, bindings, cameras, cfg, progress=lambda k, loss: err.print(f"step {k}/{cfg.steps}: loss {loss:.4f}")
+    )
+    vobs, vlabels = hd.load_frames(run, "val")
+    platt = hd.calibrate(net, vobs, vlabels, bindings)
+    logits = hd.predict(net, vobs)
+    y, m = hd.targets(vlabels, bindings)
+    val = {}
+    for j, b in enumerate(bindings):
+        judged = m[:, j] > 0
+        fires = platt[b.atom].scale * logits[judged.numpy(), j] + platt[b.atom].bias > 0
+        truth = y[judged, j].numpy() > 0
+        tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
+        val[b.atom] = round(2 * tp / (2 * tp + fp + fn), 3) if tp + fp + fn else None
+    train_frames = len(hd.load_frames(run, "train")[1])
+    provenance = {"train_frames": train_frames, "val_frames": len(vlabels), "val_f1": val}
+    target = paths.resolve(out_path)
+    hd.save(net, target, [b.atom for b in bindings], cameras, load_domain(domain_path).sha256, cfg, platt, **provenance)
+    summary = {"heads": str(target), "minutes": round((time.time() - t0) / 60, 1), **provenance}
+    if as_json:
+        print(json.dumps(summary))
+        return
+    from rich.table import Table
+
+    table = Table(title=f"grounding heads written to {target} ({train_frames} train frames)", title_justify="left")
+    for col in ("atom", "validation F1 (calibrated)"):
+        table.add_column(col)
+    for atom, f in val.items():
+        table.add_row(atom, "—" if f is None else f"{f:.3f}")
+    out.print(table)
+
+
 @bench_app.command("ground")
 @handles_errors
 def bench_ground(as_json: JsonOpt = False) -> None:
-    """Grounding every atom of one observation: encode once, all classifiers, against one at a time."""
+    """Grounding every atom of one observation, all at once against one atom at a time."""
     from ember_tamp.bench.ground import run
 
     report = run()

@@ -199,7 +199,7 @@ def test_mismatched_checkpoints_are_refused(tmp_path: Path) -> None:
     few.add_stage("open-cabinet/opened")
     partial = tmp_path / "partial.safetensors"
     checkpoint.save(few, partial, SPEC.sha256)
-    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(partial))
+    code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(partial), "--stages")
     assert code == 2 and "no classifier for stage" in " ".join(stderr.split())
     code, _, stderr = invoke("ground", "--image", str(frame), "--weights", str(tmp_path / "nope.safetensors"))
     assert code == 2 and "no trained weights" in " ".join(stderr.split())
@@ -257,14 +257,20 @@ def test_calibrate_writes_a_map_that_ground_applies_and_refuses_a_stale_one(weig
     doc = json.loads(written.read_text())
     assert doc["format"] == calibration.FORMAT and doc["weights_sha256"] == file_sha256(local)
     assert doc["objects"] == "val" and set(doc["atoms"]) == {b.atom for b in load_registry()}
-    # ground reads through the map: a bias of +50 on one atom makes it hold.
+    # ground reads the stage classifiers through the map: a bias of +50 on one atom makes it hold.
     doc["atoms"]["(opened cabinet)"] = {"scale": 1.0, "bias": 50.0}
     written.write_text(json.dumps(doc))
     frame = _frame(tmp_path)
+    code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(local), "--stages", "--json")
+    assert code == 0, stderr
+    assert json.loads(stdout)["calibration"] == str(written) and json.loads(stdout)["heads"] is None
+    atoms = {a["atom"]: a for a in json.loads(stdout)["atoms"]}
+    assert atoms["(opened cabinet)"]["holds"] is True and atoms["(opened cabinet)"]["by"] == "stages"
+    # The heads carry their own calibration: the weights' map does not move what they read.
     code, stdout, stderr = invoke("ground", "--image", str(frame), "--weights", str(local), "--json")
     assert code == 0, stderr
-    assert json.loads(stdout)["calibration"] == str(written)
-    assert {a["atom"]: a["holds"] for a in json.loads(stdout)["atoms"]}["(opened cabinet)"] is True
+    atoms = {a["atom"]: a for a in json.loads(stdout)["atoms"]}
+    assert atoms["(opened cabinet)"]["by"] == "heads" and atoms["(opened cabinet)"]["holds"] is False
     # The map names the weights it was fitted for; other weights, a typo'd atom, bad JSON are refused.
     cases = {
         "other weights": ({**doc, "weights_sha256": "0" * 64}, "fitted for other weights"),

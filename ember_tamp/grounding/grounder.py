@@ -1,19 +1,25 @@
 """A checkpoint's classifiers applied to an observation: every bound atom with its probability.
 
-The observation is encoded once; each stage classifier the registry uses is evaluated once on
-that latent; each atom's logit is the largest of its stages' (any of them firing), and its
-probability that logit's sigmoid after the atom's calibration (Platt scaling, fitted on labelled
-validation states by ``ember-tamp calibrate``; the identity without it). An atom holds at the
-paper's 0.5 threshold; with an
-``unknown`` band, a probability inside it reads as unknown, so the executive looks again
-instead of acting on a guess.
+Each atom is read by one source. ``stages``: the observation is encoded once, each stage
+classifier the registry uses is evaluated once on that latent, the atom's logit is the largest
+of its stages' (any of them firing), calibrated by the weights' Platt scaling (``ember-tamp
+calibrate``; the identity without it). ``heads``: a binding with ``head: true`` is read by the
+grounding heads (``heads.py``, one pass for all their atoms, calibrated by their own scaling),
+unless the grounder is built without them, the paper's binding. ``entry point``: a third-party
+binding's ``module:function``, called once as ``function(atom, cameras)`` for a reader of
+observation batches (B, n_cameras, H, W, 3) to logits (B,). An atom holds when its probability
+passes the paper's 0.5 threshold; with an ``unknown`` band, a probability inside it reads as
+unknown, so the executive looks again instead of acting on a guess.
 """
 
 from __future__ import annotations
 
+import importlib
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -25,6 +31,11 @@ from ember_tamp.grounding.registry import Binding, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import EmberModel
 from ember_tamp.triallog import file_sha256
+
+if TYPE_CHECKING:
+    from ember_tamp.grounding.heads import Heads
+
+Reader = Callable[[np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -49,8 +60,14 @@ class Grounder:
         threshold: float = 0.5,
         unknown: tuple[float, float] | None = None,
         calibration: dict[str, Platt] | None = None,
+        heads: Heads | None = None,
     ) -> None:
-        missing = [s for s in stage_keys(bindings) if s not in model.stages]
+        self.model, self.bindings, self.threshold, self.unknown = model.eval(), bindings, threshold, unknown
+        self.calibration = calibration or {}
+        self.heads = heads
+        self.sources = [self._source(b) for b in bindings]
+        by_stages = [b for b, s in zip(bindings, self.sources, strict=True) if s == "stages"]
+        missing = [s for s in stage_keys(by_stages) if s not in model.stages]
         if missing:
             raise BadInput(
                 Problem(
@@ -58,21 +75,49 @@ class Grounder:
                     f"train them with `ember-tamp train --skill {missing[0].split('/')[0]}`"
                 )
             )
-        self.model, self.bindings, self.threshold, self.unknown = model.eval(), bindings, threshold, unknown
-        self.calibration = calibration or {}
-        self.stages = stage_keys(bindings)
+        self.stages = stage_keys(by_stages)
+        self.readers = {
+            b.atom: _entry_point(b)(b.atom, self.cameras)
+            for b, s in zip(bindings, self.sources, strict=True)
+            if s == "entry point"
+        }
+
+    def _source(self, b: Binding) -> str:
+        if b.entry_point:
+            return "entry point"
+        if b.head and self.heads is not None:
+            return "heads"
+        if not b.stages:
+            raise BadInput(Problem(f"{b.atom} ({b.source}) is read by the grounding heads only, and none were loaded"))
+        return "stages"
 
     @classmethod
     def from_checkpoint(
-        cls, path: Path, domain_sha256: str, bindings: list[Binding], calibrated: bool = True, **kwargs: object
+        cls,
+        path: Path,
+        domain_sha256: str,
+        bindings: list[Binding],
+        calibrated: bool = True,
+        heads: Path | None = None,
+        **kwargs: object,
     ) -> Grounder:
-        """The weights' classifiers, with the calibration file beside them unless ``calibrated`` is False."""
+        """The weights' classifiers, their calibration file unless ``calibrated`` is False, and heads.
+
+        The grounding heads at ``heads`` read the bindings that name them; None: the stages read
+        every atom (the paper's binding).
+        """
         model, _ = checkpoint.load(path, domain_sha256)
         file = calibration_path(path)
         maps = None
         if calibrated and file.exists():
             maps = calib.load(file, file_sha256(path), [b.atom for b in bindings])
-        return cls(model, bindings, calibration=maps, **kwargs)  # type: ignore[arg-type]
+        loaded = None
+        if heads is not None and any(b.head and not b.entry_point for b in bindings):
+            from ember_tamp.grounding import heads as heads_module
+
+            atoms = [b.atom for b in bindings if b.head and not b.entry_point]
+            loaded = heads_module.load(heads, domain_sha256, model.cfg.cameras, atoms)
+        return cls(model, bindings, calibration=maps, heads=loaded, **kwargs)  # type: ignore[arg-type]
 
     @property
     def cameras(self) -> tuple[str, ...]:
@@ -81,25 +126,42 @@ class Grounder:
     @torch.no_grad()
     def logits(self, obs: np.ndarray) -> dict[str, torch.Tensor]:
         """Every stage classifier's logit for a batch of observations (B, n_cameras, H, W, 3)."""
+        if not self.stages:
+            return {}
         z = self.model.encode(obs)
         return {s: self.model.R(s)(z) for s in self.stages}
 
     def atom_logits(self, obs: np.ndarray) -> np.ndarray:
-        """Each bound atom's uncalibrated logit (the largest of its stages'): (B, n_bindings)."""
+        """Each bound atom's logit, (B, n_bindings).
+
+        For the stages the largest of theirs, before the weights' calibration; the heads' and the
+        entry points' as they give them.
+        """
         logits = self.logits(obs)
-        return np.stack(
-            [torch.stack([logits[s] for s in b.stages]).amax(0).reshape(-1).numpy() for b in self.bindings], axis=1
-        )
+        from_heads = self.heads.logits(obs) if self.heads is not None and "heads" in self.sources else {}
+        columns = []
+        for b, source in zip(self.bindings, self.sources, strict=True):
+            if source == "stages":
+                columns.append(torch.stack([logits[s] for s in b.stages]).amax(0).reshape(-1).numpy())
+            elif source == "heads":
+                columns.append(from_heads[b.atom])
+            else:
+                columns.append(np.asarray(self.readers[b.atom](obs), dtype=np.float64).reshape(len(obs)))
+        return np.stack(columns, axis=1)
 
     def read(self, obs: np.ndarray) -> list[list[Reading]]:
         """Readings of every bound atom, for each observation of a batch."""
         logits = self.atom_logits(obs)
         identity = Platt()
+        maps = [
+            self.calibration.get(b.atom, identity) if s == "stages" else identity
+            for b, s in zip(self.bindings, self.sources, strict=True)
+        ]
         out: list[list[Reading]] = []
         for i in range(len(obs)):
             readings = []
             for j, b in enumerate(self.bindings):
-                z = self.calibration.get(b.atom, identity).apply(float(logits[i, j]))
+                z = maps[j].apply(float(logits[i, j]))
                 p = 1.0 / (1.0 + math.exp(-max(-60.0, min(60.0, z))))
                 holds: bool | None = p > self.threshold
                 if self.unknown is not None and self.unknown[0] < p < self.unknown[1]:
@@ -125,3 +187,16 @@ def literal_probability(literal: str, readings: list[Reading]) -> float:
         if r.atom == atom:
             return 1.0 - r.p if negated else r.p
     raise KeyError(f"no binding grounds {atom}")
+
+
+def _entry_point(b: Binding) -> Callable[[str, tuple[str, ...]], Reader]:
+    """A binding's ``module:function``, imported now (it is first needed here), refused by name if absent."""
+    assert b.entry_point is not None
+    module, _, name = b.entry_point.partition(":")
+    try:
+        factory = getattr(importlib.import_module(module), name)
+    except (ImportError, AttributeError) as exc:
+        raise BadInput(
+            Problem(f"{b.atom} ({b.source}): entry point {b.entry_point!r} cannot be loaded ({exc})")
+        ) from None
+    return factory  # type: ignore[no-any-return]

@@ -2,10 +2,12 @@
 
 A binding is a small frozen spec: an atom pattern such as ``(opened left-drawer)`` or
 ``(at ? desk)`` (``?``: some item), and either stage classifiers of the shared model or a lazy
-``module:function`` entry point. Reading and checking the registry imports neither torch nor
-PyBullet. Bundled bindings come from ``domain/grounding.yaml``; third-party packages add theirs
-through the ``ember_tamp.grounding`` entry-point group, each entry a function returning a list
-of binding dictionaries in the same form.
+``module:function`` entry point; ``head: true`` says the grounding heads (``heads.py``) read it
+by default, the stages when the caller asks for the paper's binding. Reading and checking the
+registry imports neither torch nor PyBullet. Bundled bindings come from
+``domain/grounding.yaml``; third-party packages add theirs through the ``ember_tamp.grounding``
+entry-point group, each entry a function returning a list of binding dictionaries in the same
+form.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ class Binding:
     stages: tuple[str, ...] = ()
     entry_point: str | None = None
     source: str = "domain/grounding.yaml"
+    head: bool = False  # read by the grounding heads (``heads.py``) unless the caller asks for the stages
 
     @property
     def predicate(self) -> str:
@@ -56,13 +59,20 @@ def _parse(raw: Any, source: str) -> list[Binding]:
     for i, entry in enumerate(raw):
         if not isinstance(entry, dict) or "atom" not in entry or not ({"stages", "entry_point"} & set(entry)):
             raise BadInput(Problem(f"binding {i + 1}: expected 'atom' and 'stages' (or 'entry_point')", Path(source)))
-        unknown = set(entry) - {"atom", "stages", "entry_point"}
+        unknown = set(entry) - {"atom", "stages", "entry_point", "head"}
         if unknown:
             raise BadInput(Problem(f"binding {i + 1}: unknown keys {sorted(unknown)}", Path(source)))
         atom = " ".join(str(entry["atom"]).split())
         if not re.fullmatch(r"\([a-z][a-z0-9-]*( [a-z0-9?-]+)*\)", atom):
             raise BadInput(Problem(f"binding {i + 1}: {atom!r} is not an atom like (opened left-drawer)", Path(source)))
-        out.append(Binding(atom, tuple(entry.get("stages", ())), entry.get("entry_point"), source))
+        head = entry.get("head", False)
+        if not isinstance(head, bool):
+            raise BadInput(Problem(f"binding {i + 1}: 'head' must be true or false, not {head!r}", Path(source)))
+        if "entry_point" in entry and not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", str(entry["entry_point"])):
+            raise BadInput(
+                Problem(f"binding {i + 1}: entry point {entry['entry_point']!r} is not 'module:function'", Path(source))
+            )
+        out.append(Binding(atom, tuple(entry.get("stages", ())), entry.get("entry_point"), source, head))
     return out
 
 

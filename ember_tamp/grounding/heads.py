@@ -1,0 +1,439 @@
+"""Grounding heads: a CNN of its own that reads the registry's atoms from the pixels.
+
+The paper grounds a predicate with the success classifier of the skill that adds it. Those
+classifiers learn to tell a person's success examples from the robot's own frames, and for the
+object atoms they read "this skill just ended" rather than "an item rests on the desk" (the
+audit in docs/results.md). A binding with ``head: true`` is read instead by one multi-label CNN
+fitted to labelled frames: four cameras through one shared convolutional trunk, their features
+side by side, one logit per atom, a cross-entropy only where the atom is judged (``visible``).
+
+The frames come from scripted runs of every skill row and task start, on the **train** objects
+(``sim.oracle``; the robot's skills never see them), labelled by the simulator's truth, which
+stands in for the few thousand frames a person would label on a robot. The validation objects
+fit each atom's Platt scaling, stored with the weights; the test objects are left to the audit.
+Collection writes one chunk per row and task, fitting checkpoints every ``checkpoint_every``
+steps, both atomically, so an interrupted ``train-grounding`` resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError
+from safetensors import safe_open
+from safetensors.torch import save_file
+from torch import nn
+
+from ember_tamp import paths
+from ember_tamp.atomic import publish
+from ember_tamp.errors import BadInput, Problem, closest
+from ember_tamp.grounding.calibration import Platt, fit_platt
+from ember_tamp.grounding.registry import Binding
+
+KIND = "ember-tamp grounding heads"
+DEFAULT = paths.ROOT / "weights" / "grounding.safetensors"
+
+
+class HeadsConfig(BaseModel):
+    """What ``train-grounding`` records and how it fits; stored in the weights' metadata.
+
+    A run's frames are kept while ``FRAME_FIELDS`` stay; a change to how it fits starts the fit
+    over on the same frames, and ``steps`` beyond the checkpoint's continue it.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    channels: tuple[int, ...] = (16, 32, 64, 64)
+    hidden: int = 256
+    episodes: int = 60  # per skill row and task, train objects
+    val_episodes: int = 8  # per skill row and task, validation objects (the calibration)
+    every: int = 4  # a frame every this many scripted steps
+    random_steps: int = 8  # random actions after each scripted run, a frame every second one
+    noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
+    noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
+    steps: int = 4000
+    batch: int = 64
+    lr: float = 1e-3
+    shift: int = 3  # pixels of random translation, per camera
+    seed: int = 11
+    checkpoint_every: int = 500
+
+    @classmethod
+    def load(cls, path: Path | None, **overrides: Any) -> HeadsConfig:
+        """Defaults, then a YAML file if given, then ``overrides``; BadInput names what is wrong."""
+        doc: dict[str, Any] = {}
+        if path is not None:
+            if not path.exists():
+                raise BadInput(Problem("no such configuration file", path))
+            try:
+                doc = yaml.safe_load(path.read_text()) or {}
+            except yaml.YAMLError as e:
+                raise BadInput(Problem(f"not valid YAML: {e}", path)) from None
+            if not isinstance(doc, dict):
+                raise BadInput(Problem("expected a mapping of HeadsConfig fields", path))
+        try:
+            return cls.model_validate({**doc, **overrides})
+        except ValidationError as e:
+            fields = list(cls.model_fields)
+            raise BadInput(
+                Problem(
+                    f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}",
+                    path,
+                    hint=closest(str(err["loc"][0]), fields) if err["type"] == "extra_forbidden" else None,
+                )
+                for err in e.errors()
+            ) from None
+
+
+FRAME_FIELDS = ("episodes", "val_episodes", "every", "random_steps", "noisy", "noise", "seed")
+RESUMING_FIELDS = ("steps", "checkpoint_every")
+
+
+class GroundingNet(nn.Module):
+    """One conv trunk shared by the cameras, their features concatenated, one logit per atom."""
+
+    def __init__(self, n_cameras: int, n_atoms: int, channels: tuple[int, ...], hidden: int, size: int = 64) -> None:
+        super().__init__()
+        layers: list[nn.Module] = []
+        c = 3
+        for out in channels:
+            layers += [nn.Conv2d(c, out, 4, stride=2, padding=1), nn.ELU()]
+            c, size = out, size // 2
+        self.trunk = nn.Sequential(*layers, nn.Flatten())
+        self.head = nn.Sequential(nn.Linear(n_cameras * c * size * size, hidden), nn.ELU(), nn.Linear(hidden, n_atoms))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        """Float images (B, n_cameras, 3, H, W) in [0, 1] to logits (B, n_atoms)."""
+        b, n = x.shape[:2]
+        return self.head(self.trunk(x.reshape(b * n, *x.shape[2:])).reshape(b, -1))  # type: ignore[no-any-return]
+
+
+def to_float(obs: np.ndarray | torch.Tensor) -> torch.Tensor:
+    """uint8 (B, n_cameras, H, W, 3) to float (B, n_cameras, 3, H, W) in [0, 1]."""
+    return torch.as_tensor(obs).permute(0, 1, 4, 2, 3).float().div_(255.0)
+
+
+# --- labelled frames -------------------------------------------------------------------------
+
+
+def jobs() -> list[tuple[str, int, str]]:
+    """(kind, index, name) of every skill row and task, in a fixed order."""
+    from sim import samplers
+
+    rows = [("row", r, row) for r, row in enumerate(samplers.SKILL_ROWS)]
+    return rows + [("task", t, task) for t, task in enumerate(samplers.TASKS)]
+
+
+def chunk_path(folder: Path, split: str, name: str) -> Path:
+    return folder / "frames" / split / f"{name.replace('/', '__')}.npz"
+
+
+def record_job(
+    kind: str, index: int, name: str, split: str, episodes: int, cfg: HeadsConfig, cameras: tuple[str, ...]
+) -> tuple[np.ndarray, list[str]]:
+    """Labelled frames of one row (scripted runs, then random steps) or task (its starts, random steps).
+
+    A ``noisy`` share of a row's runs replaces each scripted action with a uniformly random one
+    with probability ``noise``: the scripted controller, which reads the scene, then recovers,
+    and items are knocked, dropped and regrasped as in a learning robot's own trajectories.
+    """
+    from ember_tamp.learning.models import ActionSpace
+    from sim import oracle, samplers, truth
+    from sim.scene import DeskScene
+
+    seed = cfg.seed + (0 if split == "train" else 1)
+    space = ActionSpace()
+    g = torch.Generator().manual_seed(seed * 1000 + index + (100 if kind == "task" else 0))
+    obs: list[np.ndarray] = []
+    labels: list[str] = []
+    with DeskScene(cameras=cameras) as scene:
+
+        def record() -> None:
+            obs.append(scene.render())
+            labels.append("|".join(sorted(truth.ground_truth(scene))))
+
+        for i in range(episodes):
+            if kind == "row":
+                rng = np.random.default_rng([seed, 1000 + index, i])
+                start = samplers.sample_skill(scene, name, rng, split)
+                assert start.action is not None
+                record()
+                controller = oracle.ORACLES[start.action](scene, start.targets)
+                noisy = i >= round(episodes * (1.0 - cfg.noisy))
+                for k, action in enumerate(controller, start=1):
+                    if k > 100:
+                        break
+                    if noisy and float(torch.rand(1, generator=g)) < cfg.noise:
+                        action = space.sample(1, g)[0].numpy()
+                    scene.step(action)
+                    if k % cfg.every == 0:
+                        record()
+                record()
+                after = cfg.random_steps
+            else:
+                samplers.sample_task(scene, name, np.random.default_rng([seed, 2000 + index, i]), split)
+                record()
+                after = cfg.random_steps + cfg.random_steps // 2
+            for s in range(after):
+                scene.step(space.sample(1, g)[0].numpy())
+                if s % 2:
+                    record()
+    return np.stack(obs), labels
+
+
+def _save_npz(path: Path, obs: np.ndarray, labels: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, obs=obs, labels=labels)
+        publish(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def collect(
+    folder: Path, split: str, episodes: int, cfg: HeadsConfig, cameras: tuple[str, ...], workers: int = 1
+) -> Iterator[tuple[str, int, bool]]:
+    """Write every row's and task's chunk not written yet; yield (name, frames, whether it was new).
+
+    With ``workers`` > 1, that many processes record the missing chunks side by side.
+    """
+    todo = []
+    for kind, index, name in jobs():
+        path = chunk_path(folder, split, name)
+        if path.exists():
+            with np.load(path) as d:
+                yield name, len(d["labels"]), False
+        else:
+            todo.append((kind, index, name, split, episodes, cfg, cameras, path))
+    if workers <= 1:
+        for job in todo:
+            yield _record_chunk(*job)
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(workers) as pool:
+        futures = [pool.submit(_record_chunk, *job) for job in todo]
+        for f in futures:
+            yield f.result()
+
+
+def _record_chunk(
+    kind: str,
+    index: int,
+    name: str,
+    split: str,
+    episodes: int,
+    cfg: HeadsConfig,
+    cameras: tuple[str, ...],
+    path: Path,
+) -> tuple[str, int, bool]:
+    obs, labels = record_job(kind, index, name, split, episodes, cfg, cameras)
+    _save_npz(path, obs, np.array(labels))
+    return name, len(labels), True
+
+
+def load_frames(folder: Path, split: str) -> tuple[np.ndarray, list[frozenset[str]]]:
+    """Every chunk of a split, in the jobs' order: observations and their true atoms."""
+    obs, labels = [], []
+    for _, _, name in jobs():
+        with np.load(chunk_path(folder, split, name)) as d:
+            obs.append(d["obs"])
+            labels += [frozenset(s.split("|")) - {""} for s in d["labels"]]
+    return np.concatenate(obs), labels
+
+
+def targets(labels: list[frozenset[str]], bindings: list[Binding]) -> tuple[torch.Tensor, torch.Tensor]:
+    """(holds, judged) as float (n_frames, n_atoms): the truth, and where the cameras can see it."""
+    from ember_tamp.grounding.audit import visible
+
+    y = [[any(b.matches(a) for a in t) for b in bindings] for t in labels]
+    m = [[visible(b.atom, t) for b in bindings] for t in labels]
+    return torch.tensor(y, dtype=torch.float32), torch.tensor(m, dtype=torch.float32)
+
+
+# --- fitting ---------------------------------------------------------------------------------
+
+
+def augment(x: torch.Tensor, shift: int, g: torch.Generator) -> torch.Tensor:
+    """A random translation of up to ``shift`` pixels per camera image, and a brightness jitter."""
+    b, n, c, h, w = x.shape
+    flat = x.reshape(b * n, c, h, w)
+    pad = nn.functional.pad(flat, (shift,) * 4, mode="replicate")
+    dx, dy = torch.randint(0, 2 * shift + 1, (2, b * n), generator=g)
+    rows = (torch.arange(h)[None, :] + dy[:, None])[:, None, :, None]
+    cols = (torch.arange(w)[None, :] + dx[:, None])[:, None, None, :]
+    out = pad[torch.arange(b * n)[:, None, None, None], torch.arange(c)[None, :, None, None], rows, cols]
+    gain = 0.9 + 0.2 * torch.rand(b * n, 1, 1, 1, generator=g)
+    return (out * gain).clamp_(0.0, 1.0).reshape(b, n, c, h, w)
+
+
+def fit(
+    folder: Path,
+    bindings: list[Binding],
+    cameras: tuple[str, ...],
+    cfg: HeadsConfig,
+    progress: Callable[[int, float], None] | None = None,
+) -> GroundingNet:
+    """Fit the heads on the train frames of ``folder``, resuming from its checkpoint."""
+    obs, labels = load_frames(folder, "train")
+    y, m = targets(labels, bindings)
+    torch.manual_seed(cfg.seed)
+    net = GroundingNet(len(cameras), len(bindings), cfg.channels, cfg.hidden, obs.shape[2])
+    opt = torch.optim.Adam(net.parameters(), cfg.lr)
+    g = torch.Generator().manual_seed(cfg.seed)
+    ckpt = folder / "heads.ckpt.pt"
+    step = 0
+    recipe = cfg.model_dump(mode="json", exclude=set(RESUMING_FIELDS))
+    state = torch.load(ckpt, weights_only=False) if ckpt.exists() else None
+    if state is not None and state.get("recipe") != recipe:
+        state = None  # fitted another way: start over on the same frames
+    if state is not None:
+        net.load_state_dict(state["net"])
+        opt.load_state_dict(state["opt"])
+        g.set_state(state["generator"])
+        step = int(state["step"])
+    while step < cfg.steps:
+        i = torch.randint(len(obs), (cfg.batch,), generator=g)
+        x = augment(to_float(obs[i.numpy()]), cfg.shift, g)
+        loss = nn.functional.binary_cross_entropy_with_logits(net(x), y[i], reduction="none")
+        loss = (loss * m[i]).sum() / m[i].sum().clamp(min=1.0)
+        opt.zero_grad()
+        loss.backward()  # type: ignore[no-untyped-call]
+        opt.step()
+        step += 1
+        if step % cfg.checkpoint_every == 0 or step == cfg.steps:
+            saved = {"net": net.state_dict(), "opt": opt.state_dict(), "generator": g.get_state(), "step": step}
+            _save_torch(ckpt, {**saved, "recipe": recipe})
+            if progress is not None:
+                progress(step, loss.item())
+    return net.eval()
+
+
+def _save_torch(path: Path, state: dict[str, Any]) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        torch.save(state, tmp)
+        publish(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+@torch.no_grad()
+def predict(net: GroundingNet, obs: np.ndarray, batch: int = 128) -> np.ndarray:
+    """Raw logits (B, n_atoms) for uint8 observations."""
+    return torch.cat([net(to_float(obs[i : i + batch])) for i in range(0, len(obs), batch)]).numpy()
+
+
+def calibrate(
+    net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
+) -> dict[str, Platt]:
+    """Each atom's Platt scaling on labelled (validation) frames, where the atom is judged."""
+    logits = predict(net, obs)
+    y, m = targets(labels, bindings)
+    out = {}
+    for j, b in enumerate(bindings):
+        judged = m[:, j] > 0
+        out[b.atom] = fit_platt(logits[judged.numpy(), j], y[judged, j].numpy() > 0)
+    return out
+
+
+# --- the weights file ------------------------------------------------------------------------
+
+
+def save(
+    net: GroundingNet,
+    path: Path,
+    atoms: list[str],
+    cameras: tuple[str, ...],
+    domain_sha256: str,
+    cfg: HeadsConfig,
+    platt: dict[str, Platt],
+    **provenance: Any,
+) -> None:
+    """fp16 weights and their metadata, written atomically."""
+    tensors = {k: v.half().contiguous() for k, v in net.state_dict().items()}
+    meta = {
+        "kind": KIND,
+        "domain_sha256": domain_sha256,
+        "cameras": list(cameras),
+        "atoms": atoms,
+        "config": cfg.model_dump(mode="json"),
+        "calibration": {a: [p.scale, p.bias] for a, p in platt.items()},
+        **provenance,
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        save_file(tensors, tmp, metadata={"ember_tamp": json.dumps(meta)})
+        publish(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+class Heads:
+    """Loaded grounding heads: calibrated logits of the atoms they were fitted for."""
+
+    def __init__(self, net: GroundingNet, atoms: list[str], cameras: tuple[str, ...], platt: dict[str, Platt]) -> None:
+        self.net, self.atoms, self.cameras, self.platt = net.eval(), atoms, cameras, platt
+        self.scale = torch.tensor([platt[a].scale if a in platt else 1.0 for a in atoms])
+        self.bias = torch.tensor([platt[a].bias if a in platt else 0.0 for a in atoms])
+
+    @torch.no_grad()
+    def logits(self, obs: np.ndarray) -> dict[str, np.ndarray]:
+        """Each atom's calibrated logit for a batch of observations (B, n_cameras, H, W, 3)."""
+        z = (self.net(to_float(obs)) * self.scale + self.bias).numpy()
+        return {a: z[:, j] for j, a in enumerate(self.atoms)}
+
+
+def load(path: Path, domain_sha256: str, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
+    """The heads at ``path``, refused (exit 2, the mismatch named) for another domain, cameras or atoms."""
+    if not path.exists():
+        raise BadInput(
+            Problem(
+                "no grounding heads here; fit them with `ember-tamp train-grounding`, or read every atom "
+                "by the skills' classifiers with `--stages`",
+                path,
+            )
+        )
+    try:
+        with safe_open(str(path), "pt") as fh:  # type: ignore[no-untyped-call]
+            meta = json.loads((fh.metadata() or {}).get("ember_tamp", "{}"))
+            tensors = {k: fh.get_tensor(k).float() for k in fh.keys()}  # noqa: SIM118 (safe_open has no iterator)
+    except Exception as exc:  # safetensors raises several kinds for a bad file
+        raise BadInput(Problem(f"not a safetensors file ({exc})", path)) from None
+    if meta.get("kind") != KIND:
+        raise BadInput(Problem(f"not grounding heads (its kind is {meta.get('kind')!r}, expected {KIND!r})", path))
+    if meta["domain_sha256"] != domain_sha256:
+        raise BadInput(Problem("the heads were fitted for another version of the domain; fit them again", path))
+    if tuple(meta["cameras"]) != tuple(cameras):
+        raise BadInput(Problem(f"the heads see cameras {meta['cameras']}; the weights see {list(cameras)}", path))
+    missing = [a for a in atoms if a not in meta["atoms"]]
+    if missing:
+        raise BadInput(
+            Problem(
+                f"the heads have no output for {', '.join(missing)}",
+                path,
+                hint=closest(missing[0], meta["atoms"]),
+            )
+        )
+    cfg = HeadsConfig(**meta["config"])
+    net = GroundingNet(len(cameras), len(meta["atoms"]), cfg.channels, cfg.hidden)
+    net.load_state_dict(tensors)
+    platt = {a: Platt(scale=s, bias=b) for a, (s, b) in meta["calibration"].items()}
+    return Heads(net, list(meta["atoms"]), tuple(cameras), platt)
