@@ -66,7 +66,7 @@ def test_heads_file_round_trip_and_refusals(tmp_path: Path) -> None:
     atoms = heads.atoms
     path = tmp_path / "g.safetensors"
     hd.save(heads.net, path, atoms, CAMERAS, SPEC.sha256, TINY, {atoms[0]: Platt(scale=0.5, bias=1.0)})
-    loaded = hd.load(path, SPEC.sha256, CAMERAS, atoms)
+    loaded = hd.load(path, CAMERAS, atoms)
     got, want = loaded.logits(OBS), heads.logits(OBS)
     assert got[atoms[0]] == pytest.approx(0.5 * want[atoms[0]] + 1.0, abs=0.02)  # fp16 weights
     assert got[atoms[1]] == pytest.approx(want[atoms[1]], abs=0.02)
@@ -76,15 +76,17 @@ def test_heads_file_round_trip_and_refusals(tmp_path: Path) -> None:
             hd.load(*args)  # type: ignore[arg-type]
         assert message in str(e.value), str(e.value)
 
-    refused("another version of the domain", path, "0" * 64, CAMERAS, atoms)
-    refused("the heads see cameras", path, SPEC.sha256, CAMERAS[:3], atoms)
-    refused("no output for (charged robot)", path, SPEC.sha256, CAMERAS, [*atoms, "(charged robot)"])
-    refused("no grounding heads here", tmp_path / "none.safetensors", SPEC.sha256, CAMERAS, atoms)
+    # Heads fitted for another version of the domain serve the atoms they have outputs for.
+    hd.save(heads.net, tmp_path / "old.safetensors", atoms, CAMERAS, "0" * 64, TINY, {})
+    assert hd.load(tmp_path / "old.safetensors", CAMERAS, atoms).atoms == atoms
+    refused("the heads see cameras", path, CAMERAS[:3], atoms)
+    refused("no output for (charged robot)", path, CAMERAS, [*atoms, "(charged robot)"])
+    refused("no grounding heads here", tmp_path / "none.safetensors", CAMERAS, atoms)
     (tmp_path / "junk.safetensors").write_text("not a tensor file")
-    refused("not a safetensors file", tmp_path / "junk.safetensors", SPEC.sha256, CAMERAS, atoms)
+    refused("not a safetensors file", tmp_path / "junk.safetensors", CAMERAS, atoms)
     learner = tmp_path / "learner.safetensors"
     checkpoint.save(_model(), learner, SPEC.sha256)
-    refused("not grounding heads", learner, SPEC.sha256, CAMERAS, atoms)
+    refused("not grounding heads", learner, CAMERAS, atoms)
     # Heads that see other cameras than the weights are refused when the grounder is built.
     other = tmp_path / "other-cameras.safetensors"
     hd.save(heads.net, other, atoms, (*CAMERAS[:3], "right-waist"), SPEC.sha256, TINY, {})
@@ -170,7 +172,7 @@ def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: 
     assert r.exit_code == 0, r.stderr
     summary = json.loads(r.stdout)
     assert summary["train_frames"] > 100 and set(summary["val_f1"]) == {b.atom for b in load_registry()}
-    assert hd.load(out, SPEC.sha256, CAMERAS, list(summary["val_f1"])).atoms == list(summary["val_f1"])
+    assert hd.load(out, CAMERAS, list(summary["val_f1"])).atoms == list(summary["val_f1"])
     # Again with more steps: no frame is recorded again, fitting continues from step 4.
     chunks = {p: p.stat().st_mtime_ns for p in run.glob("frames/*/*.npz")}
     r = runner.invoke(app, [*args, "--steps", "6", "--json"])

@@ -116,7 +116,7 @@ class Grounder:
             from ember_tamp.grounding import heads as heads_module
 
             atoms = [b.atom for b in bindings if b.head and not b.entry_point]
-            loaded = heads_module.load(heads, domain_sha256, model.cfg.cameras, atoms)
+            loaded = heads_module.load(heads, model.cfg.cameras, atoms)
         return cls(model, bindings, calibration=maps, heads=loaded, **kwargs)  # type: ignore[arg-type]
 
     @property

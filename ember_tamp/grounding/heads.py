@@ -53,13 +53,13 @@ class HeadsConfig(BaseModel):
 
     channels: tuple[int, ...] = (16, 32, 64, 64)
     hidden: int = 256
-    episodes: int = 60  # per skill row and task, train objects
+    episodes: int = 120  # per skill row and task, train objects
     val_episodes: int = 8  # per skill row and task, validation objects (the calibration)
     every: int = 4  # a frame every this many scripted steps
     random_steps: int = 8  # random actions after each scripted run, a frame every second one
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
-    steps: int = 4000
+    steps: int = 6000
     batch: int = 64
     lr: float = 1e-3
     shift: int = 3  # pixels of random translation, per camera
@@ -401,8 +401,14 @@ class Heads:
         return {a: z[:, j] for j, a in enumerate(self.atoms)}
 
 
-def load(path: Path, domain_sha256: str, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
-    """The heads at ``path``, refused (exit 2, the mismatch named) for another domain, cameras or atoms."""
+def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
+    """The heads at ``path``, refused (exit 2, the mismatch named) for other cameras or without an atom.
+
+    The heads read atoms, which the simulator's truth (or a person) defines, not the domain's
+    actions: heads fitted for an earlier version of the domain still serve every atom they have
+    an output for (the file records the domain's SHA-256, but it is not required), so adding a
+    skill does not refit them; a new atom is read by its stages until ``train-grounding`` fits it.
+    """
     if not path.exists():
         raise BadInput(
             Problem(
@@ -419,8 +425,6 @@ def load(path: Path, domain_sha256: str, cameras: tuple[str, ...], atoms: list[s
         raise BadInput(Problem(f"not a safetensors file ({exc})", path)) from None
     if meta.get("kind") != KIND:
         raise BadInput(Problem(f"not grounding heads (its kind is {meta.get('kind')!r}, expected {KIND!r})", path))
-    if meta["domain_sha256"] != domain_sha256:
-        raise BadInput(Problem("the heads were fitted for another version of the domain; fit them again", path))
     if tuple(meta["cameras"]) != tuple(cameras):
         raise BadInput(Problem(f"the heads see cameras {meta['cameras']}; the weights see {list(cameras)}", path))
     missing = [a for a in atoms if a not in meta["atoms"]]
