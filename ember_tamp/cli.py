@@ -1045,16 +1045,8 @@ def train_grounding(
     )
     vobs, vlabels = hd.load_frames(run, "val")
     platt = hd.calibrate(net, vobs, vlabels, bindings)
-    logits = hd.predict(net, vobs)
-    y, m = hd.targets(vlabels, bindings)
-    val = {}
-    for j, b in enumerate(bindings):
-        judged = m[:, j] > 0
-        fires = platt[b.atom].scale * logits[judged.numpy(), j] + platt[b.atom].bias > 0
-        truth = y[judged, j].numpy() > 0
-        tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
-        val[b.atom] = round(2 * tp / (2 * tp + fp + fn), 3) if tp + fp + fn else None
-    train_frames = len(hd.load_frames(run, "train")[1])
+    val = hd.validation_f1(net, platt, vobs, vlabels, bindings)
+    train_frames = hd.count_frames(run, "train")
     provenance = {"train_frames": train_frames, "val_frames": len(vlabels), "val_f1": val}
     target = paths.resolve(out_path)
     hd.save(net, target, [b.atom for b in bindings], cameras, load_domain(domain_path).sha256, cfg, platt, **provenance)

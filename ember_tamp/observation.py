@@ -6,13 +6,11 @@ This is the layout ``ember-tamp render`` writes, ``ember-tamp examples`` stores,
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from ember_tamp.atomic import publish
+from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem
 
 
@@ -33,15 +31,7 @@ def write_image(path: Path, image: np.ndarray) -> None:
     """Write a PNG atomically (a crash never leaves a half-written file under ``path``)."""
     import imageio.v3 as iio
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
-    os.close(fd)
-    try:
-        iio.imwrite(tmp, image, extension=".png")
-        publish(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_via(path, lambda tmp: iio.imwrite(tmp, image, extension=".png"), suffix=".png")
 
 
 def read_frame(path: Path, n_cameras: int, size: int = 64) -> tuple[np.ndarray, list[str]]:

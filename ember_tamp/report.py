@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from ember_tamp.atomic import publish, write_text
+from ember_tamp.atomic import write_text, write_via
 from ember_tamp.errors import BadInput, Problem
 
 
@@ -164,11 +164,5 @@ def write_tables(results: Path, page: Path) -> bool:
 
 
 def _save(fig: Any, path: Path) -> Path:
-    import os
-    import tempfile
-
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110)
-    publish(tmp, path)
+    write_via(path, lambda tmp: fig.savefig(tmp, dpi=110), suffix=".png")
     return path

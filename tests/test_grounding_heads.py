@@ -53,6 +53,10 @@ def test_head_atoms_are_read_by_the_heads_and_only_stage_atoms_take_the_weights_
     assert by_heads.sources == ["heads"] * len(bindings) and by_heads.stages == []
     readings = {r.atom: r for r in by_heads.ground(OBS[0])}
     assert readings["(opened cabinet)"].p > 0.999  # the heads' own calibration, not the weights'
+    with pytest.raises(BadInput, match="no output for"):
+        Grounder(_model(), bindings, heads=hd.Heads(_heads().net, _heads().atoms[:-1], CAMERAS, {}))
+    with pytest.raises(BadInput, match="the heads see cameras"):
+        Grounder(_model(), bindings, heads=hd.Heads(_heads().net, _heads().atoms, CAMERAS[::-1], {}))
     by_stages = Grounder(_model(), bindings, calibration=weights_calibration)  # --stages: the paper's binding
     assert by_stages.sources == ["stages"] * len(bindings)
     assert all(r.p < 1e-6 for r in by_stages.ground(OBS[0]))

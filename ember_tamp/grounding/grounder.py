@@ -75,6 +75,14 @@ class Grounder:
                     f"train them with `ember-tamp train --skill {missing[0].split('/')[0]}`"
                 )
             )
+        if heads is not None:
+            if tuple(heads.cameras) != tuple(self.cameras):
+                seen = f"the heads see cameras {list(heads.cameras)}; the weights see {list(self.cameras)}"
+                raise BadInput(Problem(seen))
+            by_heads = [b for b, s in zip(bindings, self.sources, strict=True) if s == "heads"]
+            unread = [b.atom for b in by_heads if b.atom not in heads.atoms]
+            if unread:
+                raise BadInput(Problem(f"the heads have no output for {', '.join(unread)}"))
         self.stages = stage_keys(by_stages)
         self.readers = {
             b.atom: _entry_point(b)(b.atom, self.cameras)

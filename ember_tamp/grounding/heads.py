@@ -17,9 +17,8 @@ steps, both atomically, so an interrupted ``train-grounding`` resumes where it s
 
 from __future__ import annotations
 
+import functools
 import json
-import os
-import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -33,7 +32,7 @@ from safetensors.torch import save_file
 from torch import nn
 
 from ember_tamp import paths
-from ember_tamp.atomic import publish
+from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.grounding.calibration import Platt, fit_platt
 from ember_tamp.grounding.registry import Binding
@@ -190,16 +189,11 @@ def record_job(
 
 
 def _save_npz(path: Path, obs: np.ndarray, labels: np.ndarray) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
+    def write(tmp: str) -> None:
         with open(tmp, "wb") as fh:
             np.savez(fh, obs=obs, labels=labels)
-        publish(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+
+    write_via(path, write)
 
 
 def collect(
@@ -252,6 +246,15 @@ def load_frames(folder: Path, split: str) -> tuple[np.ndarray, list[frozenset[st
             obs.append(d["obs"])
             labels += [frozenset(s.split("|")) - {""} for s in d["labels"]]
     return np.concatenate(obs), labels
+
+
+def count_frames(folder: Path, split: str) -> int:
+    """How many frames a split's chunks hold (their labels only are read)."""
+    total = 0
+    for _, _, name in jobs():
+        with np.load(chunk_path(folder, split, name)) as d:
+            total += len(d["labels"])
+    return total
 
 
 def targets(labels: list[frozenset[str]], bindings: list[Binding]) -> tuple[torch.Tensor, torch.Tensor]:
@@ -314,22 +317,17 @@ def fit(
         opt.step()
         step += 1
         if step % cfg.checkpoint_every == 0 or step == cfg.steps:
-            saved = {"net": net.state_dict(), "opt": opt.state_dict(), "generator": g.get_state(), "step": step}
-            _save_torch(ckpt, {**saved, "recipe": recipe})
+            saved = {
+                "net": net.state_dict(),
+                "opt": opt.state_dict(),
+                "generator": g.get_state(),
+                "step": step,
+                "recipe": recipe,
+            }
+            write_via(ckpt, functools.partial(torch.save, saved))
             if progress is not None:
                 progress(step, loss.item())
     return net.eval()
-
-
-def _save_torch(path: Path, state: dict[str, Any]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        torch.save(state, tmp)
-        publish(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 @torch.no_grad()
@@ -348,6 +346,22 @@ def calibrate(
     for j, b in enumerate(bindings):
         judged = m[:, j] > 0
         out[b.atom] = fit_platt(logits[judged.numpy(), j], y[judged, j].numpy() > 0)
+    return out
+
+
+def validation_f1(
+    net: GroundingNet, platt: dict[str, Platt], obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
+) -> dict[str, float | None]:
+    """Each atom's F1, calibrated, where it is judged (None for an atom never seen or fired)."""
+    logits = predict(net, obs)
+    y, m = targets(labels, bindings)
+    out: dict[str, float | None] = {}
+    for j, b in enumerate(bindings):
+        judged = m[:, j].numpy() > 0
+        fires = platt[b.atom].apply(logits[judged, j]) > 0  # type: ignore[arg-type]
+        truth = y[:, j].numpy()[judged] > 0
+        tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
+        out[b.atom] = round(2 * tp / (2 * tp + fp + fn), 3) if tp + fp + fn else None
     return out
 
 
@@ -375,15 +389,7 @@ def save(
         "calibration": {a: [p.scale, p.bias] for a, p in platt.items()},
         **provenance,
     }
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        save_file(tensors, tmp, metadata={"ember_tamp": json.dumps(meta)})
-        publish(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_via(path, lambda tmp: save_file(tensors, tmp, metadata={"ember_tamp": json.dumps(meta)}))
 
 
 class Heads:

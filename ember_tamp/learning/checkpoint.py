@@ -9,15 +9,13 @@ from __future__ import annotations
 
 import copy
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import torch
 from safetensors.torch import load_file, save_file
 
-from ember_tamp.atomic import publish
+from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import EmberModel, skill_of
@@ -56,15 +54,7 @@ def save(
         "config": model.cfg.model_dump(mode="json"),
         **(extra or {}),
     }
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        save_file(tensors, tmp, metadata={"ember": json.dumps(meta)})
-        publish(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_via(path, lambda tmp: save_file(tensors, tmp, metadata={"ember": json.dumps(meta)}))
 
 
 def read_metadata(path: Path) -> dict[str, Any]:
@@ -119,10 +109,7 @@ def load(
 
 def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
     """The optimiser's state, for resuming (not shipped; torch's format)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    torch.save(opt.state_dict(), tmp)
-    os.replace(tmp, path)
+    write_via(path, lambda tmp: torch.save(opt.state_dict(), tmp))
 
 
 #: What the heads' shapes and inputs depend on: a donor of heads must agree on all of it.
