@@ -1044,8 +1044,7 @@ def train_grounding(
         run, bindings, cameras, cfg, progress=lambda k, loss: err.print(f"step {k}/{cfg.steps}: loss {loss:.4f}")
     )
     vobs, vlabels = hd.load_frames(run, "val")
-    platt = hd.calibrate(net, vobs, vlabels, bindings)
-    val = hd.validation_f1(net, platt, vobs, vlabels, bindings)
+    platt, val = hd.calibrate(net, vobs, vlabels, bindings)
     train_frames = hd.count_frames(run, "train")
     provenance = {"train_frames": train_frames, "val_frames": len(vlabels), "val_f1": val}
     target = paths.resolve(out_path)

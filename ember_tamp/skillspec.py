@@ -12,11 +12,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem
+from ember_tamp.yamlmodel import load_model
 
 
 class StageSpec(BaseModel):
@@ -70,23 +70,14 @@ class SkillSpec(BaseModel):
 
 def load_skill(path: Path) -> SkillSpec:
     """Read one skill file; BadInput names the file and what is wrong in it."""
-    if not path.exists():
-        raise BadInput(Problem("no such skill file", path))
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as e:
-        line = getattr(getattr(e, "problem_mark", None), "line", None)
-        raise BadInput(
-            Problem(f"not valid YAML: {getattr(e, 'problem', e)}", path, None if line is None else line + 1)
-        ) from None
-    if not isinstance(doc, dict):
-        raise BadInput(Problem("expected a mapping with name, action, description, rows and stages", path))
-    try:
-        return SkillSpec.model_validate({**doc, "path": path})
-    except ValidationError as e:
-        raise BadInput(
-            Problem(f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}", path) for err in e.errors()
-        ) from None
+    return load_model(
+        SkillSpec,
+        path,
+        "no such skill file",
+        "expected a mapping with name, action, description, rows and stages",
+        empty_ok=False,
+        path=path,
+    )
 
 
 def load_skills(directory: Path = paths.SKILLS) -> dict[str, SkillSpec]:

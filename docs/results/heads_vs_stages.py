@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ember_tamp import paths
+from ember_tamp.grounding import audit
 from ember_tamp.grounding import heads as hd
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import load_registry
@@ -33,8 +34,8 @@ from ember_tamp.planning.domain import load_domain
 
 
 def f1(fires: np.ndarray, truth: np.ndarray) -> float:
-    tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
-    return round(2 * tp / (2 * tp + fp + fn), 3) if tp + fp + fn else float("nan")
+    score = audit.f1(fires, truth)
+    return float("nan") if score is None else round(score, 3)
 
 
 def main(argv: list[str]) -> dict[str, dict[str, float]]:

@@ -63,6 +63,12 @@ def collect(
     return states
 
 
+def f1(fires: np.ndarray, truth: np.ndarray) -> float | None:
+    """F1 of boolean readings against the truth; None when nothing holds and nothing fires."""
+    tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
+    return 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else None
+
+
 def audit(
     grounder: Grounder,
     states: list[tuple[np.ndarray, frozenset[str], str]],

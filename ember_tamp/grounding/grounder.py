@@ -120,11 +120,11 @@ class Grounder:
         if calibrated and file.exists():
             maps = calib.load(file, file_sha256(path), [b.atom for b in bindings])
         loaded = None
-        if heads is not None and any(b.head and not b.entry_point for b in bindings):
+        wanted = [b.atom for b in bindings if b.head and not b.entry_point]
+        if heads is not None and wanted:
             from ember_tamp.grounding import heads as heads_module
 
-            atoms = [b.atom for b in bindings if b.head and not b.entry_point]
-            loaded = heads_module.load(heads, model.cfg.cameras, atoms)
+            loaded = heads_module.load(heads, model.cfg.cameras, wanted)
         return cls(model, bindings, calibration=maps, heads=loaded, **kwargs)  # type: ignore[arg-type]
 
     @property

@@ -25,8 +25,7 @@ from typing import Any
 
 import numpy as np
 import torch
-import yaml
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict
 from safetensors import safe_open
 from safetensors.torch import save_file
 from torch import nn
@@ -36,6 +35,7 @@ from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.grounding.calibration import Platt, fit_platt
 from ember_tamp.grounding.registry import Binding
+from ember_tamp.yamlmodel import load_model
 
 KIND = "ember-tamp grounding heads"
 DEFAULT = paths.ROOT / "weights" / "grounding.safetensors"
@@ -68,28 +68,9 @@ class HeadsConfig(BaseModel):
     @classmethod
     def load(cls, path: Path | None, **overrides: Any) -> HeadsConfig:
         """Defaults, then a YAML file if given, then ``overrides``; BadInput names what is wrong."""
-        doc: dict[str, Any] = {}
-        if path is not None:
-            if not path.exists():
-                raise BadInput(Problem("no such configuration file", path))
-            try:
-                doc = yaml.safe_load(path.read_text()) or {}
-            except yaml.YAMLError as e:
-                raise BadInput(Problem(f"not valid YAML: {e}", path)) from None
-            if not isinstance(doc, dict):
-                raise BadInput(Problem("expected a mapping of HeadsConfig fields", path))
-        try:
-            return cls.model_validate({**doc, **overrides})
-        except ValidationError as e:
-            fields = list(cls.model_fields)
-            raise BadInput(
-                Problem(
-                    f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}",
-                    path,
-                    hint=closest(str(err["loc"][0]), fields) if err["type"] == "extra_forbidden" else None,
-                )
-                for err in e.errors()
-            ) from None
+        if path is None:
+            return cls(**overrides)
+        return load_model(cls, path, "no such configuration file", "expected a mapping of HeadsConfig", **overrides)
 
 
 FRAME_FIELDS = ("episodes", "val_episodes", "every", "random_steps", "noisy", "noise", "seed")
@@ -338,31 +319,24 @@ def predict(net: GroundingNet, obs: np.ndarray, batch: int = 128) -> np.ndarray:
 
 def calibrate(
     net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
-) -> dict[str, Platt]:
-    """Each atom's Platt scaling on labelled (validation) frames, where the atom is judged."""
+) -> tuple[dict[str, Platt], dict[str, float | None]]:
+    """Each atom's Platt scaling on labelled (validation) frames where it is judged, and its F1 there.
+
+    The F1 is read through the fitted scaling (None for an atom that neither holds nor fires).
+    """
+    from ember_tamp.grounding.audit import f1
+
     logits = predict(net, obs)
     y, m = targets(labels, bindings)
-    out = {}
-    for j, b in enumerate(bindings):
-        judged = m[:, j] > 0
-        out[b.atom] = fit_platt(logits[judged.numpy(), j], y[judged, j].numpy() > 0)
-    return out
-
-
-def validation_f1(
-    net: GroundingNet, platt: dict[str, Platt], obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
-) -> dict[str, float | None]:
-    """Each atom's F1, calibrated, where it is judged (None for an atom never seen or fired)."""
-    logits = predict(net, obs)
-    y, m = targets(labels, bindings)
-    out: dict[str, float | None] = {}
+    platt: dict[str, Platt] = {}
+    scores: dict[str, float | None] = {}
     for j, b in enumerate(bindings):
         judged = m[:, j].numpy() > 0
-        fires = platt[b.atom].apply(logits[judged, j]) > 0  # type: ignore[arg-type]
         truth = y[:, j].numpy()[judged] > 0
-        tp, fp, fn = int((fires & truth).sum()), int((fires & ~truth).sum()), int((~fires & truth).sum())
-        out[b.atom] = round(2 * tp / (2 * tp + fp + fn), 3) if tp + fp + fn else None
-    return out
+        platt[b.atom] = fit_platt(logits[judged, j], truth)
+        score = f1(platt[b.atom].scale * logits[judged, j] + platt[b.atom].bias > 0, truth)
+        scores[b.atom] = None if score is None else round(score, 3)
+    return platt, scores
 
 
 # --- the weights file ------------------------------------------------------------------------

@@ -11,10 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
-
-from ember_tamp.errors import BadInput, Problem
+from pydantic import BaseModel, ConfigDict, Field
 
 METHODS = ("ember", "ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward")
 
@@ -154,17 +151,9 @@ class LearnerConfig(BaseModel):
         """Defaults, overridden by a YAML file if given; BadInput names what is wrong in it."""
         if path is None:
             return cls()
-        if not path.exists():
-            raise BadInput(Problem("no such configuration file", path))
-        try:
-            doc = yaml.safe_load(path.read_text()) or {}
-            return cls.model_validate(doc)
-        except yaml.YAMLError as e:
-            raise BadInput(Problem(f"not valid YAML: {e}", path)) from None
-        except ValidationError as e:
-            raise BadInput(
-                Problem(f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}", path) for err in e.errors()
-            ) from None
+        from ember_tamp.yamlmodel import load_model
+
+        return load_model(cls, path, "no such configuration file", "expected a mapping of LearnerConfig fields")
 
     def model_post_init(self, _: object) -> None:
         for stage, prior in self.classifier_priors.items():
