@@ -943,12 +943,17 @@ def calibrate(
     objects: ObjectsOpt = "val",
     seed: Annotated[int, typer.Option("--seed", help="Seed of the held-out states (the audit's is 0).")] = 1,
     trials: Annotated[int, typer.Option("--trials", help="Episodes per skill row and task.", min=1)] = 6,
+    heads: Annotated[
+        Path | None,
+        typer.Option("--heads", help="Calibrate these grounding heads instead (their file is rewritten)."),
+    ] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
 ) -> None:
     """Fit each atom's calibration (Platt scaling) of the skills' classifiers; write <weights>.calibration.json.
 
-    The grounding heads carry their own calibration (train-grounding).
+    The grounding heads carry their own calibration (train-grounding fits it); `--heads PATH`
+    fits it again on these states and rewrites it in their file, the weights untouched.
     """
     from ember_tamp import atomic
     from ember_tamp.grounding import calibration as calib
@@ -967,6 +972,9 @@ def calibrate(
         )
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
+    if heads is not None:
+        _calibrate_heads(paths.resolve(heads), objects, seed, trials, as_json)
+        return
     path = _weights(weights)
     model, _ = checkpoint.load(path, load_domain(domain_path).sha256)
     grounder = Grounder(model, load_registry())  # the classifiers' own logits, whatever file is beside them
@@ -985,6 +993,32 @@ def calibrate(
         table.add_column(col)
     for atom, m in maps.items():
         table.add_row(atom, f"{m.scale:.3f}", f"{m.bias:+.3f}", str(m.positives), str(m.judged))
+    out.print(table)
+
+
+def _calibrate_heads(path: Path, objects: str, seed: int, trials: int, as_json: bool) -> None:
+    """Refit the heads' Platt scaling on held-out states and rewrite it in their file."""
+    from ember_tamp.grounding import heads as hd
+    from ember_tamp.grounding.registry import load_registry
+
+    net, meta = hd.read(path)
+    bindings = [b for b in load_registry() if b.atom in meta["atoms"] and not b.entry_point]
+    obs, labels = hd.held_out_states(tuple(meta["cameras"]), objects, seed, trials)
+    platt = hd.calibrate(net, obs, labels, bindings)
+    f1 = hd.scores(net, obs, labels, bindings, platt)
+    config = {"calibration": "states", "calibration_seed": seed, "calibration_trials": trials}
+    hd.recalibrate(path, platt, config, calibration_states=len(labels), calibration_f1=f1)
+    if as_json:
+        print(json.dumps({"heads": str(path), "objects": objects, "seed": seed, "states": len(labels), "f1": f1}))
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{path}: calibration on {len(labels)} {objects} states", title_justify="left")
+    for col in ("atom", "scale", "bias", "F1 there"):
+        table.add_column(col)
+    for atom, m in platt.items():
+        f = f1[atom]
+        table.add_row(atom, f"{m.scale:.3f}", f"{m.bias:+.3f}", "—" if f is None else f"{f:.3f}")
     out.print(table)
 
 
@@ -1044,9 +1078,17 @@ def train_grounding(
         run, bindings, cameras, cfg, progress=lambda k, loss: err.print(f"step {k}/{cfg.steps}: loss {loss:.4f}")
     )
     vobs, vlabels = hd.load_frames(run, "val")
-    platt, val = hd.calibrate(net, vobs, vlabels, bindings)
-    train_frames = hd.count_frames(run, "train")
-    provenance = {"train_frames": train_frames, "val_frames": len(vlabels), "val_f1": val}
+    provenance: dict[str, Any] = {"train_frames": hd.count_frames(run, "train"), "val_frames": len(vlabels)}
+    if cfg.calibration == "states":
+        err.print(f"calibrating on the validation objects' held-out states (seed {cfg.calibration_seed})")
+        sobs, slabels = hd.held_out_states(cameras, "val", cfg.calibration_seed, cfg.calibration_trials)
+        platt = hd.calibrate(net, sobs, slabels, bindings)
+        provenance["calibration_states"] = len(slabels)
+        provenance["calibration_f1"] = hd.scores(net, sobs, slabels, bindings, platt)
+    else:
+        platt = hd.calibrate(net, vobs, vlabels, bindings)
+    provenance["val_f1"] = val = hd.scores(net, vobs, vlabels, bindings, platt)
+    train_frames = provenance["train_frames"]
     target = paths.resolve(out_path)
     hd.save(net, target, [b.atom for b in bindings], cameras, load_domain(domain_path).sha256, cfg, platt, **provenance)
     summary = {"heads": str(target), "minutes": round((time.time() - t0) / 60, 1), **provenance}
@@ -1056,10 +1098,16 @@ def train_grounding(
     from rich.table import Table
 
     table = Table(title=f"grounding heads written to {target} ({train_frames} train frames)", title_justify="left")
-    for col in ("atom", "validation F1 (calibrated)"):
-        table.add_column(col)
+    on_states = provenance.get("calibration_f1", {})
+    for col in ("atom", "F1, validation frames", "F1, validation states" if on_states else ""):
+        if col:
+            table.add_column(col)
     for atom, f in val.items():
-        table.add_row(atom, "—" if f is None else f"{f:.3f}")
+        row = ["—" if f is None else f"{f:.3f}"]
+        if on_states:
+            g = on_states[atom]
+            row.append("—" if g is None else f"{g:.3f}")
+        table.add_row(atom, *row)
     out.print(table)
 
 

@@ -169,13 +169,18 @@ def test_registry_refuses_a_bad_head_flag_and_entry_point() -> None:
 
 def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: Path) -> None:
     config = tmp_path / "heads.yaml"
-    config.write_text("episodes: 1\nval_episodes: 1\nsteps: 4\ncheckpoint_every: 2\nchannels: [4, 4, 4, 4]\nhidden: 8")
+    config.write_text(
+        "episodes: 1\nval_episodes: 1\nsteps: 4\ncheckpoint_every: 2\nchannels: [4, 4, 4, 4]\nhidden: 8\n"
+        "calibration_trials: 1\n"
+    )
     run, out = tmp_path / "run", tmp_path / "g.safetensors"
     args = ["train-grounding", "--run", str(run), "--out", str(out), "--config", str(config)]
     r = runner.invoke(app, [*args, "--json"])
     assert r.exit_code == 0, r.stderr
     summary = json.loads(r.stdout)
     assert summary["train_frames"] > 100 and set(summary["val_f1"]) == {b.atom for b in load_registry()}
+    # Calibrated on the audit's kind of states of the validation objects: 17 rows x 3 + 3 tasks.
+    assert summary["calibration_states"] == 54 and set(summary["calibration_f1"]) == set(summary["val_f1"])
     assert hd.load(out, CAMERAS, list(summary["val_f1"])).atoms == list(summary["val_f1"])
     # Again with more steps: no frame is recorded again, fitting continues from step 4.
     chunks = {p: p.stat().st_mtime_ns for p in run.glob("frames/*/*.npz")}
@@ -198,3 +203,28 @@ def test_bench_ground_reports_both_ways_beside_their_naive_baselines() -> None:
     assert report["read_by_heads"] == report["atoms"] == len(load_registry())
     for fast, slow in (("ground_ms", "naive_ground_ms"), ("stages_ground_ms", "naive_stages_ground_ms")):
         assert report[fast] > 0 and report[slow] > 0
+
+
+def test_calibrate_heads_rewrites_only_their_calibration(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    heads = _heads()
+    path = tmp_path / "g.safetensors"
+    hd.save(heads.net, path, heads.atoms, CAMERAS, SPEC.sha256, TINY, {a: Platt(scale=9.0) for a in heads.atoms})
+    before, _ = hd._open(path)
+    labels = [frozenset({"(opened left-drawer)"}), frozenset({"(opened cabinet)", "(at object1 cabinet)"})] * 4
+    asked: list[tuple[object, ...]] = []
+
+    def states(*args: object) -> tuple[np.ndarray, list[frozenset[str]]]:
+        asked.append(args)
+        return np.concatenate([OBS, OBS, OBS[:2]]), labels
+
+    monkeypatch.setattr(hd, "held_out_states", states)
+    r = runner.invoke(app, ["calibrate", "--heads", str(path), "--seed", "5", "--trials", "2", "--json"])
+    assert r.exit_code == 0, r.stderr
+    assert asked == [(CAMERAS, "val", 5, 2)] and json.loads(r.stdout)["states"] == 8
+    after, meta = hd._open(path)
+    assert all(torch.equal(before[k], after[k]) for k in before)  # the weights, bit for bit
+    assert meta["config"]["calibration_seed"] == 5 and meta["calibration_states"] == 8
+    want = hd.calibrate(hd.read(path)[0], *states(), load_registry())
+    assert meta["calibration"] == {a: [p.scale, p.bias] for a, p in want.items()}
+    r = runner.invoke(app, ["calibrate", "--heads", str(path), "--objects", "test"])
+    assert r.exit_code == 2 and "Traceback" not in r.stdout + r.stderr

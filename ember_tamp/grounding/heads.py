@@ -21,7 +21,7 @@ import functools
 import json
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import torch
@@ -64,6 +64,12 @@ class HeadsConfig(BaseModel):
     shift: int = 3  # pixels of random translation, per camera
     seed: int = 11
     checkpoint_every: int = 500
+    # What each atom's Platt scaling is fitted on, validation objects both: "states", the audit's
+    # kind of held-out states (the start, middle and end of clean scripted runs and task starts,
+    # ``audit.collect``; calibrate's), or "frames", the run's own validation frames.
+    calibration: Literal["states", "frames"] = "states"
+    calibration_seed: int = 1
+    calibration_trials: int = 6
 
     @classmethod
     def load(cls, path: Path | None, **overrides: Any) -> HeadsConfig:
@@ -75,6 +81,7 @@ class HeadsConfig(BaseModel):
 
 FRAME_FIELDS = ("episodes", "val_episodes", "every", "random_steps", "noisy", "noise", "seed")
 RESUMING_FIELDS = ("steps", "checkpoint_every")
+CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
 
 
 class GroundingNet(nn.Module):
@@ -279,7 +286,7 @@ def fit(
     g = torch.Generator().manual_seed(cfg.seed)
     ckpt = folder / "heads.ckpt.pt"
     step = 0
-    recipe = cfg.model_dump(mode="json", exclude=set(RESUMING_FIELDS))
+    recipe = cfg.model_dump(mode="json", exclude=set(RESUMING_FIELDS + CALIBRATION_FIELDS))
     state = torch.load(ckpt, weights_only=False) if ckpt.exists() else None
     if state is not None and state.get("recipe") != recipe:
         state = None  # fitted another way: start over on the same frames
@@ -317,26 +324,44 @@ def predict(net: GroundingNet, obs: np.ndarray, batch: int = 128) -> np.ndarray:
     return torch.cat([net(to_float(obs[i : i + batch])) for i in range(0, len(obs), batch)]).numpy()
 
 
+def held_out_states(
+    cameras: tuple[str, ...], split: str, seed: int, trials: int
+) -> tuple[np.ndarray, list[frozenset[str]]]:
+    """The audit's kind of held-out states (``audit.collect``) and their true atoms."""
+    from ember_tamp.grounding.audit import collect as collect_states
+
+    states = collect_states(cameras, split, seed, trials)
+    return np.stack([s[0] for s in states]), [s[1] for s in states]
+
+
 def calibrate(
     net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
-) -> tuple[dict[str, Platt], dict[str, float | None]]:
-    """Each atom's Platt scaling on labelled (validation) frames where it is judged, and its F1 there.
+) -> dict[str, Platt]:
+    """Each atom's Platt scaling on labelled (validation) frames, where the atom is judged."""
+    logits = predict(net, obs)
+    y, m = targets(labels, bindings)
+    platt: dict[str, Platt] = {}
+    for j, b in enumerate(bindings):
+        judged = m[:, j].numpy() > 0
+        platt[b.atom] = fit_platt(logits[judged, j], y[:, j].numpy()[judged] > 0)
+    return platt
 
-    The F1 is read through the fitted scaling (None for an atom that neither holds nor fires).
-    """
+
+def scores(
+    net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding], platt: dict[str, Platt]
+) -> dict[str, float | None]:
+    """Each atom's F1 on labelled frames through ``platt`` (None where it neither holds nor fires)."""
     from ember_tamp.grounding.audit import f1
 
     logits = predict(net, obs)
     y, m = targets(labels, bindings)
-    platt: dict[str, Platt] = {}
-    scores: dict[str, float | None] = {}
+    out: dict[str, float | None] = {}
     for j, b in enumerate(bindings):
         judged = m[:, j].numpy() > 0
-        truth = y[:, j].numpy()[judged] > 0
-        platt[b.atom] = fit_platt(logits[judged, j], truth)
-        score = f1(platt[b.atom].scale * logits[judged, j] + platt[b.atom].bias > 0, truth)
-        scores[b.atom] = None if score is None else round(score, 3)
-    return platt, scores
+        fires = platt[b.atom].scale * logits[judged, j] + platt[b.atom].bias > 0
+        score = f1(fires, y[:, j].numpy()[judged] > 0)
+        out[b.atom] = None if score is None else round(score, 3)
+    return out
 
 
 # --- the weights file ------------------------------------------------------------------------
@@ -363,6 +388,10 @@ def save(
         "calibration": {a: [p.scale, p.bias] for a, p in platt.items()},
         **provenance,
     }
+    _write(path, tensors, meta)
+
+
+def _write(path: Path, tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
     write_via(path, lambda tmp: save_file(tensors, tmp, metadata={"ember_tamp": json.dumps(meta)}))
 
 
@@ -381,14 +410,8 @@ class Heads:
         return {a: z[:, j] for j, a in enumerate(self.atoms)}
 
 
-def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
-    """The heads at ``path``, refused (exit 2, the mismatch named) for other cameras or without an atom.
-
-    The heads read atoms, which the simulator's truth (or a person) defines, not the domain's
-    actions: heads fitted for an earlier version of the domain still serve every atom they have
-    an output for (the file records the domain's SHA-256, but it is not required), so adding a
-    skill does not refit them; a new atom is read by its stages until ``train-grounding`` fits it.
-    """
+def _open(path: Path) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
+    """The tensors (as stored) and metadata of a heads file; BadInput if missing or not heads."""
     if not path.exists():
         raise BadInput(
             Problem(
@@ -400,11 +423,43 @@ def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
     try:
         with safe_open(str(path), "pt") as fh:  # type: ignore[no-untyped-call]
             meta = json.loads((fh.metadata() or {}).get("ember_tamp", "{}"))
-            tensors = {k: fh.get_tensor(k).float() for k in fh.keys()}  # noqa: SIM118 (safe_open has no iterator)
+            tensors = {k: fh.get_tensor(k) for k in fh.keys()}  # noqa: SIM118 (safe_open has no iterator)
     except Exception as exc:  # safetensors raises several kinds for a bad file
         raise BadInput(Problem(f"not a safetensors file ({exc})", path)) from None
     if meta.get("kind") != KIND:
         raise BadInput(Problem(f"not grounding heads (its kind is {meta.get('kind')!r}, expected {KIND!r})", path))
+    return tensors, meta
+
+
+def read(path: Path) -> tuple[GroundingNet, dict[str, Any]]:
+    """The network and metadata of a heads file; BadInput for a missing file or one that is not heads."""
+    tensors, meta = _open(path)
+    cfg = HeadsConfig(**meta["config"])
+    net = GroundingNet(len(meta["cameras"]), len(meta["atoms"]), cfg.channels, cfg.hidden)
+    net.load_state_dict({k: v.float() for k, v in tensors.items()})
+    return net.eval(), meta
+
+
+def recalibrate(path: Path, platt: dict[str, Platt], config: dict[str, Any], **provenance: Any) -> None:
+    """Rewrite a heads file's calibration in place, atomically, bit for bit the same weights.
+
+    ``config`` updates the stored configuration's calibration fields, ``provenance`` the rest.
+    """
+    tensors, meta = _open(path)
+    calibration = {a: [p.scale, p.bias] for a, p in platt.items()}
+    meta = {**meta, "config": {**meta["config"], **config}, "calibration": calibration, **provenance}
+    _write(path, tensors, meta)
+
+
+def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
+    """The heads at ``path``, refused (exit 2, the mismatch named) for other cameras or without an atom.
+
+    The heads read atoms, which the simulator's truth (or a person) defines, not the domain's
+    actions: heads fitted for an earlier version of the domain still serve every atom they have
+    an output for (the file records the domain's SHA-256, but it is not required), so adding a
+    skill does not refit them; a new atom is read by its stages until ``train-grounding`` fits it.
+    """
+    net, meta = read(path)
     if tuple(meta["cameras"]) != tuple(cameras):
         raise BadInput(Problem(f"the heads see cameras {meta['cameras']}; the weights see {list(cameras)}", path))
     missing = [a for a in atoms if a not in meta["atoms"]]
@@ -416,8 +471,5 @@ def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
                 hint=closest(missing[0], meta["atoms"]),
             )
         )
-    cfg = HeadsConfig(**meta["config"])
-    net = GroundingNet(len(cameras), len(meta["atoms"]), cfg.channels, cfg.hidden)
-    net.load_state_dict(tensors)
     platt = {a: Platt(scale=s, bias=b) for a, (s, b) in meta["calibration"].items()}
     return Heads(net, list(meta["atoms"]), tuple(cameras), platt)
