@@ -1078,7 +1078,8 @@ def train_grounding(
         run, bindings, cameras, cfg, progress=lambda k, loss: err.print(f"step {k}/{cfg.steps}: loss {loss:.4f}")
     )
     vobs, vlabels = hd.load_frames(run, "val")
-    provenance: dict[str, Any] = {"train_frames": hd.count_frames(run, "train"), "val_frames": len(vlabels)}
+    train_frames = hd.count_frames(run, "train")
+    provenance: dict[str, Any] = {"train_frames": train_frames, "val_frames": len(vlabels)}
     if cfg.calibration == "states":
         err.print(f"calibrating on the validation objects' held-out states (seed {cfg.calibration_seed})")
         sobs, slabels = hd.held_out_states(cameras, "val", cfg.calibration_seed, cfg.calibration_trials)
@@ -1088,7 +1089,6 @@ def train_grounding(
     else:
         platt = hd.calibrate(net, vobs, vlabels, bindings)
     provenance["val_f1"] = val = hd.scores(net, vobs, vlabels, bindings, platt)
-    train_frames = provenance["train_frames"]
     target = paths.resolve(out_path)
     hd.save(net, target, [b.atom for b in bindings], cameras, load_domain(domain_path).sha256, cfg, platt, **provenance)
     summary = {"heads": str(target), "minutes": round((time.time() - t0) / 60, 1), **provenance}
@@ -1098,16 +1098,13 @@ def train_grounding(
     from rich.table import Table
 
     table = Table(title=f"grounding heads written to {target} ({train_frames} train frames)", title_justify="left")
-    on_states = provenance.get("calibration_f1", {})
-    for col in ("atom", "F1, validation frames", "F1, validation states" if on_states else ""):
-        if col:
-            table.add_column(col)
-    for atom, f in val.items():
-        row = ["—" if f is None else f"{f:.3f}"]
-        if on_states:
-            g = on_states[atom]
-            row.append("—" if g is None else f"{g:.3f}")
-        table.add_row(atom, *row)
+    columns = {"F1, validation frames": val}
+    if "calibration_f1" in provenance:
+        columns["F1, validation states (the calibration's)"] = provenance["calibration_f1"]
+    for col in ("atom", *columns):
+        table.add_column(col)
+    for atom in val:
+        table.add_row(atom, *("—" if c[atom] is None else f"{c[atom]:.3f}" for c in columns.values()))
     out.print(table)
 
 

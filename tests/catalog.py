@@ -95,8 +95,11 @@ SOLVABLE = tuple(c for c in CATALOG if c.optimal is not None)
 UNSOLVABLE = tuple(c for c in CATALOG if c.optimal is None)
 
 
-def big_problem(items: int = 14) -> str:
-    """A problem whose breadth-first search runs far past any small time limit."""
+def big_problem(items: int = 40) -> str:
+    """A problem no planner here solves within a small time limit.
+
+    fast-downward solved the 14-item one in about 0.3 s, sometimes inside a 0.2 s limit: 40.
+    """
     names = " ".join(f"object{i}" for i in range(1, items + 1))
     init = " ".join(f"(at object{i} desk)" for i in range(1, items + 1))
     goal = " ".join(f"(at object{i} {'cabinet' if i % 2 else 'right-drawer'})" for i in range(1, items + 1))

@@ -208,7 +208,8 @@ def test_bench_ground_reports_both_ways_beside_their_naive_baselines() -> None:
 def test_calibrate_heads_rewrites_only_their_calibration(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     heads = _heads()
     path = tmp_path / "g.safetensors"
-    hd.save(heads.net, path, heads.atoms, CAMERAS, SPEC.sha256, TINY, {a: Platt(scale=9.0) for a in heads.atoms})
+    platt = {a: Platt(scale=9.0) for a in heads.atoms}
+    hd.save(heads.net, path, heads.atoms, CAMERAS, SPEC.sha256, TINY, platt, val_f1={heads.atoms[0]: 0.5})
     before, _ = hd._open(path)
     labels = [frozenset({"(opened left-drawer)"}), frozenset({"(opened cabinet)", "(at object1 cabinet)"})] * 4
     asked: list[tuple[object, ...]] = []
@@ -224,6 +225,7 @@ def test_calibrate_heads_rewrites_only_their_calibration(tmp_path: Path, monkeyp
     after, meta = hd._open(path)
     assert all(torch.equal(before[k], after[k]) for k in before)  # the weights, bit for bit
     assert meta["config"]["calibration_seed"] == 5 and meta["calibration_states"] == 8
+    assert "val_f1" not in meta  # it was read through the old scaling
     want = hd.calibrate(hd.read(path)[0], *states(), load_registry())
     assert meta["calibration"] == {a: [p.scale, p.bias] for a, p in want.items()}
     r = runner.invoke(app, ["calibrate", "--heads", str(path), "--objects", "test"])

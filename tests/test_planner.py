@@ -82,5 +82,5 @@ def test_time_limit_holds(planner: str, domain_path: Path, tmp_path: Path) -> No
     t0 = time.perf_counter()
     with pytest.raises(PlannerTimeout):
         service.plan(timeout_s=0.2)
-    # Generous: the point is that the search stops, not how fast (the full search takes minutes).
+    # Generous: the point is that the search stops, not how fast.
     assert time.perf_counter() - t0 < 5.0

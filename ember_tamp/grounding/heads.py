@@ -52,13 +52,13 @@ class HeadsConfig(BaseModel):
 
     channels: tuple[int, ...] = (16, 32, 64, 64)
     hidden: int = 256
-    episodes: int = 120  # per skill row and task, train objects
+    episodes: int = 200  # per skill row and task, train objects
     val_episodes: int = 8  # per skill row and task, validation objects (the calibration)
     every: int = 4  # a frame every this many scripted steps
     random_steps: int = 8  # random actions after each scripted run, a frame every second one
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
-    steps: int = 6000
+    steps: int = 12000
     batch: int = 64
     lr: float = 1e-3
     shift: int = 3  # pixels of random translation, per camera
@@ -443,9 +443,11 @@ def read(path: Path) -> tuple[GroundingNet, dict[str, Any]]:
 def recalibrate(path: Path, platt: dict[str, Platt], config: dict[str, Any], **provenance: Any) -> None:
     """Rewrite a heads file's calibration in place, atomically, bit for bit the same weights.
 
-    ``config`` updates the stored configuration's calibration fields, ``provenance`` the rest.
+    ``config`` updates the stored configuration's calibration fields, ``provenance`` the rest;
+    the validation frames' F1, read through the old scaling, is dropped.
     """
     tensors, meta = _open(path)
+    meta.pop("val_f1", None)
     calibration = {a: [p.scale, p.bias] for a, p in platt.items()}
     meta = {**meta, "config": {**meta["config"], **config}, "calibration": calibration, **provenance}
     _write(path, tensors, meta)
