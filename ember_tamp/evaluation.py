@@ -162,12 +162,14 @@ def run_learned(
     seed: list[int],
     mpc: dict[str, Any] | None,
     stop_when_believed: bool = True,
+    on_step: Callable[[int], None] | None = None,
 ) -> int | None:
     """One learned skill from pixels, for up to ``max_steps``; the step of its first believed success.
 
     The skill stops when its last-stage classifier fires (Table 1's protocol), unless
-    ``stop_when_believed`` is False (docs/results/no_early_stop.py). Returns that step, or None
-    if the classifier never fired.
+    ``stop_when_believed`` is False (docs/results/no_early_stop.py). ``on_step(t)`` is called
+    after each step (docs/results/heads_vs_stages.py records frames there). Returns that step,
+    or None if the classifier never fired.
     """
     import numpy as np
 
@@ -191,4 +193,6 @@ def run_learned(
             if stop_when_believed:
                 break
         scene.step(policy.choose(z))
+        if on_step is not None:
+            on_step(t + 1)
     return first

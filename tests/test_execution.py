@@ -311,3 +311,15 @@ def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Pa
     assert not result.success and result.steps == 0
     assert result.skills_executed == result.budget == 100 and calls == 1 + result.budget
     assert len(forgotten) == result.skills_executed, "every skill's saved physics state is freed"
+
+
+def test_run_learned_calls_on_step_after_every_step(tiny_weights: Path) -> None:
+    from ember_tamp.evaluation import run_learned
+
+    model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
+    seen: list[int] = []
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        samplers.sample_skill(scene, "close-right-drawer", np.random.default_rng(0), "test")
+        first = run_learned(scene, model, SKILLS["close-right-drawer"], "ember", 3, [0], {"fast": True},
+                            stop_when_believed=False, on_step=seen.append)  # fmt: skip
+    assert seen == [1, 2, 3] and (first is None or 0 <= first < 3)

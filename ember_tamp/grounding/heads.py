@@ -53,7 +53,7 @@ class HeadsConfig(BaseModel):
     channels: tuple[int, ...] = (16, 32, 64, 64)
     hidden: int = 256
     episodes: int = 200  # per skill row and task, train objects
-    val_episodes: int = 8  # per skill row and task, validation objects (the calibration)
+    val_episodes: int = 8  # per skill row and task, validation objects (their F1 is reported)
     every: int = 4  # a frame every this many scripted steps
     random_steps: int = 8  # random actions after each scripted run, a frame every second one
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
@@ -64,9 +64,10 @@ class HeadsConfig(BaseModel):
     shift: int = 3  # pixels of random translation, per camera
     seed: int = 11
     checkpoint_every: int = 500
-    # What each atom's Platt scaling is fitted on, validation objects both: "states", the audit's
-    # kind of held-out states (the start, middle and end of clean scripted runs and task starts,
-    # ``audit.collect``; calibrate's), or "frames", the run's own validation frames.
+    # What each atom's Platt scaling is fitted on, on the validation objects either way: "states",
+    # the audit's kind of held-out states (the start, middle and end of clean scripted runs, and
+    # task starts: ``audit.collect``, as ``calibrate`` uses), or "frames", the run's own
+    # validation frames.
     calibration: Literal["states", "frames"] = "states"
     calibration_seed: int = 1
     calibration_trials: int = 6
