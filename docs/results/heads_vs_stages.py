@@ -28,6 +28,7 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -73,7 +74,7 @@ def own_frames(weights: Path, seed: int, trials: int) -> tuple[np.ndarray, list[
     return np.stack(obs), labels
 
 
-def main(argv: list[str]) -> dict[str, dict[str, float]]:
+def main(argv: list[str]) -> dict[str, dict[str, Any]]:
     run = Path(argv[0])
     weights = Path(argv[1]) if len(argv) > 1 else paths.ROOT / "weights" / "ember.safetensors"
     heads = [Path(a) for a in argv[2:]] or [hd.DEFAULT]
@@ -93,7 +94,7 @@ def main(argv: list[str]) -> dict[str, dict[str, float]]:
     else:
         obs, labels = hd.load_frames(run, "val")
     y, m = hd.targets(labels, bindings)
-    table: dict[str, dict[str, float]] = {}
+    table: dict[str, dict[str, Any]] = {}
     p: dict[str, list[np.ndarray]] = {name: [] for name in sources}
     for i in range(0, len(obs), 128):
         for name, g in sources.items():
@@ -101,17 +102,19 @@ def main(argv: list[str]) -> dict[str, dict[str, float]]:
     for j, b in enumerate(bindings):
         judged = m[:, j].numpy() > 0
         truth = y[:, j].numpy()[judged] > 0
+        fires = {name: np.concatenate(p[name])[judged, j] > 0.5 for name in p}
         table[b.atom] = {
             "positives": int(truth.sum()),
             "judged": int(judged.sum()),
-            **{name: f1(np.concatenate(p[name])[judged, j] > 0.5, truth) for name in p},
+            **{name: f1(fires[name], truth) for name in p},
+            "false alarms, misses": {n: [int((f & ~truth).sum()), int((~f & truth).sum())] for n, f in fires.items()},
         }
     return table
 
 
 if __name__ == "__main__":
     result = main(sys.argv[1:])
-    names = [k for k in next(iter(result.values())) if k not in ("positives", "judged")]
+    names = [k for k in next(iter(result.values())) if k not in ("positives", "judged", "false alarms, misses")]
     print("| atom | positives / judged | " + " | ".join(names) + " |")
     print("|---|---|" + "---|" * len(names))
     for atom, r in result.items():
