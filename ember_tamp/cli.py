@@ -1004,8 +1004,7 @@ def _calibrate_heads(path: Path, objects: str, seed: int, trials: int, as_json: 
     net, meta = hd.read(path)
     bindings = [b for b in load_registry() if b.atom in meta["atoms"] and not b.entry_point]
     obs, labels = hd.held_out_states(tuple(meta["cameras"]), objects, seed, trials)
-    platt = hd.calibrate(net, obs, labels, bindings)
-    f1 = hd.scores(net, obs, labels, bindings, platt)
+    platt, f1 = hd.calibrate(net, obs, labels, bindings)
     config = {"calibration": "states", "calibration_seed": seed, "calibration_trials": trials}
     hd.recalibrate(path, platt, config, calibration_states=len(labels), calibration_f1=f1)
     if as_json:
@@ -1083,12 +1082,12 @@ def train_grounding(
     if cfg.calibration == "states":
         err.print(f"calibrating on the validation objects' held-out states (seed {cfg.calibration_seed})")
         sobs, slabels = hd.held_out_states(cameras, "val", cfg.calibration_seed, cfg.calibration_trials)
-        platt = hd.calibrate(net, sobs, slabels, bindings)
+        platt, provenance["calibration_f1"] = hd.calibrate(net, sobs, slabels, bindings)
         provenance["calibration_states"] = len(slabels)
-        provenance["calibration_f1"] = hd.scores(net, sobs, slabels, bindings, platt)
+        val = hd.scores(net, vobs, vlabels, bindings, platt)
     else:
-        platt = hd.calibrate(net, vobs, vlabels, bindings)
-    provenance["val_f1"] = val = hd.scores(net, vobs, vlabels, bindings, platt)
+        platt, val = hd.calibrate(net, vobs, vlabels, bindings)
+    provenance["val_f1"] = val
     target = paths.resolve(out_path)
     hd.save(net, target, [b.atom for b in bindings], cameras, load_domain(domain_path).sha256, cfg, platt, **provenance)
     summary = {"heads": str(target), "minutes": round((time.time() - t0) / 60, 1), **provenance}

@@ -226,7 +226,7 @@ def test_calibrate_heads_rewrites_only_their_calibration(tmp_path: Path, monkeyp
     assert all(torch.equal(before[k], after[k]) for k in before)  # the weights, bit for bit
     assert meta["config"]["calibration_seed"] == 5 and meta["calibration_states"] == 8
     assert "val_f1" not in meta  # it was read through the old scaling
-    want = hd.calibrate(hd.read(path)[0], *states(), load_registry())
+    want, _ = hd.calibrate(hd.read(path)[0], *states(), load_registry())
     assert meta["calibration"] == {a: [p.scale, p.bias] for a, p in want.items()}
     r = runner.invoke(app, ["calibrate", "--heads", str(path), "--objects", "test"])
     assert r.exit_code == 2 and "Traceback" not in r.stdout + r.stderr

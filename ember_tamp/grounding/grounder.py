@@ -76,13 +76,7 @@ class Grounder:
                 )
             )
         if heads is not None:
-            if tuple(heads.cameras) != tuple(self.cameras):
-                seen = f"the heads see cameras {list(heads.cameras)}; the weights see {list(self.cameras)}"
-                raise BadInput(Problem(seen))
-            by_heads = [b for b, s in zip(bindings, self.sources, strict=True) if s == "heads"]
-            unread = [b.atom for b in by_heads if b.atom not in heads.atoms]
-            if unread:
-                raise BadInput(Problem(f"the heads have no output for {', '.join(unread)}"))
+            heads.require(self.cameras, [b.atom for b, s in zip(bindings, self.sources, strict=True) if s == "heads"])
         self.stages = stage_keys(by_stages)
         self.readers = {
             b.atom: _entry_point(b)(b.atom, self.cameras)

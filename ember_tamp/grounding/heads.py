@@ -335,34 +335,44 @@ def held_out_states(
     return np.stack([s[0] for s in states]), [s[1] for s in states]
 
 
-def calibrate(
+def _per_atom(
     net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
-) -> dict[str, Platt]:
-    """Each atom's Platt scaling on labelled (validation) frames, where the atom is judged."""
+) -> Iterator[tuple[Binding, np.ndarray, np.ndarray]]:
+    """Each atom's raw logits and truth on the frames where it is judged (one forward pass)."""
     logits = predict(net, obs)
     y, m = targets(labels, bindings)
-    platt: dict[str, Platt] = {}
     for j, b in enumerate(bindings):
         judged = m[:, j].numpy() > 0
-        platt[b.atom] = fit_platt(logits[judged, j], y[:, j].numpy()[judged] > 0)
-    return platt
+        yield b, logits[judged, j], y[:, j].numpy()[judged] > 0
+
+
+def _f1(platt: Platt, logits: np.ndarray, truth: np.ndarray) -> float | None:
+    from ember_tamp.grounding.audit import f1
+
+    score = f1(platt.scale * logits + platt.bias > 0, truth)
+    return None if score is None else round(score, 3)
+
+
+def calibrate(
+    net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding]
+) -> tuple[dict[str, Platt], dict[str, float | None]]:
+    """Each atom's Platt scaling on labelled (validation) frames where it is judged, and its F1 there.
+
+    The F1 is read through the fitted scaling (None for an atom that neither holds nor fires).
+    """
+    platt: dict[str, Platt] = {}
+    there: dict[str, float | None] = {}
+    for b, logits, truth in _per_atom(net, obs, labels, bindings):
+        platt[b.atom] = fit_platt(logits, truth)
+        there[b.atom] = _f1(platt[b.atom], logits, truth)
+    return platt, there
 
 
 def scores(
     net: GroundingNet, obs: np.ndarray, labels: list[frozenset[str]], bindings: list[Binding], platt: dict[str, Platt]
 ) -> dict[str, float | None]:
-    """Each atom's F1 on labelled frames through ``platt`` (None where it neither holds nor fires)."""
-    from ember_tamp.grounding.audit import f1
-
-    logits = predict(net, obs)
-    y, m = targets(labels, bindings)
-    out: dict[str, float | None] = {}
-    for j, b in enumerate(bindings):
-        judged = m[:, j].numpy() > 0
-        fires = platt[b.atom].scale * logits[judged, j] + platt[b.atom].bias > 0
-        score = f1(fires, y[:, j].numpy()[judged] > 0)
-        out[b.atom] = None if score is None else round(score, 3)
-    return out
+    """Each atom's F1 on other labelled frames through ``platt`` (None where it neither holds nor fires)."""
+    return {b.atom: _f1(platt[b.atom], logits, truth) for b, logits, truth in _per_atom(net, obs, labels, bindings)}
 
 
 # --- the weights file ------------------------------------------------------------------------
@@ -403,6 +413,16 @@ class Heads:
         self.net, self.atoms, self.cameras, self.platt = net.eval(), atoms, cameras, platt
         self.scale = torch.tensor([platt[a].scale if a in platt else 1.0 for a in atoms])
         self.bias = torch.tensor([platt[a].bias if a in platt else 0.0 for a in atoms])
+
+    def require(self, cameras: tuple[str, ...], atoms: list[str], path: Path | None = None) -> None:
+        """BadInput (exit 2, the mismatch named) unless they see ``cameras`` and have every atom."""
+        if tuple(self.cameras) != tuple(cameras):
+            seen = f"the heads see cameras {list(self.cameras)}; the weights see {list(cameras)}"
+            raise BadInput(Problem(seen, path))
+        missing = [a for a in atoms if a not in self.atoms]
+        if missing:
+            hint = closest(missing[0], self.atoms)
+            raise BadInput(Problem(f"the heads have no output for {', '.join(missing)}", path, hint=hint))
 
     @torch.no_grad()
     def logits(self, obs: np.ndarray) -> dict[str, np.ndarray]:
@@ -463,16 +483,7 @@ def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
     skill does not refit them; a new atom is read by its stages until ``train-grounding`` fits it.
     """
     net, meta = read(path)
-    if tuple(meta["cameras"]) != tuple(cameras):
-        raise BadInput(Problem(f"the heads see cameras {meta['cameras']}; the weights see {list(cameras)}", path))
-    missing = [a for a in atoms if a not in meta["atoms"]]
-    if missing:
-        raise BadInput(
-            Problem(
-                f"the heads have no output for {', '.join(missing)}",
-                path,
-                hint=closest(missing[0], meta["atoms"]),
-            )
-        )
     platt = {a: Platt(scale=s, bias=b) for a, (s, b) in meta["calibration"].items()}
-    return Heads(net, list(meta["atoms"]), tuple(cameras), platt)
+    heads = Heads(net, list(meta["atoms"]), tuple(meta["cameras"]), platt)
+    heads.require(cameras, atoms, path)
+    return heads
