@@ -1148,7 +1148,8 @@ def train(
         typer.Option(
             "--pretrained-from",
             help="Start a new frozen-latent run from this run's finished pretraining (its random-action "
-            "data and shared model); the skills' heads start fresh.",
+            "data and shared model), or from exported weights' shared model (the random-action data "
+            "collected afresh); the skills' heads start fresh.",
         ),
     ] = None,
     dataset: Annotated[
@@ -1191,7 +1192,10 @@ def train(
     domain_spec = load_domain(paths.resolve(domain))
     if pretrained_from is not None and not (run_dir / "progress.json").exists():
         copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec)
-        err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
+        if pretrained_from.is_file():
+            err.print(f"started {run_dir} on the shared model of {pretrained_from} (random-action episodes to collect)")
+        else:
+            err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
     if dataset is not None:
         _fit_on_dataset(DatasetTrainer(cfg, run_dir, dataset, domain_spec, skills), names, as_json)
         return

@@ -565,6 +565,34 @@ def test_a_run_can_start_from_another_runs_pretraining(tmp_path: Path) -> None:
     assert state["close-right-drawer"]["done"]
 
 
+def test_a_run_can_start_on_exported_weights_shared_model(tmp_path: Path) -> None:
+    """--pretrained-from WEIGHTS: the weights' f_enc/f_dec/f_T, random-action data of every skill collected anew."""
+    from ember_tamp.learning import checkpoint
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec, domain, source = _pretrained_source(tmp_path)
+    weights = tmp_path / "shipped.safetensors"
+    checkpoint.save(source.model, weights, domain.sha256, half=True, shipping=True)
+    other = find_skill("close-left-drawer")
+    skills = {spec.name: spec, other.name: other}  # type: ignore[attr-defined]
+    with pytest.raises(BadInput, match="z_dim"):
+        adopt_pretraining(weights, tmp_path / "x", FROZEN.model_copy(update={"z_dim": 4}), domain)
+    run, cfg = tmp_path / "run", FROZEN.model_copy(update={"max_trajectories": 1})
+    assert adopt_pretraining(weights, run, cfg, domain) == 0
+    trainer = Trainer(cfg, run, domain, skills)  # type: ignore[arg-type]
+    shipped, _ = checkpoint.load(weights)
+    for k, v in trainer.model.f_enc.state_dict().items():
+        assert torch.equal(v, shipped.f_enc.state_dict()[k]), k
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    D = EpisodeStore(run / "data")
+    order = [spec.name] * 2 + [other.name] * 2 + [spec.name]  # type: ignore[attr-defined]
+    assert [e.skill for e in D.entries] == order, "two random-action episodes of each skill, then the skill's own"
+    state = json.loads((run / "progress.json").read_text())
+    assert state["_pretrain"]["trajectories"] == {spec.name: 2, other.name: 2}  # type: ignore[attr-defined]
+    assert state["_pretrain"]["updates"] == 3 and state["close-right-drawer"]["done"]
+
+
 def _source_run(tmp_path: Path, cfg: LearnerConfig) -> tuple[Any, Any, dict[str, Any], Path]:
     """An EMBER run of two close-right-drawer trajectories in ``tmp_path/ember``: a D to fit on."""
     spec = _examples(tmp_path, "close-right-drawer")
@@ -764,6 +792,26 @@ def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
     obs = np.zeros((2, 64, 64, 3), np.uint8)
     grips = [float(policy.act(obs)[4]) for _ in range(12)]
     assert len(set(grips)) == 1, grips
+
+
+def test_gripper_steps_one_holds_each_candidates_command_and_exploration_keeps_it() -> None:
+    """gripper_steps = one: a candidate's L steps share its first command; only MPC changes the gripper."""
+    g = lambda: torch.Generator().manual_seed(3)  # noqa: E731
+    held, free = (
+        SPACE.sample_sequences(600, 5, 0.0, None, g(), hold=True),
+        SPACE.sample_sequences(600, 5, 0.0, None, g()),
+    )
+    assert torch.equal(held[..., :4], free[..., :4]) and torch.equal(held[:, 0], free[:, 0]), "the motions as before"
+    assert torch.all(held[..., 4] == held[:, :1, 4])
+    assert 0.4 < float(held[:, 0, 4].mean()) < 0.6, "the first command still a fair coin"
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"gripper_steps": "one"}), "epsilon": 1.0})
+    model = EmberModel(cfg)
+    model.add_stage("open-cabinet/opened")
+    policy = EmberPolicy(model, ["open-cabinet/opened"], cfg, SPACE, seed=2, explore=True)
+    obs = np.zeros((2, 64, 64, 3), np.uint8)
+    actions = [policy.act(obs) for _ in range(12)]
+    assert len({float(a[4]) for a in actions}) == 1, "random actions keep the last command"
+    assert len({float(a[0]) for a in actions}) == 12, "and move at random"
 
 
 def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:

@@ -31,6 +31,13 @@ class MPCConfig(BaseModel):
         description="the executed gripper command: the best sequence's own (Eq. 5), or the one of {open, close} "
         "that the stage's Q-function prefers at z_t for the best sequence's first motion (ours; docs/learning.md)",
     )
+    gripper_steps: Literal["each", "one"] = Field(
+        "each",
+        description="a candidate sequence's gripper commands: drawn for each of its L steps (the paper's uniform "
+        "samples), or one drawn and held for all L, so that Eq. 5 scores what keeping the fingers shut or open "
+        "for L steps predicts; with 'one' the exploration's random actions keep the gripper command last "
+        "executed, so only MPC changes it (ours; docs/learning.md)",
+    )
     gripper_keep: float = Field(
         0.0,
         ge=0.0,

@@ -39,14 +39,23 @@ class ActionSpace:
         return torch.cat([cont, grip], dim=1)
 
     def sample_sequences(
-        self, n: int, length: int, keep: float, previous: float | None, generator: torch.Generator | None = None
+        self,
+        n: int,
+        length: int,
+        keep: float,
+        previous: float | None,
+        generator: torch.Generator | None = None,
+        hold: bool = False,
     ) -> torch.Tensor:
         """``n`` sequences (n, length, 5) of ``sample``'s actions whose gripper commands persist.
 
         Each step's gripper command is the step before's (``previous`` for the first, when given)
-        with probability ``keep``, else drawn uniformly; ``keep = 0`` is ``sample`` itself.
+        with probability ``keep``, else drawn uniformly; ``keep = 0`` is ``sample`` itself. With
+        ``hold`` every step takes its sequence's first command (the motions are drawn as before).
         """
         seqs = self.sample(n * length, generator).view(n, length, 5)
+        if hold:
+            seqs[:, 1:, 4] = seqs[:, :1, 4]
         if keep <= 0.0:
             return seqs
         kept = torch.rand(n, length, generator=generator) < keep

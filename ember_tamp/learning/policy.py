@@ -72,11 +72,14 @@ class EmberPolicy:
     def random_action(self) -> np.ndarray:
         """A uniformly random action (exploration, and the random-action data of frozen-latent).
 
-        With ``mpc.gripper_keep`` > 0 its gripper command tends to keep the last one.
+        With ``mpc.gripper_keep`` > 0 its gripper command tends to keep the last one; with
+        ``mpc.gripper_steps == "one"`` it keeps it (once there is one), so only MPC changes it.
         """
         random: np.ndarray = self.space.sample_sequences(1, 1, self.cfg.mpc.gripper_keep, self.grip, self.generator)[
             0, 0
         ].numpy()
+        if self.cfg.mpc.gripper_steps == "one" and self.grip is not None:
+            random[4] = self.grip
         self.grip = float(random[4])
         return random
 

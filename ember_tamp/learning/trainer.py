@@ -108,6 +108,8 @@ def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: Domai
         raise BadInput(Problem("--pretrained-from starts a new run, and this one has begun; use --fresh", run))
     if cfg.schedule != "frozen-latent":
         raise BadInput(Problem("--pretrained-from needs schedule: frozen-latent"))
+    if source.is_file():
+        return _adopt_weights(source, run, cfg, domain)
     progress_file = source / "progress.json"
     if not progress_file.exists() or not (source / "model.safetensors").exists():
         raise BadInput(Problem("not a run directory (no progress.json and model.safetensors)", source))
@@ -142,6 +144,28 @@ def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: Domai
     checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
     _write_json(run / "progress.json", {"_pretrain": pre})
     return n
+
+
+def _adopt_weights(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> int:
+    """A new frozen-latent run on the shared model (f_enc, f_dec, f_T) of exported weights; returns 0.
+
+    Exported weights carry no dataset, so the run collects its random-action episodes afresh
+    (``pretrain_trajectories`` for every skill of the registry, as the source's pretraining did)
+    and skips the pretraining's updates: the latent is the weights' own, so heads trained here
+    can be grafted back into them (``ember-tamp export --skills-from``).
+    """
+    src_model, meta = checkpoint.load(source, domain.sha256, cfg.cameras)
+    src_cfg = LearnerConfig.model_validate(meta["config"])
+    changed = [k for k in PRETRAINING_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
+    if changed:
+        raise BadInput(Problem(f"these weights' pretraining differs from this configuration in {', '.join(changed)}"))
+    model = EmberModel(cfg)
+    for part in ("f_enc", "f_dec", "f_T"):
+        getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
+    checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
+    pre = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
+    _write_json(run / "progress.json", {"_pretrain": pre})
+    return 0
 
 
 class Trainer:
@@ -219,6 +243,8 @@ class Trainer:
         """The shared model first: random-action data of every skill, then Eqs. 1-2 on it."""
         cfg = self.cfg
         state = self.progress.setdefault("_pretrain", {"trajectories": {}, "updates": 0, "seconds": 0.0})
+        if state.get("every_skill"):  # begun on exported weights: the random-action data of every skill
+            specs = list(self.skills.values())
         for spec in specs:
             while state["trajectories"].get(spec.name, 0) < cfg.pretrain_trajectories:
                 t0 = time.perf_counter()
@@ -353,7 +379,8 @@ class Trainer:
 
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
         cfg = skill_config(spec, self.cfg)
-        cfg = cfg.model_copy(update={"epsilon": 1.0}) if random_actions else cfg
+        if random_actions:  # the pretraining's data: every gripper command drawn anew
+            cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
         policy = EmberPolicy(
             self.model,
             stages or ["-"],
