@@ -626,7 +626,7 @@ MethodsOpt = Annotated[
         "--executor",
         "-e",
         help="Comma-separated: oracle (privileged reference), ember, ember-no-dynamics, ember-no-vae, bee, "
-        "ember-skill-reward.",
+        "ember-skill-reward; `eval skills` also random (uniformly random actions, a reference).",
     ),
 ]
 MpcOpt = Annotated[
@@ -677,7 +677,7 @@ def _check_methods(model: Any, methods: list[str]) -> None:
     from ember_tamp.learning.policy import check_method
 
     for m in methods:
-        if m != "oracle":
+        if m not in ("oracle", "random"):
             check_method(model, "ember" if m == "ember-no-replan" else m)
 
 
@@ -753,13 +753,13 @@ def eval_skills(
     from rich.progress import Progress
 
     from ember_tamp.errors import closest
-    from ember_tamp.evaluation import evaluate_skills
+    from ember_tamp.evaluation import REFERENCES, evaluate_skills
     from ember_tamp.planning.domain import load_domain
     from ember_tamp.skillspec import load_skills
     from sim.samplers import SKILL_ROWS
 
     _check_split(objects)
-    chosen_methods = _methods(methods)
+    chosen_methods = _methods(methods, extra=("random",))
     mpc_update = _mpc(mpc)
     skills = load_skills(paths.resolve(skills_dir))
     if skill is not None and skill not in skills:
@@ -771,7 +771,7 @@ def eval_skills(
             raise BadInput(Problem(f"unknown skill row {wanted!r}", hint=closest(wanted, SKILL_ROWS)))
     spec = load_domain(paths.resolve(domain))
     model = None
-    if any(m != "oracle" for m in chosen_methods):
+    if any(m not in REFERENCES for m in chosen_methods):
         from ember_tamp.learning import checkpoint
 
         model = checkpoint.load(_weights(weights), spec.sha256)[0]
@@ -795,7 +795,7 @@ def eval_skills(
                 model=model,
                 skills=skills,
                 mpc=mpc_update,
-                log=_trial_log(log_file, context, None if method == "oracle" else _weights(weights)),
+                log=_trial_log(log_file, context, None if method in REFERENCES else _weights(weights)),
                 skill=skill,
             )
     if out_file is not None:

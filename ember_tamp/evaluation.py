@@ -70,6 +70,22 @@ def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
     return holds and not left, left
 
 
+#: Executors that need no weights: the privileged oracle, and uniformly random actions.
+REFERENCES = ("oracle", "random")
+
+
+def run_random(scene: Any, max_steps: int, seed: list[int]) -> None:
+    """``max_steps`` uniformly random actions of the paper's 5-D action space (``ActionSpace.sample``)."""
+    import numpy as np
+    import torch
+
+    from ember_tamp.learning.models import ActionSpace
+
+    generator = torch.Generator().manual_seed(int(np.random.default_rng(seed).integers(2**31)))
+    for a in ActionSpace().sample(max_steps, generator).numpy():
+        scene.step(a)
+
+
 def start_action(row: str) -> str:
     """The action whose start a Table 1 row sets (``grasp-from-desk/clutter``: ``grasp-from-desk``)."""
     return row.split("/")[0]
@@ -97,7 +113,9 @@ def evaluate_skills(
     action's row); its results are keyed ``<row>`` where the row is its own action's, else
     ``<skill>@<row>``.
 
-    ``executor`` is ``oracle`` (privileged, a reference) or a learned method run on ``model``
+    ``executor`` is ``oracle`` (privileged, a reference), ``random`` (uniformly random actions
+    for all ``max_steps``, seeded per trial: what motion without learning scores from the same
+    starts, another reference), or a learned method run on ``model``
     (EMBER's trained weights, loaded once): it acts from pixels until its skill's last-stage
     classifier fires or ``max_steps`` (the paper's 100) are spent; ``mpc`` overrides the MPC
     settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
@@ -111,15 +129,15 @@ def evaluate_skills(
     from sim import oracle, samplers
     from sim.scene import DeskScene
 
-    if executor != "oracle" and executor not in LEARNED_METHODS:
-        names = ("oracle", *LEARNED_METHODS)
+    if executor not in REFERENCES and executor not in LEARNED_METHODS:
+        names = (*REFERENCES, *LEARNED_METHODS)
         raise BadInput(
             Problem(f"unknown executor {executor!r}; executors are {', '.join(names)}", hint=closest(executor, names))
         )
-    if executor != "oracle" and (model is None or skills is None):
+    if executor not in REFERENCES and (model is None or skills is None):
         raise ValueError("a learned executor needs the trained model and the skill specs")
-    if skill is not None and executor == "oracle":
-        raise BadInput(Problem("the oracle runs the rows' own actions; --skill needs a learned executor"))
+    if skill is not None and executor in REFERENCES:
+        raise BadInput(Problem(f"{executor} runs the rows' own starts; --skill needs a learned executor"))
     judged = skills[skill].action if skills is not None and skill is not None else None  # else the row's own
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
@@ -140,6 +158,8 @@ def evaluate_skills(
                 assert start.action is not None
                 if executor == "oracle":
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
+                elif executor == "random":
+                    run_random(scene, max_steps, [seed, index, i])
                 else:
                     assert skills is not None
                     run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)

@@ -167,6 +167,21 @@ def test_eval_skills_oracle_json() -> None:
         assert row["trials"] == 2 and 0 <= row["successes"] <= 2
 
 
+def test_eval_skills_random_reference_needs_no_weights_and_is_seeded() -> None:
+    """`--methods random`: uniformly random actions from the rows' seeded starts, judged by the truth."""
+    args = ("eval", "skills", "--methods", "random", "--trials", "3", "--rows", "place-on-desk,open-cabinet")
+    code, stdout, stderr = invoke(*args, "--weights", "nowhere.safetensors", "--json")
+    assert code == 0, stderr
+    payload = json.loads(stdout)["random"]
+    assert payload["open-cabinet"] == {"successes": 0, "trials": 3}, "random motion does not open the door"
+    assert payload["place-on-desk"]["successes"] >= 1, "an item held above the desk is dropped onto it"
+    assert json.loads(invoke(*args, "--json")[1])["random"] == payload, "the same seeded trials"
+    code, _, stderr = invoke(*args, "--skill", "open-cabinet")
+    assert code == 2 and "random runs the rows' own starts" in stderr
+    code, _, stderr = invoke("eval", "tasks", "--methods", "random", "--trials", "1")
+    assert code == 2 and "unknown executor 'random'" in stderr
+
+
 def test_eval_skills_bad_input() -> None:
     code, _, stderr = invoke("eval", "skills", "--methods", "embr", "--trials", "1", "--rows", "open-cabinet")
     assert code == 2 and "unknown executor" in stderr and "did you mean 'ember'" in stderr
