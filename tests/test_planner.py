@@ -75,12 +75,16 @@ def test_unknown_state_atom(domain_path: Path) -> None:
 
 
 @pytest.mark.parametrize("planner", PLANNERS)
-def test_time_limit_holds(planner: str, domain_path: Path, tmp_path: Path) -> None:
+def test_time_limit_holds(planner: str, domain_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     path = tmp_path / "big.pddl"
     path.write_text(big_problem())
-    service = PlanningService(domain_path, path, planner=planner)
+    service = PlanningService(domain_path.resolve(), path, planner=planner)
+    cwd = tmp_path / "cwd"
+    cwd.mkdir()
+    monkeypatch.chdir(cwd)
     t0 = time.perf_counter()
     with pytest.raises(PlannerTimeout):
         service.plan(timeout_s=0.2)
     # Generous: the point is that the search stops, not how fast.
     assert time.perf_counter() - t0 < 5.0
+    assert not list(cwd.iterdir()), "a stopped search leaves no scratch file (fast-downward's output.sas) behind"

@@ -7,7 +7,9 @@ Listing the table imports nothing; an engine's module is imported when it is fir
 
 from __future__ import annotations
 
+import contextlib
 import importlib
+import tempfile
 import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
@@ -115,7 +117,10 @@ class FastDownward:
         remaining = deadline - time.perf_counter()
         if remaining <= 0:
             raise SearchTimeout
-        result = self._planner.solve(problem, timeout=remaining)
+        # Fast Downward's driver writes its translation (output.sas) to the working directory and
+        # leaves it there when the time limit kills it: run it in a scratch directory instead.
+        with tempfile.TemporaryDirectory(prefix="ember-tamp-fd-") as scratch, contextlib.chdir(scratch):
+            result = self._planner.solve(problem, timeout=remaining)
         if result.status in self._solved:
             return [(a.action.name, tuple(str(p) for p in a.actual_parameters)) for a in result.plan.actions]
         if result.status in self._unsolvable:
