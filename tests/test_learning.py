@@ -16,7 +16,7 @@ from ember_tamp.errors import BadInput
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel
+from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
 from ember_tamp.learning.mpc import select_action
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.learning.trainer import Trainer
@@ -792,6 +792,20 @@ def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
     obs = np.zeros((2, 64, 64, 3), np.uint8)
     grips = [float(policy.act(obs)[4]) for _ in range(12)]
     assert len(set(grips)) == 1, grips
+
+
+def test_per_camera_encoder_reads_each_camera_through_one_trunk() -> None:
+    """encoder: per-camera: one conv trunk per camera image, features concatenated; stacked stays the default."""
+    assert LearnerConfig().encoder == "stacked"
+    cfg = TINY.model_copy(update={"encoder": "per-camera"})
+    model = EmberModel(cfg)
+    assert model.f_enc.conv[0].in_channels == 3 and EmberModel(TINY).f_enc.conv[0].in_channels == 6
+    obs = np.random.default_rng(0).integers(0, 255, (3, 2, 64, 64, 3), dtype=np.uint8)
+    assert model.encode(obs).shape == (3, cfg.z_dim)
+    x = to_input(obs)
+    one = model.f_enc.conv(x[:1, 3:])  # the second camera alone through the trunk
+    both = model.f_enc.conv(x[:1].reshape(2, 3, 64, 64))
+    assert torch.allclose(both[1], one[0]), "a camera's features depend on its own image only"
 
 
 def test_gripper_steps_one_holds_each_candidates_command_and_exploration_keeps_it() -> None:

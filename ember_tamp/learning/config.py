@@ -56,6 +56,11 @@ class LearnerConfig(BaseModel):
     cameras: tuple[str, ...] = ("wrist", "left-shoulder", "right-shoulder", "left-waist")
     image_size: int = 64
     # Networks (ours: the paper uses a greedy hierarchical VAE; see docs/learning.md).
+    encoder: Literal["stacked", "per-camera"] = Field(
+        "stacked",
+        description="f_enc reads the cameras stacked as one image's channels, or each camera through one shared "
+        "trunk, their features concatenated (ours; docs/learning.md)",
+    )
     z_dim: int = 64
     channels: tuple[int, ...] = (32, 64, 128, 256)
     hidden: int = 256

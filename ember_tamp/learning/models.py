@@ -94,21 +94,30 @@ def windows_to_input(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
 
 
 class Encoder(nn.Module):
-    """f_enc: q(z | s), a diagonal Gaussian."""
+    """f_enc: q(z | s), a diagonal Gaussian.
 
-    def __init__(self, in_channels: int, channels: Iterable[int], z_dim: int, image_size: int) -> None:
+    ``views`` = 1 reads the cameras stacked as the channels of one image; ``views`` = n runs
+    one convolutional trunk over each camera's image alone and concatenates their features
+    (``encoder: per-camera``), so that a small thing in one view is not mixed at the first
+    layer with what the other cameras show at the same pixels.
+    """
+
+    def __init__(self, in_channels: int, channels: Iterable[int], z_dim: int, image_size: int, views: int = 1) -> None:
         super().__init__()
+        self.views = views
         layers: list[nn.Module] = []
-        c = in_channels
+        c = in_channels // views
         size = image_size
         for out in channels:
             layers += [nn.Conv2d(c, out, 4, stride=2, padding=1), nn.ELU()]
             c, size = out, size // 2
         self.conv = nn.Sequential(*layers, nn.Flatten())
-        self.head = nn.Linear(c * size * size, 2 * z_dim)
+        self.head = nn.Linear(views * c * size * size, 2 * z_dim)
 
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        mu, logvar = self.head(self.conv(x)).chunk(2, dim=-1)
+        b, ch, h, w = x.shape
+        features = self.conv(x.reshape(b * self.views, ch // self.views, h, w)).reshape(b, -1)
+        mu, logvar = self.head(features).chunk(2, dim=-1)
         return mu, logvar.clamp(-10, 5)
 
 
@@ -211,7 +220,8 @@ class EmberModel(nn.Module):
         super().__init__()
         channels = 3 * len(cfg.cameras)
         self.cfg = cfg
-        self.f_enc = Encoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
+        views = len(cfg.cameras) if cfg.encoder == "per-camera" else 1
+        self.f_enc = Encoder(channels, cfg.channels, cfg.z_dim, cfg.image_size, views)
         self.f_dec = Decoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
         self.f_T = Dynamics(cfg.z_dim, cfg.hidden)
         #: Per skill, the f_T a grafted skill trained beside (``checkpoint.graft``); a skill not

@@ -90,8 +90,8 @@ def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
 DRAW_STRIDE = 1_000_003  # seeds of draw d: the seed + d · this (draw 0: the seed itself)
 
 PRETRAINING_KEYS = (
-    "schedule", "cameras", "image_size", "z_dim", "channels", "hidden", "beta", "recon_foreground", "lr", "seed",
-    "pretrain_trajectories", "pretrain_updates", "pretrain_batch", "H_train",
+    "schedule", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "beta", "recon_foreground",
+    "lr", "seed", "pretrain_trajectories", "pretrain_updates", "pretrain_batch", "H_train",
 )  # fmt: skip
 
 
