@@ -674,10 +674,11 @@ def _methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
 
 def _check_methods(model: Any, methods: list[str]) -> None:
     """Refuse, before any trial runs, a learned method the weights have no networks for."""
+    from ember_tamp.evaluation import REFERENCES
     from ember_tamp.learning.policy import check_method
 
     for m in methods:
-        if m not in ("oracle", "random"):
+        if m not in REFERENCES:
             check_method(model, "ember" if m == "ember-no-replan" else m)
 
 

@@ -818,6 +818,8 @@ def test_gripper_steps_one_holds_each_candidates_command_and_exploration_keeps_i
     assert torch.equal(held[..., :4], free[..., :4]) and torch.equal(held[:, 0], free[:, 0]), "the motions as before"
     assert torch.all(held[..., 4] == held[:, :1, 4])
     assert 0.4 < float(held[:, 0, 4].mean()) < 0.6, "the first command still a fair coin"
+    kept = SPACE.sample_sequences(600, 5, 0.8, 1.0, g(), hold=True)
+    assert torch.all(kept[..., 4] == kept[:, :1, 4]) and float(kept[:, 0, 4].mean()) > 0.85, "keep, then hold"
     cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"gripper_steps": "one"}), "epsilon": 1.0})
     model = EmberModel(cfg)
     model.add_stage("open-cabinet/opened")

@@ -51,18 +51,17 @@ class ActionSpace:
 
         Each step's gripper command is the step before's (``previous`` for the first, when given)
         with probability ``keep``, else drawn uniformly; ``keep = 0`` is ``sample`` itself. With
-        ``hold`` every step takes its sequence's first command (the motions are drawn as before).
+        ``hold`` every step then takes its sequence's first command (the motions as before).
         """
         seqs = self.sample(n * length, generator).view(n, length, 5)
+        if keep > 0.0:
+            kept = torch.rand(n, length, generator=generator) < keep
+            for t in range(length):
+                before = seqs[:, t - 1, 4] if t else (None if previous is None else torch.full((n,), float(previous)))
+                if before is not None:
+                    seqs[:, t, 4] = torch.where(kept[:, t], before, seqs[:, t, 4])
         if hold:
             seqs[:, 1:, 4] = seqs[:, :1, 4]
-        if keep <= 0.0:
-            return seqs
-        kept = torch.rand(n, length, generator=generator) < keep
-        for t in range(length):
-            before = seqs[:, t - 1, 4] if t else (None if previous is None else torch.full((n,), float(previous)))
-            if before is not None:
-                seqs[:, t, 4] = torch.where(kept[:, t], before, seqs[:, t, 4])
         return seqs
 
     def normalize(self, a: torch.Tensor) -> torch.Tensor:
