@@ -396,10 +396,15 @@ def save(
         "cameras": list(cameras),
         "atoms": atoms,
         "config": cfg.model_dump(mode="json"),
-        "calibration": {a: [p.scale, p.bias] for a, p in platt.items()},
+        "calibration": _stored(platt),
         **provenance,
     }
     _write(path, tensors, meta)
+
+
+def _stored(platt: dict[str, Platt]) -> dict[str, list[float]]:
+    """The calibration as the file's metadata holds it: atom to [scale, bias]."""
+    return {a: [p.scale, p.bias] for a, p in platt.items()}
 
 
 def _write(path: Path, tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
@@ -469,8 +474,7 @@ def recalibrate(path: Path, platt: dict[str, Platt], config: dict[str, Any], **p
     """
     tensors, meta = _open(path)
     meta.pop("val_f1", None)
-    calibration = {a: [p.scale, p.bias] for a, p in platt.items()}
-    meta = {**meta, "config": {**meta["config"], **config}, "calibration": calibration, **provenance}
+    meta = {**meta, "config": {**meta["config"], **config}, "calibration": _stored(platt), **provenance}
     _write(path, tensors, meta)
 
 

@@ -118,9 +118,7 @@ def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: Domai
     src_cfg = LearnerConfig.model_validate(meta["config"])
     if pre is None or pre.get("updates", 0) < src_cfg.pretrain_updates:
         raise BadInput(Problem("the source run has not finished its pretraining", source))
-    changed = [k for k in PRETRAINING_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
-    if changed:
-        raise BadInput(Problem(f"the source run's pretraining differs from this configuration in {', '.join(changed)}"))
+    _check_pretraining(src_cfg, cfg, "the source run's")
     src = EpisodeStore(source / "data")
     n = sum(pre["trajectories"].values())
     if len(src) < n:
@@ -138,12 +136,23 @@ def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: Domai
                 record["info"],
             )
         )
+    _save_shared_model(src_model, source, run, cfg, domain)
+    _write_json(run / "progress.json", {"_pretrain": pre})
+    return n
+
+
+def _check_pretraining(src_cfg: LearnerConfig, cfg: LearnerConfig, whose: str) -> None:
+    changed = [k for k in PRETRAINING_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
+    if changed:
+        raise BadInput(Problem(f"{whose} pretraining differs from this configuration in {', '.join(changed)}"))
+
+
+def _save_shared_model(src_model: EmberModel, source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> None:
+    """The new run's model: the source's f_enc, f_dec and f_T, fresh heads."""
     model = EmberModel(cfg)
     for part in ("f_enc", "f_dec", "f_T"):
         getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
     checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
-    _write_json(run / "progress.json", {"_pretrain": pre})
-    return n
 
 
 def _adopt_weights(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> int:
@@ -155,14 +164,8 @@ def _adopt_weights(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSp
     can be grafted back into them (``ember-tamp export --skills-from``).
     """
     src_model, meta = checkpoint.load(source, domain.sha256, cfg.cameras)
-    src_cfg = LearnerConfig.model_validate(meta["config"])
-    changed = [k for k in PRETRAINING_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
-    if changed:
-        raise BadInput(Problem(f"these weights' pretraining differs from this configuration in {', '.join(changed)}"))
-    model = EmberModel(cfg)
-    for part in ("f_enc", "f_dec", "f_T"):
-        getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
-    checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
+    _check_pretraining(LearnerConfig.model_validate(meta["config"]), cfg, "these weights'")
+    _save_shared_model(src_model, source, run, cfg, domain)
     pre = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
     _write_json(run / "progress.json", {"_pretrain": pre})
     return 0
