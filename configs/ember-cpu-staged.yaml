@@ -22,6 +22,8 @@
 #       --skills-from runs/retrain-e:close-right-drawer --skills-from runs/retrain-h:place-in-left-drawer \
 #       --out weights/ember.safetensors
 #   ember-tamp calibrate --weights weights/ember.safetensors     # weights/ember.calibration.json
+# open-right-drawer was later retrained with ten times the updates per trajectory and grafted
+# into those weights: configs/ember-cpu-j200.yaml says how (docs/results.md, "A thirteenth session").
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

@@ -1283,7 +1283,13 @@ def _fit_on_dataset(trainer: DatasetTrainer, names: list[str], as_json: bool) ->
 @app.command()
 @handles_errors
 def export(
-    run_dir: Annotated[Path, typer.Option("--run", help="The training run to export.")] = Path("runs/ember"),
+    run_dir: Annotated[
+        Path,
+        typer.Option(
+            "--run",
+            help="The training run to export, or exported weights (WEIGHTS.safetensors) to graft --skills-from into.",
+        ),
+    ] = Path("runs/ember"),
     out_path: Annotated[Path, typer.Option("--out", help="Where the shipped weights go.")] = DEFAULT_WEIGHTS,
     skills_from: Annotated[
         list[str] | None,
@@ -1302,8 +1308,13 @@ def export(
     from ember_tamp.planning.domain import load_domain
 
     sha = load_domain(paths.resolve(domain)).sha256
-    model, meta = checkpoint.load(_run_weights(run_dir), sha)
-    skills, training = dict(meta.get("skills", {})), _training_record(run_dir)
+    if run_dir.is_file():  # exported weights: their own training record comes with them
+        model, meta = checkpoint.load(run_dir, sha)
+        training = dict(meta.get("training", {}))
+    else:
+        model, meta = checkpoint.load(_run_weights(run_dir), sha)
+        training = _training_record(run_dir)
+    skills = dict(meta.get("skills", {}))
     for spec in skills_from or []:
         donor_dir, _, names = spec.rpartition(":")
         wanted = [n for n in names.split(",") if n]

@@ -775,6 +775,51 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     assert result.exit_code == 2 and "expected --skills-from RUN:SKILL" in result.output
 
 
+def test_export_grafts_into_exported_weights_keeping_their_training_record(tmp_path: Path) -> None:
+    """``export --run WEIGHTS.safetensors --skills-from RUN:SKILL``: the base is shipped weights (no
+    run directory); their training record is kept, the grafted skill's entry is the donor's."""
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    sha = load_domain(DOMAIN).sha256
+    torch.manual_seed(0)
+    base = EmberModel(TINY)
+    for stage in ("open-left-drawer/opened", "close-left-drawer/closed"):
+        base.add_stage(stage)
+    donor = EmberModel(TINY)
+    donor.f_enc.load_state_dict(base.f_enc.state_dict())
+    donor.add_stage("open-left-drawer/opened")
+    shipped = tmp_path / "shipped.safetensors"
+    record = {
+        "_pretrain": {"updates": 3, "trajectories": 4},
+        "close-left-drawer": {"trajectories": 5, "done": True},
+        "open-left-drawer": {"trajectories": 6, "done": True},
+    }
+    skills = {"close-left-drawer": {"trajectories": 5, "done": True}}
+    checkpoint.save(base, shipped, sha, {"skills": skills, "training": record}, half=True, shipping=True)
+    (tmp_path / "donor").mkdir()
+    checkpoint.save(donor, tmp_path / "donor" / "model.safetensors", sha)
+    progress = {"open-left-drawer": {"trajectories": 7, "seconds": 1.0, "done": True, "classifier": [], "truth": []}}
+    (tmp_path / "donor" / "progress.json").write_text(json.dumps(progress))
+    out = tmp_path / "merged.safetensors"
+    donor_skill = f"{tmp_path / 'donor'}:open-left-drawer"
+    result = CliRunner().invoke(app, ["export", "--run", str(shipped), "--out", str(out), "--skills-from", donor_skill])
+    assert result.exit_code == 0, result.output
+    merged, meta = checkpoint.load(out, sha)
+    as_shipped, _ = checkpoint.load(shipped, sha)
+    assert meta["training"]["_pretrain"] == record["_pretrain"]
+    assert meta["training"]["close-left-drawer"] == record["close-left-drawer"]
+    assert meta["training"]["open-left-drawer"]["trajectories"] == 7
+    assert meta["training"]["open-left-drawer"]["run"] == str(tmp_path / "donor")
+    assert meta["skills"]["close-left-drawer"] == skills["close-left-drawer"]
+    for k, v in merged.R("close-left-drawer/closed").state_dict().items():
+        assert torch.equal(v, as_shipped.R("close-left-drawer/closed").state_dict()[k]), k
+    for k, v in merged.R("open-left-drawer/opened").state_dict().items():
+        assert torch.equal(v, donor.R("open-left-drawer/opened").state_dict()[k].half().float()), k
+    assert merged.own_dynamics == ["open-left-drawer"]
+
+
 def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
     """keep = 0 is the paper's uniform sampling, draw for draw; keep = 1 repeats the executed command."""
     g = lambda: torch.Generator().manual_seed(5)  # noqa: E731
