@@ -1308,6 +1308,8 @@ def export(
     from ember_tamp.planning.domain import load_domain
 
     sha = load_domain(paths.resolve(domain)).sha256
+    if run_dir.suffix == ".safetensors" and not run_dir.exists():
+        raise BadInput(Problem("no such weights file; name a run directory or exported weights", run_dir))
     if run_dir.is_file():  # exported weights: their own training record comes with them
         model, meta = checkpoint.load(run_dir, sha)
         training = dict(meta.get("training", {}))

@@ -818,6 +818,8 @@ def test_export_grafts_into_exported_weights_keeping_their_training_record(tmp_p
     for k, v in merged.R("open-left-drawer/opened").state_dict().items():
         assert torch.equal(v, donor.R("open-left-drawer/opened").state_dict()[k].half().float()), k
     assert merged.own_dynamics == ["open-left-drawer"]
+    result = CliRunner().invoke(app, ["export", "--run", str(tmp_path / "typo.safetensors"), "--out", str(out)])
+    assert result.exit_code == 2 and "no such weights file" in result.output
 
 
 def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
