@@ -1153,6 +1153,14 @@ def train(
             "collected afresh); the skills' heads start fresh.",
         ),
     ] = None,
+    warm_start: Annotated[
+        bool,
+        typer.Option(
+            "--warm-start",
+            help="With --pretrained-from WEIGHTS and --skill: that skill trains on from the weights' heads "
+            "and the f_T its MPC rolled there, instead of fresh ones (graft it back with export --skills-from).",
+        ),
+    ] = False,
     dataset: Annotated[
         Path | None,
         typer.Option(
@@ -1188,13 +1196,20 @@ def train(
         raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
     if dataset is not None and dataset.resolve() == run_dir.resolve():
         raise BadInput(Problem("--dataset must name another run than --run (its data is read, never written)", dataset))
+    if warm_start and (skill is None or pretrained_from is None or not pretrained_from.is_file()):
+        raise BadInput(
+            Problem(
+                "--warm-start goes on with one skill from exported weights: give --skill NAME --pretrained-from WEIGHTS"
+            )
+        )
     if fresh and run_dir.exists():
         shutil.rmtree(run_dir)
     domain_spec = load_domain(paths.resolve(domain))
     if pretrained_from is not None and not (run_dir / "progress.json").exists():
-        copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec)
+        copied = adopt_pretraining(pretrained_from, run_dir, cfg, domain_spec, names[0] if warm_start else None)
         if pretrained_from.is_file():
-            err.print(f"started {run_dir} on the shared model of {pretrained_from} (random-action episodes to collect)")
+            begun = f"{names[0]}'s heads and f_T" if warm_start else "the shared model"
+            err.print(f"started {run_dir} on {begun} of {pretrained_from} (random-action episodes to collect)")
         else:
             err.print(f"started {run_dir} from the pretraining of {pretrained_from} ({copied} random-action episodes)")
     if dataset is not None:
@@ -1362,6 +1377,9 @@ def _training_record(run_dir: Path) -> dict[str, Any]:
         training["_pretrain"] = {k: record["_pretrain"][k] for k in ("updates", "seconds")} | {
             "trajectories": sum(record["_pretrain"]["trajectories"].values())
         }
+        warm = record["_pretrain"].get("warm_start")
+        if warm and warm["skill"] in training:  # trained on from exported weights: its earlier trajectories
+            training[warm["skill"]]["earlier_trajectories"] = warm["trajectories"]
     return training
 
 

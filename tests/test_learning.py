@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import shutil
 from pathlib import Path
@@ -591,6 +592,46 @@ def test_a_run_can_start_on_exported_weights_shared_model(tmp_path: Path) -> Non
     state = json.loads((run / "progress.json").read_text())
     assert state["_pretrain"]["trajectories"] == {spec.name: 2, other.name: 2}  # type: ignore[attr-defined]
     assert state["_pretrain"]["updates"] == 3 and state["close-right-drawer"]["done"]
+
+
+def test_a_skill_can_train_on_from_exported_weights_heads(tmp_path: Path) -> None:
+    """--warm-start: the skill's heads and the f_T its MPC rolled (its own, if grafted) go on; nothing else does."""
+    from ember_tamp.learning import checkpoint
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec, domain, source = _pretrained_source(tmp_path)
+    grafted = copy.deepcopy(source.model)
+    own = copy.deepcopy(grafted.f_T)
+    torch.nn.init.constant_(own.net[0].weight, 0.5)  # an f_T of its own, unlike the shared one
+    grafted.set_dynamics(spec.name, own)  # type: ignore[attr-defined]
+    weights = tmp_path / "shipped.safetensors"
+    record = {"training": {spec.name: {"trajectories": 7}}}  # type: ignore[attr-defined]
+    checkpoint.save(grafted, weights, domain.sha256, record, half=False, shipping=True)
+    cfg = FROZEN.model_copy(update={"max_trajectories": 2})
+    with pytest.raises(BadInput, match="no heads for skill 'close-left-drawer'"):
+        adopt_pretraining(weights, tmp_path / "x", cfg, domain, "close-left-drawer")
+    with pytest.raises(BadInput, match="exported weights"):
+        adopt_pretraining(tmp_path / "source", tmp_path / "y", cfg, domain, spec.name)  # type: ignore[attr-defined]
+
+    run = tmp_path / "run"
+    assert adopt_pretraining(weights, run, cfg, domain, spec.name) == 0  # type: ignore[attr-defined]
+    begun, _ = checkpoint.load(run / "model.safetensors")
+    assert begun.stages == grafted.stages
+    for stage in grafted.stages:
+        for k, v in grafted.Q(stage).state_dict().items():
+            assert torch.equal(v, begun.Q(stage).state_dict()[k]), (stage, k)
+    for k, v in own.state_dict().items():
+        assert torch.equal(v, begun.f_T.state_dict()[k]), f"the run's f_T is the skill's own: {k}"
+    state = json.loads((run / "progress.json").read_text())
+    assert state["_pretrain"]["warm_start"] == {"skill": spec.name, "from": str(weights), "trajectories": 7}  # type: ignore[attr-defined]
+    trainer = Trainer(cfg.model_copy(update={"max_trajectories": 1}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    from ember_tamp.cli import _training_record
+
+    assert _training_record(run)[spec.name] | {"seconds": 0} == {  # type: ignore[attr-defined]
+        "trajectories": 1, "seconds": 0, "done": True, "earlier_trajectories": 7,
+    }  # fmt: skip
 
 
 def _source_run(tmp_path: Path, cfg: LearnerConfig) -> tuple[Any, Any, dict[str, Any], Path]:

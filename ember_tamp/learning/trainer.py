@@ -33,7 +33,7 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, windows_to_input
+from ember_tamp.learning.models import ActionSpace, EmberModel, skill_of, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -95,21 +95,26 @@ PRETRAINING_KEYS = (
 )  # fmt: skip
 
 
-def adopt_pretraining(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> int:
+def adopt_pretraining(
+    source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec, warm_start: str | None = None
+) -> int:
     """Start a new frozen-latent run from another run's finished pretraining; return the episodes copied.
 
     The new run gets the source's random-action episodes (the first ones of its D, copied
     atomically one by one) and its shared model (f_enc, f_dec, f_T, as the source has them
     now: f_T may have trained on in the source's skill phase); its heads start fresh. This
     lets the per-skill phase be rerun with another classifier setting without repeating the
-    pretraining.
+    pretraining. ``warm_start`` (exported weights only) names a skill that goes on from the
+    weights' heads and its f_T instead of fresh ones (``_adopt_weights``).
     """
     if (run / "progress.json").exists() or (run / "model.safetensors").exists():
         raise BadInput(Problem("--pretrained-from starts a new run, and this one has begun; use --fresh", run))
     if cfg.schedule != "frozen-latent":
         raise BadInput(Problem("--pretrained-from needs schedule: frozen-latent"))
     if source.is_file():
-        return _adopt_weights(source, run, cfg, domain)
+        return _adopt_weights(source, run, cfg, domain, warm_start)
+    if warm_start is not None:
+        raise BadInput(Problem("--warm-start goes on from exported weights' heads; this is a run directory", source))
     progress_file = source / "progress.json"
     if not progress_file.exists() or not (source / "model.safetensors").exists():
         raise BadInput(Problem("not a run directory (no progress.json and model.safetensors)", source))
@@ -147,26 +152,55 @@ def _check_pretraining(src_cfg: LearnerConfig, cfg: LearnerConfig, whose: str) -
         raise BadInput(Problem(f"{whose} pretraining differs from this configuration in {', '.join(changed)}"))
 
 
-def _save_shared_model(src_model: EmberModel, source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> None:
-    """The new run's model: the source's f_enc, f_dec and f_T, fresh heads."""
+def _shared_model(src_model: EmberModel, cfg: LearnerConfig) -> EmberModel:
+    """A new run's model: the source's f_enc, f_dec and f_T, fresh heads."""
     model = EmberModel(cfg)
     for part in ("f_enc", "f_dec", "f_T"):
         getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
-    checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
+    return model
 
 
-def _adopt_weights(source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> int:
+def _save_shared_model(src_model: EmberModel, source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> None:
+    checkpoint.save(
+        _shared_model(src_model, cfg), run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)}
+    )
+
+
+def _adopt_weights(
+    source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec, warm_start: str | None = None
+) -> int:
     """A new frozen-latent run on the shared model (f_enc, f_dec, f_T) of exported weights; returns 0.
 
     Exported weights carry no dataset, so the run collects its random-action episodes afresh
     (``pretrain_trajectories`` for every skill of the registry, as the source's pretraining did)
     and skips the pretraining's updates: the latent is the weights' own, so heads trained here
     can be grafted back into them (``ember-tamp export --skills-from``).
+
+    With ``warm_start`` a skill trains on from where the weights left it: its stages' heads
+    (classifier, Q-function, value) are the weights' own, and the run's f_T is the one its MPC
+    rolled there (its own, if it was grafted). Its D and optimiser state are gone with the run
+    that made the weights, so only the parameters go on. The trajectories it was trained on
+    before are kept in the run's record (``_pretrain.warm_start``).
     """
     src_model, meta = checkpoint.load(source, domain.sha256, cfg.cameras)
-    _check_pretraining(LearnerConfig.model_validate(meta["config"]), cfg, "these weights'")
-    _save_shared_model(src_model, source, run, cfg, domain)
-    pre = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
+    src_cfg = LearnerConfig.model_validate(meta["config"])
+    _check_pretraining(src_cfg, cfg, "these weights'")
+    model = _shared_model(src_model, cfg)
+    pre: dict[str, Any] = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
+    if warm_start is not None:
+        stages = src_model.stages_of(warm_start)
+        if not stages:
+            has = ", ".join(sorted({skill_of(s) for s in src_model.stages})) or "none"
+            raise BadInput(Problem(f"no heads for skill {warm_start!r} in these weights; they have {has}", source))
+        differ = [k for k in checkpoint.HEAD_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
+        if differ:
+            raise BadInput(Problem(f"these weights' heads were trained with another {', '.join(differ)}", source))
+        for stage in stages:
+            model.copy_stage(stage, src_model)
+        model.f_T.load_state_dict(src_model.dynamics(stages[0]).state_dict())
+        earlier = meta.get("training", {}).get(warm_start, {}).get("trajectories", 0)
+        pre["warm_start"] = {"skill": warm_start, "from": str(source), "trajectories": earlier}
+    checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
     _write_json(run / "progress.json", {"_pretrain": pre})
     return 0
 
