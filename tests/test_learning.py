@@ -622,6 +622,7 @@ def test_a_skill_can_train_on_from_exported_weights_heads(tmp_path: Path) -> Non
             assert torch.equal(v, begun.Q(stage).state_dict()[k]), (stage, k)
     for k, v in own.state_dict().items():
         assert torch.equal(v, begun.f_T.state_dict()[k]), f"the run's f_T is the skill's own: {k}"
+    assert begun.own_dynamics == [], "the run trains one shared f_T"
     state = json.loads((run / "progress.json").read_text())
     assert state["_pretrain"]["warm_start"] == {"skill": spec.name, "from": str(weights), "trajectories": 7}  # type: ignore[attr-defined]
     trainer = Trainer(cfg.model_copy(update={"max_trajectories": 1}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]

@@ -33,7 +33,7 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, skill_of, windows_to_input
+from ember_tamp.learning.models import ActionSpace, EmberModel, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -183,21 +183,15 @@ def _adopt_weights(
     before are kept in the run's record (``_pretrain.warm_start``).
     """
     src_model, meta = checkpoint.load(source, domain.sha256, cfg.cameras)
-    src_cfg = LearnerConfig.model_validate(meta["config"])
-    _check_pretraining(src_cfg, cfg, "these weights'")
+    _check_pretraining(LearnerConfig.model_validate(meta["config"]), cfg, "these weights'")
     model = _shared_model(src_model, cfg)
     pre: dict[str, Any] = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
     if warm_start is not None:
-        stages = src_model.stages_of(warm_start)
-        if not stages:
-            has = ", ".join(sorted({skill_of(s) for s in src_model.stages})) or "none"
-            raise BadInput(Problem(f"no heads for skill {warm_start!r} in these weights; they have {has}", source))
-        differ = [k for k in checkpoint.HEAD_KEYS if getattr(src_cfg, k) != getattr(cfg, k)]
-        if differ:
-            raise BadInput(Problem(f"these weights' heads were trained with another {', '.join(differ)}", source))
-        for stage in stages:
-            model.copy_stage(stage, src_model)
-        model.f_T.load_state_dict(src_model.dynamics(stages[0]).state_dict())
+        # graft gives the skill the weights' heads and, as its own, the f_T it rolled; a run trains
+        # one shared f_T, so that one becomes the run's.
+        model = checkpoint.graft(model, src_model, [warm_start], source)
+        model.f_T.load_state_dict(model.f_T_own[warm_start].state_dict())
+        del model.f_T_own[warm_start]
         earlier = meta.get("training", {}).get(warm_start, {}).get("trajectories", 0)
         pre["warm_start"] = {"skill": warm_start, "from": str(source), "trajectories": earlier}
     checkpoint.save(model, run / "model.safetensors", domain.sha256, {"pretrained_from": str(source)})
