@@ -1,5 +1,6 @@
-"""What a place skill's stage classifiers and value heads read of the item in the fingers
-(docs/results.md, "A fifteenth session").
+"""What a place skill's stage classifiers and value heads read of the item in the fingers.
+
+See docs/results.md, "A fifteenth session".
 
 Run from the repository root::
 
