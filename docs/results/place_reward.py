@@ -11,12 +11,14 @@ beside D (used only to group them, never by a model): *held* (the item in the fi
 *released* (the item out of them, not yet where the skill puts it), each split by where the
 trajectory started (at the site, where the training reset leaves the arm over the drawer or
 door, or at home; told apart by the first frame's left-shoulder view, identical at every home
-start), and *placed* (the item resting where the skill puts it, the fingers empty). For each
-group and each stage: how many frames, the mean of the stage's classifier probability, the
-share of frames it calls a success (> 0.5), and the mean of the stage's value head V^k (what
-the fast MPC mode scores a rolled-out latent by). If the first stage ("the held object above
-the site") reads a frame over the site with the item gone as it reads one with the item held,
-neither its reward nor its value can tell the skill to keep the item on the way.
+start, against the median first frame, which is the home view where most starts are at home: the
+skill's random-action episodes start there, as do about half its trajectories with
+``reset_start: 0.5``), and *placed* (the item resting where the skill puts it, the fingers empty). For each
+group and each stage: how many frames, the mean of the stage's classifier probability, the share
+of frames it calls a success (> 0.5), and the mean of the stage's value head V^k (what the fast
+MPC mode scores a rolled-out latent by). If the first stage ("the held object above the site")
+reads a frame over the site with the item gone as it reads one with the item held, neither its
+reward nor its value can tell the skill to keep the item on the way.
 """
 
 from __future__ import annotations
