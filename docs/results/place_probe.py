@@ -26,28 +26,30 @@ import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).parent))
+from place_reward import truth_labels
 from probe_latent import encode, probe, probe_pixels
 
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.dataset import EpisodeStore
+from ember_tamp.skillspec import load_skills
 
 
 def main(weights: Path, run: Path, skill: str, pixels: bool) -> dict[str, dict[str, object]]:
     torch.manual_seed(0)
     torch.set_num_threads(1)
     model, _ = checkpoint.load(weights)
-    site = skill.removeprefix("place-").removeprefix("on-").removeprefix("in-")
+    spec = load_skills(Path("skills"))[skill]
     D = EpisodeStore(run / "data", readonly=True)
     obs, held, placed, episode = [], [], [], []
     for e in (e for e in D.entries if e.skill == skill):
-        truth = D.record(e.index)["truth"]
+        h, p = truth_labels(spec, D.record(e.index)["truth"])
         obs.append(np.array(D.obs(e.index)))
-        held += ["(grasped robot)" in atoms for atoms in truth]
-        placed += [any(a.startswith("(at ") and site in a for a in atoms) for atoms in truth]
-        episode += [e.index] * len(truth)
+        held.append(h)
+        placed.append(p)
+        episode += [e.index] * len(h)
     frames = np.concatenate(obs)
     z = encode(model, frames)
-    is_held, is_placed = torch.tensor(held), torch.tensor(placed) & ~torch.tensor(held)
+    is_held, is_placed = torch.from_numpy(np.concatenate(held)), torch.from_numpy(np.concatenate(placed))
     held_out = torch.from_numpy(np.array(episode) % 4 == 3)
     out: dict[str, dict[str, object]] = {}
     for name, holds, judged in (

@@ -33,7 +33,24 @@ import torch
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.learning.trainer import skill_stages
-from ember_tamp.skillspec import load_skills
+from ember_tamp.skillspec import SkillSpec, load_skills
+from sim.stages import atom_matches
+
+
+def truth_labels(spec: SkillSpec, truth: list[list[str]]) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame of one episode's recorded truth: the item held, and the skill's final stage holding.
+
+    The final stage is read from its own ``when`` lines (a place skill's are all ``holds``/``not``
+    of atoms: ``holds (at ? left-drawer)``, ``not (grasped robot)``), as ``sim.stages`` reads them.
+    """
+    when = spec.stages[-1].when
+    if not all(line.split(" ", 1)[0] in ("holds", "not") for line in when):
+        raise SystemExit(f"{spec.name}'s final stage is not about atoms alone: {list(when)}")
+    lines = [(line.startswith("holds"), line.split(" ", 1)[1]) for line in when]
+    frames = [frozenset(atoms) for atoms in truth]
+    held = np.array([atom_matches("(grasped robot)", atoms) for atoms in frames])
+    final = np.array([all(atom_matches(atom, atoms) == wanted for wanted, atom in lines) for atoms in frames])
+    return held, final
 
 
 @torch.no_grad()
@@ -42,16 +59,13 @@ def main(weights: Path, run: Path, skill: str) -> dict[str, dict[str, object]]:
     model, _ = checkpoint.load(weights)
     spec = load_skills(Path("skills"))[skill]
     stages = skill_stages(spec, model.cfg)
-    site = skill.removeprefix("place-").removeprefix("on-").removeprefix("in-")
     D = EpisodeStore(run / "data", readonly=True)
     episodes = [e for e in D.entries if e.skill == skill]
     first = np.stack([np.asarray(D.obs(e.index)[0, 1], dtype=np.float32) for e in episodes])
     home = np.abs(first - np.median(first, axis=0)).mean(axis=(1, 2, 3)) < 1.0
     groups: dict[str, list[torch.Tensor]] = {}
     for e, at_home in zip(episodes, home, strict=True):
-        truth = D.record(e.index)["truth"]
-        held = np.array(["(grasped robot)" in atoms for atoms in truth])
-        placed = np.array([any(a.startswith("(at ") and site in a for a in atoms) for atoms in truth]) & ~held
+        held, placed = truth_labels(spec, D.record(e.index)["truth"])
         released = ~held & ~placed
         z = model.encode(np.asarray(D.obs(e.index)))
         start = "home" if at_home else "site"
