@@ -204,7 +204,9 @@ def run_learned(
     missing = [s for s in stages if s not in model.stages]
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
-    policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=int(np.random.default_rng(seed).integers(2**31)))
+    policy = EmberPolicy(
+        model, stages, cfg, ActionSpace(), seed=int(np.random.default_rng(seed).integers(2**31)), grip=scene.gripper
+    )
     first: int | None = None
     for t in range(max_steps):
         z = policy.observe(scene.render())

@@ -1,4 +1,4 @@
-# place-in-left-drawer: stages and examples (see docs/sim.md)
+# place-in-left-drawer: stages, examples (see docs/sim.md) and its MPC setting
 name: place-in-left-drawer
 action: place-in-left-drawer
 description: Put the object in the gripper into the open left drawer.
@@ -14,3 +14,5 @@ stages:
   when:
   - holds (at ? left-drawer)
   - not (grasped robot)
+mpc:
+  gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")

@@ -881,6 +881,12 @@ def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
     obs = np.zeros((2, 64, 64, 3), np.uint8)
     grips = [float(policy.act(obs)[4]) for _ in range(12)]
     assert len(set(grips)) == 1, grips
+    # Told the robot's gripper command as the skill begins, the very first action keeps it too.
+    for start in (0.0, 1.0):
+        held = EmberPolicy(model, ["open-cabinet/opened"], cfg, SPACE, seed=3, explore=True, grip=start)
+        assert {float(held.act(obs)[4]) for _ in range(6)} == {start}
+        held.reset(1.0 - start)
+        assert float(held.act(obs)[4]) == 1.0 - start
 
 
 def test_per_camera_encoder_reads_each_camera_through_one_trunk() -> None:

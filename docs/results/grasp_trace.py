@@ -51,7 +51,7 @@ def main(weights: Path, skills_dir: Path, row: str, trials: int, split: str) -> 
         for i in range(trials):
             start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), split)
             seed = int(np.random.default_rng([0, index, i]).integers(2**31))
-            policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed)
+            policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
             believed, entered, held, grips = None, [0], [], []
             for t in range(cfg.H_test):
                 z = policy.observe(scene.render())

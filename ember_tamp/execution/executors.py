@@ -95,7 +95,14 @@ class LearnedExecutor(Executor):
                     f"train them with `ember-tamp train --skill {spec.name}`"
                 )
             )
-        self._policy = EmberPolicy(self.model, stages, skill_config(spec, self.cfg), self.space, seed=self.seed)
+        self._policy = EmberPolicy(
+            self.model,
+            stages,
+            skill_config(spec, self.cfg),
+            self.space,
+            seed=self.seed,
+            grip=None if scene is None else scene.gripper,  # the robot's own last command
+        )
         self.seed += 1
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:

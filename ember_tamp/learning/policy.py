@@ -40,6 +40,7 @@ class EmberPolicy:
         space: ActionSpace,
         seed: int = 0,
         explore: bool = False,
+        grip: float | None = None,
     ) -> None:
         if not stages:
             raise ValueError("a skill needs at least one stage")
@@ -47,11 +48,17 @@ class EmberPolicy:
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
-        self.reset()
+        self.reset(grip)
 
-    def reset(self) -> None:
+    def reset(self, grip: float | None = None) -> None:
+        """Back to the first stage. ``grip`` is the robot's gripper command as the skill begins.
+
+        That is the robot's own actuator state (the command it last sent, which a real arm reports
+        too), not an observation of the world; it matters only to ``mpc.gripper_keep`` and
+        ``mpc.gripper_steps: one``, which continue from the command last executed.
+        """
         self.k = 0
-        self.grip: float | None = None  # the gripper command last chosen
+        self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
         self.succeeded = False
 

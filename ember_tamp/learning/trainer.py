@@ -419,6 +419,7 @@ class Trainer:
             self.space,
             seed=cfg.seed + len(self.D) + DRAW_STRIDE * cfg.draw,
             explore=True,
+            grip=scene.gripper,
         )
         obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
         for _ in range(cfg.H_train):
