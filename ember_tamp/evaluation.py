@@ -74,16 +74,27 @@ def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
 REFERENCES = ("oracle", "random")
 
 
-def run_random(scene: Any, max_steps: int, seed: list[int]) -> None:
-    """``max_steps`` uniformly random actions of the paper's 5-D action space (``ActionSpace.sample``)."""
+def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -> None:
+    """``max_steps`` uniformly random actions of the paper's 5-D action space (``ActionSpace.sample``).
+
+    With ``keep`` > 0 (a skill's ``mpc.gripper_keep``) the gripper command persists as that
+    skill's MPC samples it, from the robot's command at the start; ``keep = 0`` draws exactly
+    what ``ActionSpace.sample`` does.
+    """
     import numpy as np
     import torch
 
     from ember_tamp.learning.models import ActionSpace
 
     generator = torch.Generator().manual_seed(int(np.random.default_rng(seed).integers(2**31)))
-    for a in ActionSpace().sample(max_steps, generator).numpy():
+    for a in ActionSpace().sample_sequences(1, max_steps, keep, scene.gripper, generator)[0].numpy():
         scene.step(a)
+
+
+def random_keep(spec: Any, mpc: dict[str, Any] | None) -> float:
+    """The gripper persistence ``random`` samples with for a skill: its own ``mpc.gripper_keep``, then ``mpc``'s."""
+    settings = {**(spec.mpc if spec is not None else {}), **(mpc or {})}
+    return float(settings.get("gripper_keep", 0.0))
 
 
 def start_action(row: str) -> str:
@@ -114,8 +125,9 @@ def evaluate_skills(
     ``<skill>@<row>``.
 
     ``executor`` is ``oracle`` (privileged, a reference), ``random`` (uniformly random actions
-    for all ``max_steps``, seeded per trial: what motion without learning scores from the same
-    starts, another reference), or a learned method run on ``model``
+    for all ``max_steps``, seeded per trial, their gripper command as persistent as the skill's
+    own MPC samples it: what motion without learning scores from the same starts, another
+    reference), or a learned method run on ``model``
     (EMBER's trained weights, loaded once): it acts from pixels until its skill's last-stage
     classifier fires or ``max_steps`` (the paper's 100) are spent; ``mpc`` overrides the MPC
     settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
@@ -159,7 +171,8 @@ def evaluate_skills(
                 if executor == "oracle":
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 elif executor == "random":
-                    run_random(scene, max_steps, [seed, index, i])
+                    spec = skills.get(skill or start.action) if skills is not None else None
+                    run_random(scene, max_steps, [seed, index, i], random_keep(spec, mpc))
                 else:
                     assert skills is not None
                     run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)

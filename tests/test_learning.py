@@ -889,6 +889,32 @@ def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
         assert float(held.act(obs)[4]) == 1.0 - start
 
 
+def test_random_reference_samples_the_gripper_as_the_skills_mpc_does() -> None:
+    """`random` with a skill's gripper_keep continues from the robot's command; keep 0 is ActionSpace.sample."""
+    from types import SimpleNamespace
+
+    from ember_tamp.evaluation import random_keep, run_random
+
+    class Recorder:
+        def __init__(self, gripper: float) -> None:
+            self.gripper, self.actions = gripper, []
+
+        def step(self, a: np.ndarray) -> None:
+            self.actions.append(a)
+
+    seed = [0, 3, 1]
+    plain, held = Recorder(1.0), Recorder(1.0)
+    run_random(plain, 30, seed)
+    run_random(held, 30, seed, keep=1.0)
+    generator = torch.Generator().manual_seed(int(np.random.default_rng(seed).integers(2**31)))
+    assert np.array_equal(np.stack(plain.actions), SPACE.sample(30, generator).numpy()), "draw for draw as before"
+    assert {float(a[4]) for a in held.actions} == {1.0}, "the item stays held"
+    assert np.array_equal(np.stack(held.actions)[:, :4], np.stack(plain.actions)[:, :4]), "only the gripper changes"
+    spec = SimpleNamespace(mpc={"gripper_keep": 0.97})
+    assert random_keep(spec, None) == 0.97 and random_keep(spec, {"gripper_keep": 0.5}) == 0.5
+    assert random_keep(SimpleNamespace(mpc={}), None) == 0.0 and random_keep(None, None) == 0.0
+
+
 def test_per_camera_encoder_reads_each_camera_through_one_trunk() -> None:
     """encoder: per-camera: one conv trunk per camera image, features concatenated; stacked stays the default."""
     assert LearnerConfig().encoder == "stacked"
