@@ -24,6 +24,9 @@
 #   ember-tamp calibrate --weights weights/ember.safetensors     # weights/ember.calibration.json
 # open-right-drawer was later retrained with ten times the updates per trajectory and grafted
 # into those weights: configs/ember-cpu-j200.yaml says how (docs/results.md, "A thirteenth session").
+# Outside this file, skills/place-in-left-drawer.yaml sets `mpc: {gripper_keep: 0.97}` since
+# "A sixteenth session"; its shipped networks were trained before it did, so a retraining with
+# this file and today's skills/ trains that skill with the persistent gripper (not measured).
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

@@ -1,4 +1,4 @@
-# place-in-cabinet: stages and examples (see docs/sim.md)
+# place-in-cabinet: stages, examples (see docs/sim.md) and its MPC setting
 name: place-in-cabinet
 action: place-in-cabinet
 description: Put the object in the gripper into the open cabinet.
@@ -14,3 +14,5 @@ stages:
   when:
   - holds (at ? cabinet)
   - not (grasped robot)
+mpc:
+  gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
