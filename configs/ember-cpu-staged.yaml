@@ -24,9 +24,16 @@
 #   ember-tamp calibrate --weights weights/ember.safetensors     # weights/ember.calibration.json
 # open-right-drawer was later retrained with ten times the updates per trajectory and grafted
 # into those weights: configs/ember-cpu-j200.yaml says how (docs/results.md, "A thirteenth session").
-# Outside this file, skills/place-in-left-drawer.yaml sets `mpc: {gripper_keep: 0.97}` since
-# "A sixteenth session"; its shipped networks were trained before it did, so a retraining with
-# this file and today's skills/ trains that skill with the persistent gripper (not measured).
+# Since "A sixteenth session" three place skills' YAML set a persistent gripper (`mpc:
+# gripper_keep`), which applies in training and at test: place-in-left-drawer 0.97 (its shipped
+# networks were trained before it did; this file with today's skills/ trains it with the
+# setting, and that run gave 11/20 on validation against the shipped networks' 16), and
+# place-in-cabinet 0.97 and place-in-right-drawer 0.9, each retrained with its setting on the
+# shipped pretraining and grafted:
+#   ember-tamp examples --skill NAME --count 100
+#   ember-tamp train --skill NAME --config configs/ember-cpu-staged.yaml --run runs/s17/NAME \
+#       --pretrained-from weights/ember.safetensors
+#   ember-tamp export --run weights/ember.safetensors --skills-from runs/s17/NAME:NAME --out W
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

@@ -1,4 +1,4 @@
-# place-in-right-drawer: stages and examples (see docs/sim.md)
+# place-in-right-drawer: stages, examples (see docs/sim.md) and its MPC setting
 name: place-in-right-drawer
 action: place-in-right-drawer
 description: Put the object in the gripper into the open right drawer.
@@ -14,3 +14,5 @@ stages:
   when:
   - holds (at ? right-drawer)
   - not (grasped robot)
+mpc:
+  gripper_keep: 0.9  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
