@@ -313,6 +313,41 @@ def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Pa
     assert len(forgotten) == result.skills_executed, "every skill's saved physics state is freed"
 
 
+class Listener(Quitter):
+    """A quitter that records what the executive tells it before each skill."""
+
+    name = "listener"
+
+    def __init__(self) -> None:
+        self.events: list[tuple[str, float | None]] = []
+
+    def robot_gripper(self, command: float) -> None:
+        self.events.append(("told", command))
+
+    def begin(self, step: Step, spec: object, scene: object) -> None:
+        self.events.append(("begin", None))
+
+
+def test_the_executive_tells_each_skill_the_robots_gripper_command(tiny_weights: Path, tmp_path: Path) -> None:
+    """Before every skill the executor hears the robot's last gripper command; a learned one starts from it."""
+    goal = tmp_path / "open-cabinet.pddl"
+    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
+    listener = Listener()
+    with DeskScene() as scene:
+        samplers.sample_init(scene, PlanningService(DOMAIN, goal).problem.init, {}, np.random.default_rng(0), "test")
+        scene.gripper = 1.0  # shut, as after a grasp
+        Executive(scene, PlanningService(DOMAIN, goal), SKILLS, listener, grounding="truth").run()
+    assert listener.events[:2] == [("told", 1.0), ("begin", None)]
+    assert [kind for kind, _ in listener.events] == ["told", "begin"] * (len(listener.events) // 2)
+    learned = LearnedExecutor(tiny_weights, SPEC.sha256)
+    step = Step("place-in-left-drawer", ("robot", "o1"))
+    learned.robot_gripper(1.0)
+    learned.begin(step, SKILLS["place-in-left-drawer"], None)
+    assert learned._policy.grip == 1.0, "the policy continues from the robot's command"
+    learned.begin(step, SKILLS["place-in-left-drawer"], None)
+    assert learned._policy.grip is None, "told afresh before each skill, never a stale command"
+
+
 def test_run_learned_calls_on_step_after_every_step(tiny_weights: Path) -> None:
     from ember_tamp.evaluation import run_learned
 

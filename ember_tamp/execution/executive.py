@@ -187,6 +187,7 @@ class Executive:
                 if (a := prelude.act(self.scene.render())) is None:
                     break
                 self._act(a, f"{spec.prelude} (scripted)", None)
+        self.executor.robot_gripper(self.scene.gripper)  # the robot's own last command, not the world
         self.executor.begin(step, spec, self.scene if self.executor.privileged else None)
         why = "ran out of its step budget"
         while used < budget:

@@ -46,6 +46,15 @@ class Executor(ABC):
         """Whether the executor's own success detection fired (learned: the last stage's classifier)."""
         return False
 
+    def robot_gripper(self, command: float) -> None:
+        """The gripper command the robot last executed, told before ``begin``.
+
+        That is the robot's own actuator state (the command it last sent, which a real arm
+        reports too), not an observation of the world, so unprivileged executors may have it.
+        Ignored unless an executor needs it.
+        """
+        return None
+
 
 class OracleExecutor(Executor):
     """The privileged oracle controllers of ``sim/oracle.py``: a reference, never a learned skill."""
@@ -81,6 +90,10 @@ class LearnedExecutor(Executor):
         self.space = ActionSpace()
         self.seed = seed
         self._policy: Any = None
+        self._grip: float | None = None
+
+    def robot_gripper(self, command: float) -> None:
+        self._grip = float(command)  # where mpc.gripper_keep continues from (EmberPolicy's grip)
 
     def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
         from ember_tamp.learning.policy import EmberPolicy
@@ -101,8 +114,9 @@ class LearnedExecutor(Executor):
             skill_config(spec, self.cfg),
             self.space,
             seed=self.seed,
-            grip=None if scene is None else scene.gripper,  # the robot's own last command
+            grip=self._grip,
         )
+        self._grip = None  # told afresh before each skill
         self.seed += 1
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:
