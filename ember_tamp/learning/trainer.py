@@ -410,7 +410,7 @@ class Trainer:
 
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
         cfg = skill_config(spec, self.cfg)
-        if random_actions:  # the pretraining's data: every gripper command drawn anew
+        if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
         policy = EmberPolicy(
             self.model,
