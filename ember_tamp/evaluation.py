@@ -91,12 +91,6 @@ def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -
         scene.step(a)
 
 
-def random_keep(spec: Any, mpc: dict[str, Any] | None) -> float:
-    """The gripper persistence ``random`` samples with for a skill: its own ``mpc.gripper_keep``, then ``mpc``'s."""
-    settings = {**(spec.mpc if spec is not None else {}), **(mpc or {})}
-    return float(settings.get("gripper_keep", 0.0))
-
-
 def start_action(row: str) -> str:
     """The action whose start a Table 1 row sets (``grasp-from-desk/clutter``: ``grasp-from-desk``)."""
     return row.split("/")[0]
@@ -151,6 +145,12 @@ def evaluate_skills(
     if skill is not None and executor in REFERENCES:
         raise BadInput(Problem(f"{executor} runs the rows' own starts; --skill needs a learned executor"))
     judged = skills[skill].action if skills is not None and skill is not None else None  # else the row's own
+    keeps: dict[str, float] = {}  # random: each skill's own gripper_keep, as its MPC samples
+    if executor == "random" and skills is not None:
+        from ember_tamp.learning.config import LearnerConfig
+        from ember_tamp.learning.trainer import skill_config
+
+        keeps = {name: skill_config(sp, LearnerConfig(), mpc).mpc.gripper_keep for name, sp in skills.items()}
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
     with DeskScene(cameras=cameras) as scene:
@@ -171,8 +171,7 @@ def evaluate_skills(
                 if executor == "oracle":
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 elif executor == "random":
-                    spec = skills.get(skill or start.action) if skills is not None else None
-                    run_random(scene, max_steps, [seed, index, i], random_keep(spec, mpc))
+                    run_random(scene, max_steps, [seed, index, i], keeps.get(skill or start.action, 0.0))
                 else:
                     assert skills is not None
                     run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)
@@ -210,9 +209,7 @@ def run_learned(
     from ember_tamp.learning.policy import EmberPolicy
     from ember_tamp.learning.trainer import skill_config, skill_stages
 
-    cfg = skill_config(spec, model.cfg.model_copy(update={"method": method}))
-    if mpc:
-        cfg = cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=mpc)})
+    cfg = skill_config(spec, model.cfg.model_copy(update={"method": method}), mpc)
     stages = skill_stages(spec, cfg)
     missing = [s for s in stages if s not in model.stages]
     if missing:

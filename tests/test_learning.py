@@ -891,9 +891,8 @@ def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
 
 def test_random_reference_samples_the_gripper_as_the_skills_mpc_does() -> None:
     """`random` with a skill's gripper_keep continues from the robot's command; keep 0 is ActionSpace.sample."""
-    from types import SimpleNamespace
-
-    from ember_tamp.evaluation import random_keep, run_random
+    from ember_tamp.evaluation import run_random
+    from ember_tamp.learning.trainer import skill_config
 
     class Recorder:
         def __init__(self, gripper: float) -> None:
@@ -910,9 +909,12 @@ def test_random_reference_samples_the_gripper_as_the_skills_mpc_does() -> None:
     assert np.array_equal(np.stack(plain.actions), SPACE.sample(30, generator).numpy()), "draw for draw as before"
     assert {float(a[4]) for a in held.actions} == {1.0}, "the item stays held"
     assert np.array_equal(np.stack(held.actions)[:, :4], np.stack(plain.actions)[:, :4]), "only the gripper changes"
-    spec = SimpleNamespace(mpc={"gripper_keep": 0.97})
-    assert random_keep(spec, None) == 0.97 and random_keep(spec, {"gripper_keep": 0.5}) == 0.5
-    assert random_keep(SimpleNamespace(mpc={}), None) == 0.0 and random_keep(None, None) == 0.0
+    # What `random` keeps with for a skill: its own gripper_keep, a command line's over it, else 0.
+    plain_spec = find_skill("grasp-from-desk").model_copy(update={"mpc": {}})
+    spec = plain_spec.model_copy(update={"mpc": {"gripper_keep": 0.97}})
+    keep = lambda sp, mpc: skill_config(sp, LearnerConfig(), mpc).mpc.gripper_keep  # noqa: E731
+    assert keep(spec, None) == 0.97 and keep(spec, {"gripper_keep": 0.5}) == 0.5
+    assert keep(plain_spec, None) == 0.0 and keep(plain_spec, {"gripper_keep": 0.5}) == 0.5
 
 
 def test_per_camera_encoder_reads_each_camera_through_one_trunk() -> None:
@@ -960,6 +962,8 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     tuned = spec.model_copy(update={"mpc": {"gripper_keep": 0.7, "m0": 9}})
     got = skill_config(tuned, TINY)
     assert (got.mpc.gripper_keep, got.mpc.m0, got.mpc.m1) == (0.7, 9, TINY.mpc.m1)
+    over = skill_config(tuned, TINY, {"m0": 4, "fast": True})
+    assert (over.mpc.gripper_keep, over.mpc.m0, over.mpc.fast) == (0.7, 4, True), "the command line's come last"
     text = spec.path.read_text() if spec.path else ""
     for bad, said in [
         ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),

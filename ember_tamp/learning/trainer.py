@@ -49,11 +49,15 @@ def skill_stages(spec: SkillSpec, cfg: LearnerConfig) -> list[str]:
     return [f"{spec.name}/{n}" for n in names]
 
 
-def skill_config(spec: SkillSpec, cfg: LearnerConfig) -> LearnerConfig:
-    """The run's configuration with the skill's own MPC settings (``skills/<name>.yaml``'s ``mpc``) over it."""
-    if not spec.mpc:
+def skill_config(spec: SkillSpec, cfg: LearnerConfig, mpc: dict[str, Any] | None = None) -> LearnerConfig:
+    """The run's configuration with the skill's own MPC settings over it, then ``mpc``'s.
+
+    The skill's are ``skills/<name>.yaml``'s ``mpc``; ``mpc`` is a command line's ``--mpc``.
+    """
+    update = {**spec.mpc, **(mpc or {})}
+    if not update:
         return cfg
-    return cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=spec.mpc)})
+    return cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=update)})
 
 
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
