@@ -153,18 +153,20 @@ def evaluate_skills(
         keeps = {name: skill_config(sp, LearnerConfig(), mpc).mpc.gripper_keep for name, sp in skills.items()}
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
-    with DeskScene(cameras=cameras) as scene:
-        for row in rows:
-            index = samplers.SKILL_ROWS.index(row)
-            key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
-            wins = 0
-            for i in range(trials):
-                recorded = log.get(key, i) if log is not None else None
-                if recorded is not None:
-                    wins += bool(recorded["success"])
-                    if progress is not None:
-                        progress(key, i + 1, wins)
-                    continue
+    for row in rows:
+        index = samplers.SKILL_ROWS.index(row)
+        key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
+        wins = 0
+        for i in range(trials):
+            recorded = log.get(key, i) if log is not None else None
+            if recorded is not None:
+                wins += bool(recorded["success"])
+                if progress is not None:
+                    progress(key, i + 1, wins)
+                continue
+            # Every trial in a world of its own (0.1 s to build), so its outcome depends on its
+            # seed alone, not on the rows or trials run before it in this process.
+            with DeskScene(cameras=cameras) as scene:
                 rng = np.random.default_rng([seed, index, i])
                 start = samplers.sample_skill(scene, row, rng, split)
                 assert start.action is not None
@@ -176,12 +178,12 @@ def evaluate_skills(
                     assert skills is not None
                     run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)
                 success = judge_skill(domain, judged or start.action, start.targets, scene)
-                wins += success
-                if log is not None:
-                    log.put(key, i, {"success": success})
-                if progress is not None:
-                    progress(key, i + 1, wins)
-            results[key] = {"successes": wins, "trials": trials}
+            wins += success
+            if log is not None:
+                log.put(key, i, {"success": success})
+            if progress is not None:
+                progress(key, i + 1, wins)
+        results[key] = {"successes": wins, "trials": trials}
     return results
 
 

@@ -358,3 +358,24 @@ def test_run_learned_calls_on_step_after_every_step(tiny_weights: Path) -> None:
         first = run_learned(scene, model, SKILLS["close-right-drawer"], "ember", 3, [0], {"fast": True},
                             stop_when_believed=False, on_step=seen.append)  # fmt: skip
     assert seen == [1, 2, 3] and (first is None or 0 <= first < 3)
+
+
+def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each evaluation trial runs in a world of its own: a row run after others ends as it does alone."""
+    import ember_tamp.evaluation as evaluation
+
+    ends: dict[str, list[tuple[float, ...]]] = {}
+    judge = evaluation.judge_skill
+
+    def recording(domain, action, targets, scene):  # type: ignore[no-untyped-def]
+        poses = (scene.pose(it.body)[0] for it in scene.items.values())
+        ends.setdefault(action, []).append(tuple(float(x) for pose in poses for x in pose))
+        return judge(domain, action, targets, scene)
+
+    monkeypatch.setattr(evaluation, "judge_skill", recording)
+    row = "place-in-right-drawer"
+    run = dict(executor="random", skills=SKILLS)  # random samples the row's kept gripper (its YAML's gripper_keep)
+    evaluation.evaluate_skills(SPEC, [row], 1, "test", 23, **run)  # type: ignore[arg-type]
+    alone = ends.pop(row)
+    evaluation.evaluate_skills(SPEC, ["open-left-drawer", row], 1, "test", 23, **run)  # type: ignore[arg-type]
+    assert ends[row] == alone, "the same seed ends in the same state, bit for bit, whatever ran before"

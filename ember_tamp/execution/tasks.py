@@ -54,16 +54,18 @@ def evaluate_tasks(
     learned = executor in LEARNED_METHODS
     results: dict[str, dict[str, Any]] = {}
     cameras = grounder.cameras if learned else None
-    with DeskScene(cameras=cameras) as scene:
-        for goal in goals:
-            g = zlib.crc32(goal.stem.encode())
-            service = PlanningService(domain, goal)
-            types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
-            row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
-            key = f"{goal.stem}@{hashlib.sha256(goal.read_bytes()).hexdigest()[:16]}"
-            for i in range(trials):
-                trial = log.get(key, i) if log is not None else None
-                if trial is None:
+    for goal in goals:
+        g = zlib.crc32(goal.stem.encode())
+        service = PlanningService(domain, goal)
+        types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+        row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
+        key = f"{goal.stem}@{hashlib.sha256(goal.read_bytes()).hexdigest()[:16]}"
+        for i in range(trials):
+            trial = log.get(key, i) if log is not None else None
+            if trial is None:
+                # Every trial in a world of its own (0.1 s to build): its outcome depends on its
+                # seed alone, not on the goals or trials run before it in this process.
+                with DeskScene(cameras=cameras) as scene:
                     samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
                     executive = Executive(
                         scene,
@@ -76,20 +78,20 @@ def evaluate_tasks(
                         seed=seed + i,
                     )
                     result = executive.run()
-                    trial = {
-                        "success": result.success,
-                        "believed": result.believed_success,
-                        "steps": result.steps,
-                        "events": result.events,  # why it ended early: the planner's last word, a drawer left ajar
-                    }
-                    if log is not None:
-                        log.put(key, i, trial)
-                row["successes"] += int(trial["success"])
-                row["believed"] += int(trial["believed"])
-                row["steps"].append(trial["steps"])
-                if progress is not None:
-                    progress(goal.stem, i + 1, row["successes"])
-            results[goal.stem] = row
+                trial = {
+                    "success": result.success,
+                    "believed": result.believed_success,
+                    "steps": result.steps,
+                    "events": result.events,  # why it ended early: the planner's last word, a drawer left ajar
+                }
+                if log is not None:
+                    log.put(key, i, trial)
+            row["successes"] += int(trial["success"])
+            row["believed"] += int(trial["believed"])
+            row["steps"].append(trial["steps"])
+            if progress is not None:
+                progress(goal.stem, i + 1, row["successes"])
+        results[goal.stem] = row
     return results
 
 

@@ -384,11 +384,17 @@ class Trainer:
 
     # -- collection -----------------------------------------------------------------------------
 
-    def scene(self) -> Any:
-        if self._scene is None:
-            from sim.scene import DeskScene
+    def fresh_scene(self) -> Any:
+        """A world of its own for each trajectory (0.1 s to build).
 
-            self._scene = DeskScene(cameras=self.cfg.cameras)
+        What a trajectory collects then depends on its seeds alone: a resumed run collects what
+        an unbroken one would have.
+        """
+        from sim.scene import DeskScene
+
+        if self._scene is not None:
+            self._scene.close()
+        self._scene = DeskScene(cameras=self.cfg.cameras)
         return self._scene
 
     def _collect(
@@ -400,7 +406,7 @@ class Trainer:
         """
         from sim import samplers, truth
 
-        scene = self.scene()
+        scene = self.fresh_scene()
         row = spec.rows[index % len(spec.rows)]
         start = samplers.sample_skill(
             scene,
