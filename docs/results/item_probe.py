@@ -9,8 +9,10 @@ drift down, the hand open; the four cameras' frame, its latent z (the shipped en
 the simulator's truth of the item's and the hand's x, y (privileged: a measurement, never an
 input of a skill) are saved to OUT.npz. Probes fitted on the first three quarters, read on the
 last: ridge regression and an MLP on z, and ridge regression on the pixels (every other pixel),
-beside predicting the training mean; mean horizontal error in cm. (`cnn_probe.py` fits a CNN to
-the same frames; `vae_pilot.py` refits the VAE and probes it the same way.)
+beside predicting the training mean; mean horizontal error in cm; and the item's offset from the
+hand on the frames with the hand within 10 cm of it. An OUT.npz that exists is read, not
+collected again. (`cnn_probe.py` fits a CNN to the same frames; `vae_pilot.py` refits the VAE
+and probes it the same way.)
 """
 
 from __future__ import annotations
@@ -74,6 +76,10 @@ def mean_error(y: np.ndarray, cut: int) -> float:
 
 def main(weights: Path, row: str, n: int, out: Path) -> None:
     torch.set_num_threads(1)
+    if out.exists():
+        d = np.load(out)
+        report(row, d["obs"], d["z"], d["item"], d["ee"])
+        return
     model = checkpoint.load(weights)[0]
     rng = np.random.default_rng(5)
     obs, z, item, hand = [], [], [], []
@@ -92,6 +98,11 @@ def main(weights: Path, row: str, n: int, out: Path) -> None:
             hand.append(scene.ee_pose()[0][:2])
     o_, z_, item_, hand_ = np.asarray(obs), np.asarray(z), np.asarray(item), np.asarray(hand)
     np.savez(out, obs=o_, z=z_, item=item_, ee=hand_)
+    report(row, o_, z_, item_, hand_)
+
+
+def report(row: str, o_: np.ndarray, z_: np.ndarray, item_: np.ndarray, hand_: np.ndarray) -> None:
+    n = len(z_)
     cut = n * 3 // 4
     pixels = o_[..., ::2, ::2, :].reshape(n, -1).astype(np.float32) / 255.0
     print(f"{row}: {n} frames, {n - cut} held out; z has {z_.shape[1]} dimensions")
@@ -105,6 +116,16 @@ def main(weights: Path, row: str, n: int, out: Path) -> None:
                 else ""
             )
         )
+
+    offset = item_ - hand_
+    near = np.flatnonzero(np.linalg.norm(offset, axis=1) < 0.10)
+    train, test = near[near < cut], near[near >= cut]
+    rows = np.concatenate([train, test])
+    print(
+        f"item - hand offset, hand within 10 cm ({len(train)} training, {len(test)} held-out frames): "
+        f"predict the mean {mean_error(offset[rows], len(train)):.1f} cm; ridge on z "
+        f"{ridge_error(z_[rows], offset[rows], len(train), (0.1, 1, 10, 100)):.1f}"
+    )
 
 
 if __name__ == "__main__":

@@ -387,8 +387,8 @@ class Trainer:
     def fresh_scene(self) -> Any:
         """A world of its own for each trajectory (0.1 s to build).
 
-        What a trajectory collects then depends on its seeds alone: a resumed run collects what
-        an unbroken one would have.
+        No physics state carries over from the trajectories before it (as in `eval skills`,
+        where a trial's outcome then depends on its seed alone).
         """
         from sim.scene import DeskScene
 
