@@ -374,8 +374,8 @@ def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pyt
 
     monkeypatch.setattr(evaluation, "judge_skill", recording)
     row = "place-in-right-drawer"
-    run = dict(executor="random", skills=SKILLS)  # random samples the row's kept gripper (its YAML's gripper_keep)
-    evaluation.evaluate_skills(SPEC, [row], 1, "test", 23, **run)  # type: ignore[arg-type]
+    # random samples the row's kept gripper (its YAML's gripper_keep), which showed the carry-over
+    evaluation.evaluate_skills(SPEC, [row], 1, "test", 23, executor="random", skills=SKILLS)
     alone = ends.pop(row)
-    evaluation.evaluate_skills(SPEC, ["open-left-drawer", row], 1, "test", 23, **run)  # type: ignore[arg-type]
+    evaluation.evaluate_skills(SPEC, ["open-left-drawer", row], 1, "test", 23, executor="random", skills=SKILLS)
     assert ends[row] == alone, "the same seed ends in the same state, bit for bit, whatever ran before"

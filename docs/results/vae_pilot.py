@@ -107,4 +107,6 @@ def main(
 
 if __name__ == "__main__":
     a = sys.argv[1:]
-    main(Path(a[0]), a[1], int(a[2]), float(a[3]), float(a[4]), a[5], *(a[6:8] + ["-", "conv"][len(a[6:8]) :]))
+    init = a[6] if len(a) > 6 else "-"
+    decoder = a[7] if len(a) > 7 else "conv"
+    main(Path(a[0]), a[1], int(a[2]), float(a[3]), float(a[4]), a[5], init, decoder)

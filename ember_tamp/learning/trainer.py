@@ -384,7 +384,7 @@ class Trainer:
 
     # -- collection -----------------------------------------------------------------------------
 
-    def fresh_scene(self) -> Any:
+    def _fresh_scene(self) -> Any:
         """A world of its own for each trajectory (0.1 s to build).
 
         No physics state carries over from the trajectories before it (as in `eval skills`,
@@ -406,7 +406,7 @@ class Trainer:
         """
         from sim import samplers, truth
 
-        scene = self.fresh_scene()
+        scene = self._fresh_scene()
         row = spec.rows[index % len(spec.rows)]
         start = samplers.sample_skill(
             scene,
