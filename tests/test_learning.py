@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import torch
 from catalog import DOMAIN
+from safetensors.torch import load_file
 
 from ember_tamp.errors import BadInput
 from ember_tamp.learning import checkpoint, losses
@@ -242,6 +243,33 @@ def test_algorithm_1_end_to_end_and_resume(tmp_path: Path) -> None:
     assert set(meta["stages"]) == {"close-right-drawer/closed"}
     lines = (run / "metrics.jsonl").read_text().splitlines()
     assert {"classifier_rate", "true_rate", "vae", "q"} <= set(json.loads(lines[-1]))
+
+
+@pytest.mark.parametrize(
+    "cfg",
+    [TINY, TINY.model_copy(update={"schedule": "frozen-latent", "pretrain_trajectories": 1, "pretrain_updates": 2})],
+    ids=["joint", "frozen-latent"],
+)
+def test_an_interrupted_run_ends_as_an_unbroken_one_would(tmp_path: Path, cfg: LearnerConfig) -> None:
+    """Stopped after its first trajectory and resumed, a run ends with the weights of one never stopped."""
+    spec: Any = _examples(tmp_path, "close-right-drawer")
+    domain = load_domain(DOMAIN)
+    cfg = cfg.model_copy(update={"max_trajectories": 2, "reset_start": 0.5})
+    skills = {spec.name: spec}
+    unbroken = Trainer(cfg, tmp_path / "unbroken", domain, skills)
+    unbroken.train([spec.name])
+    unbroken.close()
+    stopped = Trainer(cfg, tmp_path / "stopped", domain, skills)
+    with pytest.raises(Stop):
+        stopped.train([spec.name], on_event=stop_after_the_first_trajectory)
+    stopped.close()
+    resumed = Trainer(cfg, tmp_path / "stopped", domain, skills)
+    resumed.train([spec.name])
+    resumed.close()
+    a = load_file(tmp_path / "unbroken" / "model.safetensors")
+    b = load_file(tmp_path / "stopped" / "model.safetensors")
+    assert a.keys() == b.keys()
+    assert all(torch.equal(a[k], b[k]) for k in a), [k for k in a if not torch.equal(a[k], b[k])][:5]
 
 
 def test_checkpoint_mismatch_is_refused(tmp_path: Path) -> None:

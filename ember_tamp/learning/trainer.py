@@ -13,7 +13,8 @@ skill's loop trains f_T and that skill's heads on latents only.
 
 D holds only what the learner itself collected, exploration included: no oracle or scripted
 trajectory enters it. Everything is resumable: the run directory holds the dataset, the weights
-(safetensors), the optimiser, the per-skill progress and a JSONL log.
+(safetensors), the optimiser, the random streams, the per-skill progress and a JSONL log; a run
+stopped and resumed ends as an unbroken one would.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from ember_tamp.atomic import write_text
+from ember_tamp.atomic import write_text, write_via
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
@@ -92,6 +93,7 @@ def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
 # What a run's shared model and its random-action data depend on: a run may start from another
 # run's pretraining only when these agree.
 DRAW_STRIDE = 1_000_003  # seeds of draw d: the seed + d · this (draw 0: the seed itself)
+RNG_FILE = "rng.pt"  # the trainer's random streams at the last checkpoint
 
 PRETRAINING_KEYS = (
     "schedule", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "beta", "recon_foreground",
@@ -254,6 +256,8 @@ class Trainer:
             self.opt.add_param_group({"params": self._head_params(stage)})
         if (run / "optimizer.pt").exists() and self.weights.exists():
             self.opt.load_state_dict(torch.load(run / "optimizer.pt", weights_only=True))
+        if (run / RNG_FILE).exists() and self.weights.exists():
+            self._restore_rng(torch.load(run / RNG_FILE, weights_only=True))
         self._examples: dict[str, torch.Tensor] = {}
         self._z_examples: dict[str, torch.Tensor] = {}
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
@@ -622,7 +626,15 @@ class Trainer:
             },
         )
         checkpoint.save_optimizer(self.opt, self.run / "optimizer.pt")
+        streams = {"numpy": self.rng.bit_generator.state, "torch": self.generator.get_state()}
+        write_via(self.run / RNG_FILE, lambda tmp: torch.save({**streams, "global": torch.get_rng_state()}, tmp))
         _write_json(self.run / "progress.json", self.progress)
+
+    def _restore_rng(self, saved: dict[str, Any]) -> None:
+        """The random streams as the last checkpoint left them, so a resumed run goes on as an unbroken one."""
+        self.rng.bit_generator.state = saved["numpy"]
+        self.generator.set_state(saved["torch"])
+        torch.set_rng_state(saved["global"])
 
     def close(self) -> None:
         if self._scene is not None:
