@@ -622,6 +622,66 @@ def test_a_run_can_start_on_exported_weights_shared_model(tmp_path: Path) -> Non
     assert state["_pretrain"]["updates"] == 3 and state["close-right-drawer"]["done"]
 
 
+def test_the_colour_cue_reads_where_a_small_rarely_seen_object_is() -> None:
+    """Grey scenes, a large white block (the arm) and a 3-pixel magenta square (an item), each anywhere."""
+    from ember_tamp.learning.models import ColourCue
+
+    rng = np.random.default_rng(0)
+
+    def frames(n: int) -> tuple[np.ndarray, np.ndarray]:
+        obs = np.full((n, 2, 64, 64, 3), 110, np.uint8)
+        where = rng.integers(4, 58, (n, 2))
+        for i, (y, x) in enumerate(where):
+            by, bx = rng.integers(0, 44, 2)
+            obs[i, :, by : by + 20, bx : bx + 20] = 235
+            obs[i, 0, y : y + 3, x : x + 3] = (220, 30, 200)
+        return obs, where / 63 * 2 - 1
+
+    train, _ = frames(400)
+    cue = ColourCue(cameras=2, image_size=64)
+    cue.fit(train)
+    obs, where = frames(200)
+    f = cue(to_input(obs)).numpy()
+    assert f.shape == (200, cue.dim) and np.isfinite(f).all()
+    a = np.c_[f, np.ones(len(f))]
+    fit, *_ = np.linalg.lstsq(a[:150], where[:150], rcond=None)
+    error = np.abs(a[150:] @ fit - where[150:]).mean()
+    assert error < 0.1 * np.abs(where[150:] - where[:150].mean(0)).mean(), error
+
+
+def test_a_run_with_the_colour_cue_fits_it_on_its_own_data(tmp_path: Path) -> None:
+    """--pretrained-from weights without the cue: f_enc adopted, the cue fitted on the run's D, f_T fitted afresh."""
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    spec, domain, source = _pretrained_source(tmp_path)
+    weights = tmp_path / "shipped.safetensors"
+    checkpoint.save(source.model, weights, domain.sha256, half=True, shipping=True)
+    cfg = FROZEN.model_copy(update={"cue": "rare-colour", "max_trajectories": 1})
+    with pytest.raises(BadInput, match="own latent"):
+        adopt_pretraining(weights, tmp_path / "x", cfg, domain, spec.name)
+    with pytest.raises(ValueError, match="cue needs schedule: frozen-latent"):
+        LearnerConfig(cue="rare-colour")
+    run = tmp_path / "run"
+    adopt_pretraining(weights, run, cfg, domain)
+    trainer = Trainer(cfg, run, domain, {spec.name: spec})
+    assert trainer.model.cue is not None and not trainer.model.cue.is_fitted
+    trainer.train([spec.name])
+    trainer.close()
+    state = json.loads((run / "progress.json").read_text())["_pretrain"]
+    assert state["dynamics_updates"] == cfg.pretrain_updates
+    model, _ = checkpoint.load(run / "model.safetensors", domain.sha256)
+    assert model.cue is not None and model.cue.is_fitted
+    shipped, _ = checkpoint.load(weights)
+    for k, v in model.f_enc.state_dict().items():
+        assert torch.equal(v, shipped.f_enc.state_dict()[k]), k
+    obs = np.array(EpisodeStore(run / "data").obs(0)[:3])
+    z = model.encode(obs)
+    assert z.shape == (3, cfg.z_dim + model.cue.dim)
+    assert torch.equal(z[:, : cfg.z_dim], shipped.encode(obs))
+    policy = EmberPolicy(model, model.stages, cfg, SPACE)
+    assert policy.act(obs[0]).shape == (5,)
+
+
 def test_a_skill_can_train_on_from_exported_weights_heads(tmp_path: Path) -> None:
     """--warm-start: the skill's heads and the f_T its MPC rolled (its own, if grafted) go on; nothing else does."""
     from ember_tamp.learning import checkpoint

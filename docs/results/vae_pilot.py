@@ -2,7 +2,8 @@
 
 Run from the repository root::
 
-    python docs/results/vae_pilot.py RUN FRAMES.npz UPDATES FOREGROUND BETA OUT.pt [INIT.pt] [broadcast]
+    python docs/results/vae_pilot.py RUN FRAMES.npz UPDATES FOREGROUND BETA OUT.pt [INIT.pt] [broadcast] \
+        [--weighting rare]
 
 Refits the shipped f_enc and f_dec (Eq. 1, batches of 64, Adam 3e-4; `losses.vae_loss`, its
 moving pixels weighted 1 + FOREGROUND) on every episode of RUN's D (read-only) and the first
@@ -13,17 +14,21 @@ read on the last), in cm. A diagnostic: the refitted VAE is saved to OUT.pt, nev
 INIT.pt (or `-`) continues from an earlier OUT.pt; `broadcast` replaces f_dec by a spatial
 broadcast decoder (Watters et al. 2019: z tiled over the image with two coordinate channels,
 then stride-1 convolutions), a decoder known to make a VAE keep objects' positions.
+``--weighting rare`` (the eighteenth session) weighs a moving pixel by 1 + FOREGROUND times its
+colour's rarity among the moving pixels of 1 024 frames of the same mix (`keypoint_pilot.rarity`:
+small objects' colours rather than the arm's), instead of 1 + FOREGROUND.
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
 import time
 from pathlib import Path
 
 import numpy as np
 import torch
 from item_probe import mean_error, mlp_error, ridge_error
+from keypoint_pilot import colour_share, rarity
 
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.models import to_input
@@ -49,8 +54,35 @@ class BroadcastDecoder(torch.nn.Module):
         return torch.sigmoid(self.net(torch.cat([tiled, self.coords.expand(b, 2, size, size)], dim=1)))
 
 
+def moving_pixels(x: torch.Tensor) -> torch.Tensor:
+    """(N, C, 3, H, W) -> (N, C, 1, H, W): pixels off the batch's per-pixel median, as `losses.vae_loss` finds them."""
+    return (x - x.median(dim=0, keepdim=True).values).abs().sum(2, keepdim=True) > losses.MOVING
+
+
+def rare_vae_loss(
+    model: torch.nn.Module, x: torch.Tensor, foreground: float, share: torch.Tensor
+) -> dict[str, torch.Tensor]:
+    """`losses.vae_loss` with each moving pixel weighted 1 + foreground · its colour's rarity."""
+    n, c, h, w = x.shape
+    x5 = x.view(n, c // 3, 3, h, w)
+    weight = (1 + foreground * rarity(x5, moving_pixels(x5), share)).expand(-1, -1, 3, -1, -1).reshape(n, c, h, w)
+    mu, logvar = model.f_enc(x)
+    z = mu + torch.randn_like(mu) * (0.5 * logvar).exp()
+    rec = (weight * (model.f_dec(z) - x) ** 2).sum(dim=(1, 2, 3)).mean()
+    kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(dim=1)).mean()
+    return {"recon": rec, "kl": kl}
+
+
 def main(
-    run: Path, frames: str, updates: int, foreground: float, beta: float, out: str, init: str, decoder: str
+    run: Path,
+    frames: str,
+    updates: int,
+    foreground: float,
+    beta: float,
+    out: str,
+    init: str,
+    decoder: str,
+    weighting: str = "moving",
 ) -> None:
     torch.manual_seed(0)
     torch.set_num_threads(1)
@@ -86,12 +118,22 @@ def main(
             f"MLP {mlp_error(z, hand, cut):.1f}"
         )
 
+    share = torch.zeros(512, dtype=torch.float64)
+    if weighting == "rare":
+        for _ in range(16):  # 16 batches of 64 frames of the training mix, each with its own median
+            picks = [index[k] for k in rng.integers(0, len(index), 64)]
+            x = to_input(np.stack([pobs[t] if e < 0 else episodes[e][t] for e, t in picks]))
+            x5 = x.view(64, -1, 3, *x.shape[-2:])
+            share += colour_share(x5, moving_pixels(x5)) / 16
     print(f"at the start ({init if init != '-' else 'the shipped VAE'}): {probe()}", flush=True)
     t0 = time.time()
     for u in range(1, updates + 1):
         picks = [index[k] for k in rng.integers(0, len(index), 64)]
         batch = np.stack([pobs[t] if e < 0 else episodes[e][t] for e, t in picks])
-        terms = losses.vae_loss(model, to_input(batch), foreground)
+        x = to_input(batch)
+        terms = (
+            rare_vae_loss(model, x, foreground, share) if weighting == "rare" else losses.vae_loss(model, x, foreground)
+        )
         loss = terms["recon"] + beta * terms["kl"]
         opt.zero_grad()
         loss.backward()
@@ -106,7 +148,14 @@ def main(
 
 
 if __name__ == "__main__":
-    a = sys.argv[1:]
-    init = a[6] if len(a) > 6 else "-"
-    decoder = a[7] if len(a) > 7 else "conv"
-    main(Path(a[0]), a[1], int(a[2]), float(a[3]), float(a[4]), a[5], init, decoder)
+    ap = argparse.ArgumentParser()
+    for name in ("run", "frames", "updates", "foreground", "beta", "out"):
+        ap.add_argument(name)
+    ap.add_argument("init", nargs="?", default="-")
+    ap.add_argument("decoder", nargs="?", default="conv", choices=("conv", "broadcast"))
+    ap.add_argument("--weighting", choices=("moving", "rare"), default="moving")
+    a = ap.parse_args()
+    main(
+        Path(a.run), a.frames, int(a.updates), float(a.foreground), float(a.beta), a.out, a.init, a.decoder,
+        a.weighting,
+    )  # fmt: skip

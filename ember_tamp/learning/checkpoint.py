@@ -113,7 +113,7 @@ def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
 
 
 #: What the heads' shapes and inputs depend on: a donor of heads must agree on all of it.
-HEAD_KEYS = ("method", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "head_layers")
+HEAD_KEYS = ("method", "cameras", "image_size", "encoder", "z_dim", "cue", "channels", "hidden", "head_layers")
 
 
 def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Path) -> EmberModel:

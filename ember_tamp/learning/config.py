@@ -71,6 +71,11 @@ class LearnerConfig(BaseModel):
         ge=0.0,
         description="extra weight of moving pixels' error in Eq. 1 (ours; losses.vae_loss; 0: the paper's Eq. 1)",
     )
+    cue: Literal["none", "rare-colour"] = Field(
+        "none",
+        description="features appended to z for f_T and the heads: 'rare-colour', where each camera's rarely seen "
+        "colours are among its moving pixels (models.ColourCue; ours, the eighteenth session; docs/learning.md)",
+    )
     # Reinforcement learning.
     gamma: float = Field(0.98, description="paper: 0.98")
     H_train: int = Field(50, description="paper: 50-step training episodes")
@@ -173,6 +178,8 @@ class LearnerConfig(BaseModel):
                 raise ValueError(f"classifier_priors[{stage!r}] = {prior}: a share of D, from 0 up to (not) 1")
         if self.skill_negatives > 0 and self.schedule != "frozen-latent":
             raise ValueError("skill_negatives needs schedule: frozen-latent (the joint schedule draws all of D)")
+        if self.cue != "none" and self.schedule != "frozen-latent":
+            raise ValueError("cue needs schedule: frozen-latent (it is fitted on the pretraining's random-action data)")
         if self.head_data != "all" and self.schedule != "frozen-latent":
             raise ValueError("head_data: skill needs schedule: frozen-latent (the joint schedule draws all of D)")
         if self.method not in METHODS:

@@ -52,9 +52,10 @@ def vae_dynamics_loss(
 
     """
     b, l1 = obs.shape[:2]
-    vae = vae_loss(model, to_input(obs.reshape(b * l1, *obs.shape[2:])), foreground)
+    x = to_input(obs.reshape(b * l1, *obs.shape[2:]))
+    vae = vae_loss(model, x, foreground)
     rec, kl = vae["recon"], vae["kl"]
-    mu = vae["mu"].view(b, l1, -1)
+    mu = model.with_cue(vae["mu"], x).view(b, l1, -1)  # the latent f_T rolls (z, and the cue when there is one)
     predicted = model.f_T.rollout(mu[:, 0], actions)  # f_T(z_t, a_{t:t+l-1}), l = 1..L
     dyn = (predicted - mu[:, 1:].detach()).pow(2).sum(dim=-1).mean()
     return {

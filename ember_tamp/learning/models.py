@@ -199,6 +199,89 @@ class PixelHead(nn.Module):
         return self.net(feature).squeeze(-1)
 
 
+class ColourCue(nn.Module):
+    """Where each camera's rarely seen colours are: features appended to z (``cue: rare-colour``; ours).
+
+    Eq. 1's latent does not keep where a 5-15 pixel item is (docs/results.md, "A seventeenth
+    session"), though the pixels do. This reads it back with no learning and no label. Fitted
+    once on frames of the robot's own data (``fit``), it holds each camera's mean image and the
+    share of each of 512 colour bins among the pixels that differ from it (by 0.1 in a channel:
+    the moving pixels, mostly the arm's). A frame's moving pixels are then weighted by their
+    colour's rarity (1/sqrt of its share, over its mean on the fitting frames, clipped at 30),
+    so that an item's colours outweigh the arm's, and each camera contributes the weighted
+    centroid (x, y in [-1, 1]) and log mass of the weights raised to the powers 1, 2 and 4:
+    ``dim`` = 9 per camera, standardised over the fitting frames.
+    """
+
+    POWERS = (1, 2, 4)
+    BINS = 8  # per colour channel
+    MOVING = 0.1
+    CLIP = 30.0
+    background: torch.Tensor
+    share: torch.Tensor
+    norm: torch.Tensor
+    mean: torch.Tensor
+    std: torch.Tensor
+    fitted: torch.Tensor
+    grid: torch.Tensor
+
+    def __init__(self, cameras: int, image_size: int) -> None:
+        super().__init__()
+        self.cameras, self.dim = cameras, 3 * len(self.POWERS) * cameras
+        self.register_buffer("background", torch.zeros(cameras, 3, image_size, image_size))
+        self.register_buffer("share", torch.zeros(self.BINS**3))
+        self.register_buffer("norm", torch.ones(()))  # the mean rarity of the fitting frames' moving pixels
+        self.register_buffer("mean", torch.zeros(self.dim))
+        self.register_buffer("std", torch.ones(self.dim))
+        self.register_buffer("fitted", torch.zeros(()))
+        self.register_buffer("grid", torch.linspace(-1, 1, image_size))
+
+    @property
+    def is_fitted(self) -> bool:
+        return bool(self.fitted)
+
+    def _codes(self, x: torch.Tensor) -> torch.Tensor:
+        q = (x * (self.BINS - 1e-3)).long()
+        return (q[:, :, 0] * self.BINS + q[:, :, 1]) * self.BINS + q[:, :, 2]  # (B, C, H, W)
+
+    def _moving(self, x: torch.Tensor) -> torch.Tensor:
+        return (x - self.background).abs().amax(2) > self.MOVING
+
+    def _raw(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, C, 3, H, W) floats to the unstandardised features (B, dim)."""
+        moving = self._moving(x)
+        rare = ((self.share[self._codes(x)] + 1e-4).rsqrt() * moving / self.norm).clamp(max=self.CLIP)
+        out = []
+        for p in self.POWERS:
+            m = rare**p
+            mass = m.sum((2, 3)) + 1e-6
+            out += [(m * self.grid).sum((2, 3)) / mass, (m * self.grid[:, None]).sum((2, 3)) / mass, mass.log()]
+        return torch.cat(out, dim=1)
+
+    @torch.no_grad()
+    def fit(self, obs: torch.Tensor | np.ndarray) -> None:
+        """The background, colour shares and feature scaling from uint8 frames (N, n_cameras, H, W, 3)."""
+        x = self._split(to_input(obs))
+        self.background.copy_(x.mean(0))
+        moving = self._moving(x)
+        counts = torch.bincount(self._codes(x)[moving], minlength=self.BINS**3).float()
+        self.share.copy_(counts / counts.sum().clamp(min=1))
+        if moving.any():
+            self.norm.copy_((self.share[self._codes(x)[moving]] + 1e-4).rsqrt().mean())
+        raw = torch.cat([self._raw(x[i : i + 256]) for i in range(0, len(x), 256)])
+        self.mean.copy_(raw.mean(0))
+        self.std.copy_(raw.std(0).clamp(min=1e-3) if len(raw) > 1 else torch.ones(self.dim))
+        self.fitted.fill_(1.0)
+
+    def _split(self, x: torch.Tensor) -> torch.Tensor:
+        b, c, h, w = x.shape
+        return x.view(b, c // 3, 3, h, w)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        """Float images (B, 3·n_cameras, H, W) to the standardised features (B, dim)."""
+        return (self._raw(self._split(x)) - self.mean) / self.std
+
+
 #: The ModuleDicts that hold one head per stage.
 HEAD_PARTS = ("f_R", "f_Q", "f_Q_target", "f_V")
 
@@ -222,7 +305,10 @@ class EmberModel(nn.Module):
         views = len(cfg.cameras) if cfg.encoder == "per-camera" else 1
         self.f_enc = Encoder(channels, cfg.channels, cfg.z_dim, cfg.image_size, views)
         self.f_dec = Decoder(channels, cfg.channels, cfg.z_dim, cfg.image_size)
-        self.f_T = Dynamics(cfg.z_dim, cfg.hidden)
+        #: ``cue: rare-colour``: features appended to z wherever f_T and the heads read the latent.
+        self.cue = ColourCue(len(cfg.cameras), cfg.image_size) if cfg.cue == "rare-colour" else None
+        self.latent_dim = cfg.z_dim + (self.cue.dim if self.cue is not None else 0)
+        self.f_T = Dynamics(self.latent_dim, cfg.hidden)
         #: Per skill, the f_T a grafted skill trained beside (``checkpoint.graft``); a skill not
         #: here plans with the shared f_T. Training never fills it.
         self.f_T_own = nn.ModuleDict()
@@ -250,10 +336,10 @@ class EmberModel(nn.Module):
             self.f_R[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=False)
             self.f_Q[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=True)
         else:
-            self.f_R[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=False)
-            self.f_Q[k] = LatentHead(c.z_dim, c.hidden, c.head_layers, with_action=True)
+            self.f_R[k] = LatentHead(self.latent_dim, c.hidden, c.head_layers, with_action=False)
+            self.f_Q[k] = LatentHead(self.latent_dim, c.hidden, c.head_layers, with_action=True)
         self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
-        self.f_V[k] = LatentHead(c.z_dim, c.hidden, 3, with_action=False)
+        self.f_V[k] = LatentHead(self.latent_dim, c.hidden, 3, with_action=False)
 
     def dynamics(self, stage: str) -> Dynamics:
         """The f_T that MPC rolls for a stage ``"<skill>/<stage>"``: the skill's own, else the shared one."""
@@ -294,14 +380,23 @@ class EmberModel(nn.Module):
 
     @torch.no_grad()
     def encode(self, obs: torch.Tensor | np.ndarray) -> torch.Tensor:
-        """z_t: the posterior mean of f_enc for uint8 observations (B, n_cameras, H, W, 3).
+        """z_t: the posterior mean of f_enc for uint8 observations (B, n_cameras, H, W, 3), the cue appended.
 
         For ``ember-no-vae`` there is no latent: the scaled pixels themselves are returned.
         """
+        x = to_input(obs)
         if self.pixels:
-            return to_input(obs)
-        mu, _ = self.f_enc(to_input(obs))
-        return mu
+            return x
+        mu, _ = self.f_enc(x)
+        return self.with_cue(mu, x)
+
+    def with_cue(self, mu: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+        """The latent f_T and the heads read: f_enc's mean of float images x, and the cue of x when there is one."""
+        if self.cue is None:
+            return mu
+        if not self.cue.is_fitted:
+            raise RuntimeError("the colour cue is read before it was fitted (Trainer._fit_cue)")
+        return torch.cat([mu, self.cue(x).detach()], dim=-1)
 
     @torch.no_grad()
     def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:

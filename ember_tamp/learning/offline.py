@@ -41,7 +41,7 @@ from ember_tamp.skillspec import SkillSpec
 
 CHUNK = 25  # updates between checkpoints
 VAE_CHUNK = 100
-SHAPE_KEYS = ("cameras", "image_size", "z_dim", "channels", "hidden")  # what the source's shared model fixes
+SHAPE_KEYS = ("cameras", "image_size", "z_dim", "cue", "channels", "hidden")  # what the source's shared model fixes
 
 
 class DatasetTrainer(Trainer):

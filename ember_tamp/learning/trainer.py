@@ -94,6 +94,7 @@ def _check_priors(cfg: LearnerConfig, skills: dict[str, SkillSpec]) -> None:
 # run's pretraining only when these agree.
 DRAW_STRIDE = 1_000_003  # seeds of draw d: the seed + d · this (draw 0: the seed itself)
 RNG_FILE = "rng.pt"  # the trainer's random streams at the last checkpoint
+CUE_FRAMES = 2000  # frames of D the colour cue is fitted on
 
 PRETRAINING_KEYS = (
     "schedule", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "beta", "recon_foreground",
@@ -148,7 +149,7 @@ def adopt_pretraining(
             )
         )
     _save_shared_model(src_model, source, run, cfg, domain)
-    _write_json(run / "progress.json", {"_pretrain": pre})
+    _write_json(run / "progress.json", {"_pretrain": _pretrain_state(src_model, cfg, pre)})
     return n
 
 
@@ -159,11 +160,27 @@ def _check_pretraining(src_cfg: LearnerConfig, cfg: LearnerConfig, whose: str) -
 
 
 def _shared_model(src_model: EmberModel, cfg: LearnerConfig) -> EmberModel:
-    """A new run's model: the source's f_enc, f_dec and f_T, fresh heads."""
+    """A new run's model: the source's f_enc, f_dec and f_T, fresh heads.
+
+    A run whose latent differs from the source's (``cue`` on one side only) keeps a fresh f_T,
+    which its pretraining then fits on cached latents (``Trainer._pretrain_dynamics``).
+    """
     model = EmberModel(cfg)
-    for part in ("f_enc", "f_dec", "f_T"):
+    parts = ["f_enc", "f_dec"] + (["f_T"] if _same_latent(src_model, model) else [])
+    for part in parts:
         getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
     return model
+
+
+def _same_latent(a: EmberModel, b: EmberModel) -> bool:
+    return a.cfg.cue == b.cfg.cue
+
+
+def _pretrain_state(src_model: EmberModel, cfg: LearnerConfig, pre: dict[str, Any]) -> dict[str, Any]:
+    """``pre`` with f_T's own pretraining owed when the new run's latent is not the source's."""
+    if src_model.cfg.cue != cfg.cue:
+        return {**pre, "dynamics_updates": 0}
+    return pre
 
 
 def _save_shared_model(src_model: EmberModel, source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> None:
@@ -192,6 +209,9 @@ def _adopt_weights(
     _check_pretraining(LearnerConfig.model_validate(meta["config"]), cfg, "these weights'")
     model = _shared_model(src_model, cfg)
     pre: dict[str, Any] = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
+    pre = _pretrain_state(src_model, cfg, pre)
+    if warm_start is not None and not _same_latent(src_model, model):
+        raise BadInput(Problem(f"--warm-start needs the weights' own latent (their cue: {src_model.cfg.cue})", source))
     if warm_start is not None:
         # graft gives the skill the weights' heads and, as its own, the f_T it rolled; a run trains
         # one shared f_T, so that one becomes the run's.
@@ -294,6 +314,7 @@ class Trainer:
                 state["seconds"] += time.perf_counter() - t0
                 _write_json(self.run / "progress.json", self.progress)
                 emit({"phase": "collect", "skill": spec.name, "trajectory": n + 1, "true": bool(true)})
+        self._fit_cue()
         B, L = cfg.pretrain_batch, cfg.mpc.L
         while state["updates"] < cfg.pretrain_updates:
             t0 = time.perf_counter()
@@ -314,6 +335,41 @@ class Trainer:
             event = {"phase": "pretrain", "updates": state["updates"], "of": cfg.pretrain_updates, **totals}
             self._record(event, emit)
         self._freeze_latent()
+        self._pretrain_dynamics(state, emit)
+
+    def _fit_cue(self) -> None:
+        """``cue: rare-colour``: fit the cue once, on up to CUE_FRAMES frames of D (the random-action episodes)."""
+        cue = self.model.cue
+        if cue is None or cue.is_fitted:
+            return
+        rng = np.random.default_rng([self.cfg.seed, 18])  # its own stream: the run's others draw as without a cue
+        picks = [(e.index, t) for e in self.D.entries for t in range(e.length + 1)]
+        chosen = rng.choice(len(picks), size=min(CUE_FRAMES, len(picks)), replace=False)
+        cue.fit(np.stack([self.D.obs(picks[i][0])[picks[i][1]] for i in sorted(chosen)]))
+        self._checkpoint()
+
+    def _pretrain_dynamics(self, state: dict[str, Any], emit: Callable[[Event], None]) -> None:
+        """f_T alone (Eq. 2 on cached latents of D), when the run began with a fresh one (``_shared_model``)."""
+        cfg = self.cfg
+        if "dynamics_updates" not in state:
+            return
+        usable = [e.index for e in self.D.entries if e.length >= cfg.mpc.L]
+        while state["dynamics_updates"] < cfg.pretrain_updates and usable:
+            t0 = time.perf_counter()
+            chunk = min(100, cfg.pretrain_updates - state["dynamics_updates"])
+            total = 0.0
+            for _ in range(chunk):
+                z, a = self._windows(usable, cfg.pretrain_batch, cfg.mpc.L)
+                dyn = (self.model.f_T.rollout(z[:, 0], a) - z[:, 1:]).pow(2).sum(dim=-1).mean()
+                self.opt.zero_grad(set_to_none=True)
+                dyn.backward()
+                self.opt.step()
+                total += float(dyn.detach()) / chunk
+            state["dynamics_updates"] += chunk
+            state["seconds"] += time.perf_counter() - t0
+            self._checkpoint()
+            event = {"phase": "pretrain-dynamics", "updates": state["dynamics_updates"], "dynamics": total}
+            self._record(event, emit)
 
     def _freeze_latent(self) -> None:
         """The encoder and decoder learn no more: the heads and f_T train on cached latents."""
