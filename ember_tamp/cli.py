@@ -25,6 +25,7 @@ from ember_tamp import paths
 from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvable
 
 if TYPE_CHECKING:  # the learner imports torch: only where a command needs it
+    from ember_tamp.learning.config import LearnerConfig
     from ember_tamp.learning.offline import DatasetTrainer
     from ember_tamp.skillspec import SkillSpec
 
@@ -1230,23 +1231,7 @@ def train(
             tasks: dict[str, Any] = {}
 
             def show(event: dict[str, Any]) -> None:
-                if event.get("phase") == "collect":  # frozen-latent: random-action data first
-                    name = f"random data: {event['skill']}"
-                    if name not in tasks:
-                        tasks[name] = bar.add_task(name, total=cfg.pretrain_trajectories, rates="")
-                    bar.update(tasks[name], completed=event["trajectory"])
-                    return
-                if event.get("phase") == "pretrain":
-                    if "pretrain" not in tasks:
-                        tasks["pretrain"] = bar.add_task("VAE and f_T", total=event["of"], rates="")
-                    rates = f"VAE {event['vae']:.0f}, dynamics {event['dynamics']:.3f}"
-                    bar.update(tasks["pretrain"], completed=event["updates"], rates=rates)
-                    return
-                name = event["skill"]
-                if name not in tasks:
-                    tasks[name] = bar.add_task(name, total=cfg.max_trajectories, rates="")
-                rates = f"classifier {event['classifier_rate']:.0%}, ground truth {event['true_rate']:.0%}"
-                bar.update(tasks[name], completed=event["trajectory"], rates=rates)
+                show_training_event(bar, tasks, cfg, event)
 
             progress = trainer.train(names, on_event=show)
     finally:
@@ -1263,6 +1248,32 @@ def train(
             f"{n}: {s['trajectories']} trajectories, {s['seconds']:.0f} s, "
             f"ground-truth success over the last {cfg.window}: {s['true_success_recent']:.0%}"
         )
+
+
+def show_training_event(bar: Any, tasks: dict[str, Any], cfg: LearnerConfig, event: dict[str, Any]) -> None:
+    """One of the trainer's events on ``train``'s progress bars (a bar per phase and per skill)."""
+    if event.get("phase") == "collect":  # frozen-latent: random-action data first
+        name = f"random data: {event['skill']}"
+        if name not in tasks:
+            tasks[name] = bar.add_task(name, total=cfg.pretrain_trajectories, rates="")
+        bar.update(tasks[name], completed=event["trajectory"])
+        return
+    if event.get("phase") == "pretrain":
+        if "pretrain" not in tasks:
+            tasks["pretrain"] = bar.add_task("VAE and f_T", total=event["of"], rates="")
+        rates = f"VAE {event['vae']:.0f}, dynamics {event['dynamics']:.3f}"
+        bar.update(tasks["pretrain"], completed=event["updates"], rates=rates)
+        return
+    if event.get("phase") == "pretrain-dynamics":  # cue: a fresh f_T on cached latents
+        if "f_T" not in tasks:
+            tasks["f_T"] = bar.add_task("f_T on cached latents", total=event["of"], rates="")
+        bar.update(tasks["f_T"], completed=event["updates"], rates=f"dynamics {event['dynamics']:.3f}")
+        return
+    name = event["skill"]
+    if name not in tasks:
+        tasks[name] = bar.add_task(name, total=cfg.max_trajectories, rates="")
+    rates = f"classifier {event['classifier_rate']:.0%}, ground truth {event['true_rate']:.0%}"
+    bar.update(tasks[name], completed=event["trajectory"], rates=rates)
 
 
 def _fit_on_dataset(trainer: DatasetTrainer, names: list[str], as_json: bool) -> None:

@@ -665,8 +665,18 @@ def test_a_run_with_the_colour_cue_fits_it_on_its_own_data(tmp_path: Path) -> No
     adopt_pretraining(weights, run, cfg, domain)
     trainer = Trainer(cfg, run, domain, {spec.name: spec})
     assert trainer.model.cue is not None and not trainer.model.cue.is_fitted
-    trainer.train([spec.name])
+    events: list[dict[str, Any]] = []
+    trainer.train([spec.name], on_event=events.append)
     trainer.close()
+    from rich.progress import Progress
+
+    from ember_tamp.cli import show_training_event
+
+    with Progress(disable=True) as bar:  # every event `ember-tamp train` is given, shown
+        tasks: dict[str, Any] = {}
+        for event in events:
+            show_training_event(bar, tasks, cfg, event)
+    assert {"f_T", spec.name} <= set(tasks)
     state = json.loads((run / "progress.json").read_text())["_pretrain"]
     assert state["dynamics_updates"] == cfg.pretrain_updates
     model, _ = checkpoint.load(run / "model.safetensors", domain.sha256)

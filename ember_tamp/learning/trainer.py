@@ -368,7 +368,12 @@ class Trainer:
             state["dynamics_updates"] += chunk
             state["seconds"] += time.perf_counter() - t0
             self._checkpoint()
-            event = {"phase": "pretrain-dynamics", "updates": state["dynamics_updates"], "dynamics": total}
+            event = {
+                "phase": "pretrain-dynamics",
+                "updates": state["dynamics_updates"],
+                "of": cfg.pretrain_updates,
+                "dynamics": total,
+            }
             self._record(event, emit)
 
     def _freeze_latent(self) -> None:
