@@ -2,10 +2,11 @@
 
 Run from the repository root::
 
-    python docs/results/item_probe.py WEIGHTS ROW N OUT.npz
+    python docs/results/item_probe.py WEIGHTS ROW N OUT.npz [SPLIT]
 
-N seeded starts of ROW (validation objects), each followed by 0-24 uniformly random moves that
-drift down, the hand open; the four cameras' frame, its latent z (the shipped encoder's mean) and
+N seeded starts of ROW (validation objects; or SPLIT's, from other seeds, so that no start
+repeats a validation one), each followed by 0-24 uniformly random moves that drift down, the
+hand open; the four cameras' frame, its latent z (the shipped encoder's mean) and
 the simulator's truth of the item's and the hand's x, y (privileged: a measurement, never an
 input of a skill) are saved to OUT.npz. Probes fitted on the first three quarters, read on the
 last: ridge regression and an MLP on z, and ridge regression on the pixels (every other pixel),
@@ -74,18 +75,19 @@ def mean_error(y: np.ndarray, cut: int) -> float:
     return 100 * float(np.linalg.norm(y[:cut].mean(0) - y[cut:], axis=1).mean())
 
 
-def main(weights: Path, row: str, n: int, out: Path) -> None:
+def main(weights: Path, row: str, n: int, out: Path, split: str = "val") -> None:
     torch.set_num_threads(1)
     if out.exists():
         d = np.load(out)
         report(row, d["obs"], d["z"], d["item"], d["ee"])
         return
     model = checkpoint.load(weights)[0]
-    rng = np.random.default_rng(5)
+    other = [] if split == "val" else [sum(map(ord, split))]  # validation keeps its seeds; others draw apart
+    rng = np.random.default_rng([5, *other])
     obs, z, item, hand = [], [], [], []
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(n):
-            samplers.sample_skill(scene, row, np.random.default_rng([99, i]), "val")
+            samplers.sample_skill(scene, row, np.random.default_rng([99, i, *other]), split)
             for _ in range(int(rng.integers(0, 25))):
                 a = rng.uniform(-1, 1, 5) * DRIFT
                 a[2] -= 1.5
@@ -130,4 +132,4 @@ def report(row: str, o_: np.ndarray, z_: np.ndarray, item_: np.ndarray, hand_: n
 
 if __name__ == "__main__":
     a = sys.argv[1:]
-    main(Path(a[0]), a[1], int(a[2]), Path(a[3]))
+    main(Path(a[0]), a[1], int(a[2]), Path(a[3]), a[4] if len(a) > 4 else "val")
