@@ -690,6 +690,13 @@ def test_a_run_with_the_colour_cue_fits_it_on_its_own_data(tmp_path: Path) -> No
     assert torch.equal(z[:, : cfg.z_dim], shipped.encode(obs))
     policy = EmberPolicy(model, model.stages, cfg, SPACE)
     assert policy.act(obs[0]).shape == (5,)
+    # A run started from this one's pretraining reads the same latent: its cue and f_T, not refitted.
+    again = tmp_path / "again"
+    adopt_pretraining(run, again, cfg, domain)
+    adopted = Trainer(cfg, again, domain, {spec.name: spec}).model
+    assert adopted.cue is not None and adopted.cue.is_fitted
+    assert torch.equal(adopted.encode(obs), model.encode(obs))
+    assert json.loads((again / "progress.json").read_text())["_pretrain"]["dynamics_updates"] == cfg.pretrain_updates
 
 
 def test_a_skill_can_train_on_from_exported_weights_heads(tmp_path: Path) -> None:

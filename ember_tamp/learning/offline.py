@@ -35,7 +35,7 @@ from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import to_input, windows_to_input
-from ember_tamp.learning.trainer import Event, Trainer, skill_stages
+from ember_tamp.learning.trainer import Event, Trainer, shared_parts, skill_stages
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
 
@@ -88,7 +88,7 @@ class DatasetTrainer(Trainer):
         if changed:
             differs = ", ".join(changed)
             raise BadInput(Problem(f"the run's shared model differs from this configuration in {differs}", path))
-        for part in ("f_enc", "f_dec", "f_T"):
+        for part in shared_parts(self.model):  # the cue too, fitted on the same D
             getattr(self.model, part).load_state_dict(getattr(src, part).state_dict())
         self.progress["_latent"] = {"from": str(path), "updates": 0, "seconds": 0.0}
 

@@ -166,21 +166,25 @@ def _shared_model(src_model: EmberModel, cfg: LearnerConfig) -> EmberModel:
     which its pretraining then fits on cached latents (``Trainer._pretrain_dynamics``).
     """
     model = EmberModel(cfg)
-    parts = ["f_enc", "f_dec"] + (["f_T"] if _same_latent(src_model, model) else [])
-    for part in parts:
+    same = _same_latent(src_model.cfg, cfg)
+    for part in ["f_enc", "f_dec"] + (shared_parts(model)[2:] if same else []):  # f_T and a fitted cue
         getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
     return model
 
 
-def _same_latent(a: EmberModel, b: EmberModel) -> bool:
-    return a.cfg.cue == b.cfg.cue
+def shared_parts(model: EmberModel) -> list[str]:
+    """The parts of the shared model: f_enc, f_dec, f_T, and the cue when there is one."""
+    return ["f_enc", "f_dec", "f_T"] + (["cue"] if model.cue is not None else [])
+
+
+def _same_latent(a: LearnerConfig, b: LearnerConfig) -> bool:
+    """Whether f_T and the heads of ``a``'s runs read the same latent as ``b``'s."""
+    return a.cue == b.cue
 
 
 def _pretrain_state(src_model: EmberModel, cfg: LearnerConfig, pre: dict[str, Any]) -> dict[str, Any]:
     """``pre`` with f_T's own pretraining owed when the new run's latent is not the source's."""
-    if src_model.cfg.cue != cfg.cue:
-        return {**pre, "dynamics_updates": 0}
-    return pre
+    return pre if _same_latent(src_model.cfg, cfg) else {**pre, "dynamics_updates": 0}
 
 
 def _save_shared_model(src_model: EmberModel, source: Path, run: Path, cfg: LearnerConfig, domain: DomainSpec) -> None:
@@ -210,7 +214,7 @@ def _adopt_weights(
     model = _shared_model(src_model, cfg)
     pre: dict[str, Any] = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
     pre = _pretrain_state(src_model, cfg, pre)
-    if warm_start is not None and not _same_latent(src_model, model):
+    if warm_start is not None and not _same_latent(src_model.cfg, cfg):
         raise BadInput(Problem(f"--warm-start needs the weights' own latent (their cue: {src_model.cfg.cue})", source))
     if warm_start is not None:
         # graft gives the skill the weights' heads and, as its own, the f_T it rolled; a run trains
