@@ -665,6 +665,8 @@ def test_a_run_with_the_colour_cue_fits_it_on_its_own_data(tmp_path: Path) -> No
     adopt_pretraining(weights, run, cfg, domain)
     trainer = Trainer(cfg, run, domain, {spec.name: spec})
     assert trainer.model.cue is not None and not trainer.model.cue.is_fitted
+    with pytest.raises(BadInput, match="never fitted"):
+        trainer.model.encode(np.zeros((1, len(cfg.cameras), 64, 64, 3), np.uint8))
     events: list[dict[str, Any]] = []
     trainer.train([spec.name], on_event=events.append)
     trainer.close()

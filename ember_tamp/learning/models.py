@@ -20,6 +20,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
 
 
@@ -394,8 +395,10 @@ class EmberModel(nn.Module):
         """The latent f_T and the heads read: f_enc's mean of float images x, and the cue of x when there is one."""
         if self.cue is None:
             return mu
-        if not self.cue.is_fitted:
-            raise RuntimeError("the colour cue is read before it was fitted (Trainer._fit_cue)")
+        if not self.cue.is_fitted:  # weights saved by a run stopped before its pretraining fitted the cue
+            raise BadInput(
+                Problem("these weights' colour cue was never fitted; resume their run with `ember-tamp train`")
+            )
         return torch.cat([mu, self.cue(x).detach()], dim=-1)
 
     @torch.no_grad()
