@@ -71,7 +71,7 @@ class TrueRewardTrainer(Trainer):
         for _ in range(steps):
             z, a, at = self._windows_at(usable, B, L)
             r = torch.stack([self._label(i)[t : t + L + 1] for i, t in at]).float()
-            dyn = (model.f_T.rollout(z[:, 0], a) - z[:, 1:]).pow(2).sum(dim=-1).mean()
+            dyn = losses.dynamics_loss(model.f_T, z, a)
             feat = z.shape[-1]
             z_all, r_all = z.reshape(-1, feat), r.reshape(-1)
             # The classifier on the true labels, both classes weighted equally (as Eq. 3).

@@ -13,7 +13,7 @@ from __future__ import annotations
 import torch
 from torch.nn import functional as F
 
-from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
+from ember_tamp.learning.models import ActionSpace, Dynamics, EmberModel, to_input
 
 MOVING = 0.1  # summed colour difference from the batch's per-pixel median that counts as moving
 
@@ -56,8 +56,7 @@ def vae_dynamics_loss(
     vae = vae_loss(model, x, foreground)
     rec, kl = vae["recon"], vae["kl"]
     mu = model.with_cue(vae["mu"], x).view(b, l1, -1)  # the latent f_T rolls (z, and the cue when there is one)
-    predicted = model.f_T.rollout(mu[:, 0], actions)  # f_T(z_t, a_{t:t+l-1}), l = 1..L
-    dyn = (predicted - mu[:, 1:].detach()).pow(2).sum(dim=-1).mean()
+    dyn = dynamics_loss(model.f_T, mu, actions)
     return {
         "vae": rec + beta * kl,
         "recon": rec,
@@ -66,6 +65,11 @@ def vae_dynamics_loss(
         "total": rec + beta * kl + dyn,
         "mu": mu.detach(),
     }
+
+
+def dynamics_loss(f_T: Dynamics, z: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+    """Eq. 2 on latent windows z (B, L + 1, d): f_T(z_t, a_{t:t+l-1}), l = 1..L, against z_{t+l} (detached)."""
+    return (f_T.rollout(z[:, 0], actions) - z[:, 1:].detach()).pow(2).sum(dim=-1).mean()
 
 
 def classifier_loss(

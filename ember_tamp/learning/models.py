@@ -228,7 +228,7 @@ class ColourCue(nn.Module):
 
     def __init__(self, cameras: int, image_size: int) -> None:
         super().__init__()
-        self.cameras, self.dim = cameras, 3 * len(self.POWERS) * cameras
+        self.dim = 3 * len(self.POWERS) * cameras
         self.register_buffer("background", torch.zeros(cameras, 3, image_size, image_size))
         self.register_buffer("share", torch.zeros(self.BINS**3))
         self.register_buffer("norm", torch.ones(()))  # the mean rarity of the fitting frames' moving pixels

@@ -166,8 +166,8 @@ def _shared_model(src_model: EmberModel, cfg: LearnerConfig) -> EmberModel:
     which its pretraining then fits on cached latents (``Trainer._pretrain_dynamics``).
     """
     model = EmberModel(cfg)
-    same = _same_latent(src_model.cfg, cfg)
-    for part in ["f_enc", "f_dec"] + (shared_parts(model)[2:] if same else []):  # f_T and a fitted cue
+    parts = shared_parts(model) if _same_latent(src_model.cfg, cfg) else ["f_enc", "f_dec"]
+    for part in parts:
         getattr(model, part).load_state_dict(getattr(src_model, part).state_dict())
     return model
 
@@ -364,7 +364,7 @@ class Trainer:
             total = 0.0
             for _ in range(chunk):
                 z, a = self._windows(usable, cfg.pretrain_batch, cfg.mpc.L)
-                dyn = (self.model.f_T.rollout(z[:, 0], a) - z[:, 1:]).pow(2).sum(dim=-1).mean()
+                dyn = losses.dynamics_loss(self.model.f_T, z, a)
                 self.opt.zero_grad(set_to_none=True)
                 dyn.backward()
                 self.opt.step()
@@ -573,8 +573,7 @@ class Trainer:
         totals: dict[str, float] = {}
         for _ in range(steps):
             z, a = self._windows(usable, B, L)  # (B, L + 1, z_dim), (B, L, 5)
-            predicted = model.f_T.rollout(z[:, 0], a)
-            dyn = (predicted - z[:, 1:]).pow(2).sum(dim=-1).mean()
+            dyn = losses.dynamics_loss(model.f_T, z, a)
             if own_windows:
                 z, a = self._windows(own_windows, B, L)
             extra = None
