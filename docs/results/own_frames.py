@@ -7,7 +7,9 @@ Run from the repository root::
 Reads every EVERY-th (default 6) of the skill's own trajectories in RUN's D (after its
 random-action ones) and, on all their frames, each of the skill's stages' classifier (the share
 of frames it fires on, p > 0.5: Eq. 4's reward there) and value head (mean and spread): whether
-the robot's own trajectories gave Q-learning anything to learn from.
+the robot's own trajectories gave Q-learning anything to learn from. First, from D's stored
+truth (all of the skill's own trajectories): how many held an item at some frame,
+`(grasped robot)`, and in how many frames.
 """
 
 from __future__ import annotations
@@ -28,6 +30,8 @@ def main(run: Path, skill: str, every: int) -> None:
     D = EpisodeStore(run / "data", readonly=True)
     random_ones = meta.get("config", {}).get("pretrain_trajectories", 0)
     own = [e.index for e in D.entries if e.skill == skill][random_ones:]
+    held = [sum("(grasped robot)" in atoms for atoms in D.record(i)["truth"]) for i in own]
+    print(f"{run}: {sum(h > 0 for h in held)} of {len(own)} {skill} trajectories held an item ({sum(held)} frames)")
     obs = np.concatenate([np.array(D.obs(i)) for i in own[::every]])
     z = torch.cat([model.encode(obs[j : j + 256]) for j in range(0, len(obs), 256)])
     print(f"{run}: {len(own[::every])} of its {len(own)} {skill} trajectories, {len(z)} frames")
