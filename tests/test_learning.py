@@ -336,6 +336,24 @@ def test_comparison_methods_train_and_act(tmp_path: Path, method: str) -> None:
     assert len(meta["stages"]) == expected and meta["config"]["method"] == method
 
 
+def test_d_records_which_stages_truly_held_beside_the_atoms(tmp_path: Path) -> None:
+    """Each episode's privileged record says, per frame, which of its skill's stages truly held."""
+    spec = _examples(tmp_path, "open-cabinet")
+    cfg = TINY.model_copy(update={"max_trajectories": 2, "min_trajectories": 1, "window": 1, "reset_start": 1.0})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    D = EpisodeStore(tmp_path / "run" / "data", readonly=True)
+    names = {s.name for s in spec.stages}  # type: ignore[attr-defined]
+    for e in D.entries:
+        record = D.record(e.index)
+        reached = record["info"]["stages"]
+        assert len(reached) == len(record["truth"]) == len(D.obs(e.index))
+        assert all(set(r) <= names for r in reached)
+        # the final stage's condition is an atom: the two records agree frame by frame
+        assert [("opened" in r) for r in reached] == [("(opened cabinet)" in a) for a in record["truth"]]
+
+
 FROZEN = TINY.model_copy(
     update={"schedule": "frozen-latent", "pretrain_trajectories": 2, "pretrain_updates": 3, "pretrain_batch": 2}
 )

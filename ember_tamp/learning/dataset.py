@@ -6,8 +6,10 @@ Layout of ``<run>/data``::
     000017/obs.npy            uint8 (T + 1, n_cameras, 64, 64, 3): the pixels, memory-mapped
     000017/steps.npz          actions (T, 5) float32, stage (T + 1,) int16: the stage index
                               the executor was in at each frame
-    000017/truth.json         the simulator's true atoms per frame: for evaluation only; the
-                              learner never opens it
+    000017/truth.json         the simulator's true atoms per frame, and in ``info`` the row,
+                              the judged outcome and (``stages``) which of the skill's stages
+                              truly held at each frame: for evaluation only; the learner never
+                              opens it
 
 An episode is written into ``.000017.tmp/`` and renamed into place (atomic on POSIX), then its
 manifest line is appended with the sizes of its files. A crash loses at most the episode in

@@ -474,6 +474,7 @@ class Trainer:
         The policy sees pixels only.
         """
         from sim import samplers, truth
+        from sim import stages as stages_sim
 
         scene = self._fresh_scene()
         row = spec.rows[index % len(spec.rows)]
@@ -500,14 +501,22 @@ class Trainer:
             explore=True,
             grip=scene.gripper,
         )
-        obs, acts, stage_ids, atoms = [scene.render()], [], [], [sorted(truth.ground_truth(scene))]
+        # The true atoms and the skill's stages that truly hold, per frame: stored apart, for
+        # evaluation only (what the robot reached, beside what its classifiers said it reached).
+        obs, acts, stage_ids, atoms, reached = [scene.render()], [], [], [], []
+
+        def record_truth() -> None:
+            atoms.append(sorted(truth.ground_truth(scene)))
+            reached.append([s.name for s in spec.stages if stages_sim.stage_holds(scene, s.when)])
+
+        record_truth()
         for _ in range(cfg.H_train):
             a = policy.random_action() if random_actions else policy.act(obs[-1])
             stage_ids.append(policy.k)
             scene.step(a)
             acts.append(a)
             obs.append(scene.render())
-            atoms.append(sorted(truth.ground_truth(scene)))  # stored apart, for evaluation only
+            record_truth()
         if not random_actions:
             policy.observe(obs[-1])
         stage_ids.append(policy.k)
@@ -519,7 +528,7 @@ class Trainer:
             np.asarray(acts, np.float32),
             np.asarray(stage_ids, np.int16),
             atoms,
-            {"row": row, "targets": list(start.targets), "believed": policy.succeeded, "true": true},
+            {"row": row, "targets": list(start.targets), "believed": policy.succeeded, "true": true, "stages": reached},
         )
         return ep, policy.succeeded, true
 
