@@ -1,4 +1,4 @@
-"""What a run's stage heads say on its own trajectories' frames (docs/results.md, "An eighteenth session").
+"""What a run's stage heads say on its own trajectories' frames (docs/results.md, sessions 18-19).
 
 Run from the repository root::
 
@@ -9,7 +9,10 @@ random-action ones) and, on all their frames, each of the skill's stages' classi
 of frames it fires on, p > 0.5: Eq. 4's reward there) and value head (mean and spread): whether
 the robot's own trajectories gave Q-learning anything to learn from. First, from D's stored
 truth (all of the skill's own trajectories): how many held an item at some frame,
-`(grasped robot)`, and in how many frames.
+`(grasped robot)`, and in how many frames. Where D also recorded which stages truly held at
+each frame (`info["stages"]`, runs since the nineteenth session), each stage's figures are
+split: on the frames where it truly held (the classifier's recall on the robot's own frames)
+and on the rest (its false positives).
 """
 
 from __future__ import annotations
@@ -30,15 +33,32 @@ def main(run: Path, skill: str, every: int) -> None:
     D = EpisodeStore(run / "data", readonly=True)
     random_ones = meta.get("config", {}).get("pretrain_trajectories", 0)
     own = [e.index for e in D.entries if e.skill == skill][random_ones:]
-    held = [sum("(grasped robot)" in atoms for atoms in D.record(i)["truth"]) for i in own]
+    records = [D.record(i) for i in own]
+    held = [sum("(grasped robot)" in atoms for atoms in r["truth"]) for r in records]
+    true = sum(bool(r["info"].get("true")) for r in records)
     print(f"{run}: {sum(h > 0 for h in held)} of {len(own)} {skill} trajectories held an item ({sum(held)} frames)")
-    obs = np.concatenate([np.array(D.obs(i)) for i in own[::every]])
+    print(f"{run}: {true} of {len(own)} succeeded by the simulator's judgement")
+    read = own[::every]
+    obs = np.concatenate([np.array(D.obs(i)) for i in read])
     z = torch.cat([model.encode(obs[j : j + 256]) for j in range(0, len(obs), 256)])
-    print(f"{run}: {len(own[::every])} of its {len(own)} {skill} trajectories, {len(z)} frames")
+    print(f"{run}: {len(read)} of its {len(own)} {skill} trajectories, {len(z)} frames")
+    reached = [records[own.index(i)]["info"].get("stages") for i in read]
     for stage in model.stages_of(skill):
         with torch.no_grad():
             v, p = model.V(stage)(z).numpy(), model.success_prob(z, stage).numpy()
         print(f"  {stage}: classifier fires on {np.mean(p > 0.5):.4f}; value head {v.mean():.3f} ± {v.std():.3f}")
+        if any(r is None for r in reached):
+            continue
+        name = stage.split("/", 1)[1]
+        held_here = np.array([name in frame for r in reached for frame in r])
+        for label, mask in (("truly holds", held_here), ("does not", ~held_here)):
+            if not mask.any():
+                print(f"    {label}: 0 frames")
+                continue
+            print(
+                f"    {label}: {mask.sum()} frames ({mask.mean():.4f}); fires on {np.mean(p[mask] > 0.5):.3f}, "
+                f"p {np.median(p[mask]):.3f} median; value head {v[mask].mean():.3f} ± {v[mask].std():.3f}"
+            )
 
 
 if __name__ == "__main__":
