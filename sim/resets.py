@@ -48,7 +48,9 @@ def reset_after(scene: DeskScene, action: str, targets: tuple[str, ...] = (), ma
     return steps + oracle.run(scene, oracle.go_home(scene), max_steps)
 
 
-def approach(scene: DeskScene, action: str, targets: tuple[str, ...], rng: np.random.Generator) -> oracle.Controller:
+def approach(
+    scene: DeskScene, action: str, targets: tuple[str, ...], rng: np.random.Generator, jitter_cm: float = 4.0
+) -> oracle.Controller:
     """Move the arm to where the paper's reset motion leaves it: at the skill's site, jittered.
 
     On the paper's robot a training trajectory starts where the last one (or its reset) ended:
@@ -56,9 +58,9 @@ def approach(scene: DeskScene, action: str, targets: tuple[str, ...], rng: np.ra
     object lifted back up over its place. Starting every training trajectory from home instead
     asks random exploration to find the site first. This is that reset's end, as a scripted
     Cartesian motion (up, across, down to a jittered point near the site); none of its actions
-    enter D.
+    enter D. The point is jittered by up to ``jitter_cm`` horizontally and 3 cm vertically.
     """
-    jitter = rng.uniform(-1.0, 1.0, 3) * np.array([0.04, 0.04, 0.03])
+    jitter = rng.uniform(-1.0, 1.0, 3) * np.array([jitter_cm / 100, jitter_cm / 100, 0.03])
     verb, _, where = action.partition("-")
     where = where.removeprefix("from-").removeprefix("on-").removeprefix("in-")
     if verb in ("open", "close"):

@@ -96,6 +96,11 @@ class LearnerConfig(BaseModel):
         description="probability that a training trajectory starts where the paper's reset motion leaves the arm "
         "(at the skill's site, sim/resets.py approach) instead of at home",
     )
+    reset_jitter_cm: float = Field(
+        4.0,
+        ge=0.0,
+        description="how far from the site, horizontally (uniform, ±cm), such a start leaves the arm",
+    )
     grasp_items: int = Field(
         0,
         ge=0,

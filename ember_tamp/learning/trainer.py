@@ -488,7 +488,8 @@ class Trainer:
         if not random_actions and self.rng.random() < self.cfg.reset_start:
             from sim import oracle, resets
 
-            oracle.run(scene, resets.approach(scene, spec.action, start.targets, self.rng), 80)
+            near = resets.approach(scene, spec.action, start.targets, self.rng, self.cfg.reset_jitter_cm)
+            oracle.run(scene, near, 80)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
