@@ -49,7 +49,12 @@ def reset_after(scene: DeskScene, action: str, targets: tuple[str, ...] = (), ma
 
 
 def approach(
-    scene: DeskScene, action: str, targets: tuple[str, ...], rng: np.random.Generator, jitter_cm: float = 4.0
+    scene: DeskScene,
+    action: str,
+    targets: tuple[str, ...],
+    rng: np.random.Generator,
+    jitter_cm: float = 4.0,
+    height_cm: float = 8.0,
 ) -> oracle.Controller:
     """Move the arm to where the paper's reset motion leaves it: at the skill's site, jittered.
 
@@ -58,7 +63,8 @@ def approach(
     object lifted back up over its place. Starting every training trajectory from home instead
     asks random exploration to find the site first. This is that reset's end, as a scripted
     Cartesian motion (up, across, down to a jittered point near the site); none of its actions
-    enter D. The point is jittered by up to ``jitter_cm`` horizontally and 3 cm vertically.
+    enter D. The point is jittered by up to ``jitter_cm`` horizontally and 3 cm vertically; a
+    grasp's lies ``height_cm`` above the item's centre.
     """
     jitter = rng.uniform(-1.0, 1.0, 3) * np.array([jitter_cm / 100, jitter_cm / 100, 0.03])
     verb, _, where = action.partition("-")
@@ -67,7 +73,7 @@ def approach(
         site, grip = oracle.handle_point(scene, where) + np.array([0.0, 0.0, 0.05]), oracle.OPEN
     elif verb == "grasp" and targets:
         item = str(rng.choice(list(targets)))
-        site, grip = scene.pose(scene.items[item].body)[0] + np.array([0.0, 0.0, 0.08]), oracle.OPEN
+        site, grip = scene.pose(scene.items[item].body)[0] + np.array([0.0, 0.0, height_cm / 100]), oracle.OPEN
     elif verb == "place" and scene.grasp is not None and scene.grasp.item is not None:
         spot = oracle._free_spot(scene, where, scene.grasp.item)
         site, grip = spot + np.array([0.0, 0.0, 0.12]), oracle.CLOSE

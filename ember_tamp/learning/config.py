@@ -101,6 +101,11 @@ class LearnerConfig(BaseModel):
         ge=0.0,
         description="how far from the site, horizontally (uniform, ±cm), such a start leaves the arm",
     )
+    reset_height_cm: float = Field(
+        8.0,
+        ge=0.0,
+        description="how high above the item's centre a grasp's such start leaves the open hand, cm",
+    )
     grasp_items: int = Field(
         0,
         ge=0,

@@ -488,7 +488,9 @@ class Trainer:
         if not random_actions and self.rng.random() < self.cfg.reset_start:
             from sim import oracle, resets
 
-            near = resets.approach(scene, spec.action, start.targets, self.rng, self.cfg.reset_jitter_cm)
+            near = resets.approach(
+                scene, spec.action, start.targets, self.rng, self.cfg.reset_jitter_cm, self.cfg.reset_height_cm
+            )
             oracle.run(scene, near, 80)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
