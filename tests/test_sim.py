@@ -219,19 +219,23 @@ def test_reset_approach_brings_the_arm_to_the_site_and_changes_nothing(scene: De
     assert truth.ground_truth(scene) == before
 
 
-@pytest.mark.parametrize("jitter_cm", [0.0, 1.0])
-def test_a_grasps_reset_start_lies_within_its_jitter_of_an_item(scene: DeskScene, jitter_cm: float) -> None:
-    """``reset_jitter_cm`` bounds how far from the item, horizontally, a grasp's reset start leaves the hand."""
+@pytest.mark.parametrize(("jitter_cm", "height_cm"), [(0.0, 8.0), (1.0, 8.0), (1.0, 1.0)])
+def test_a_grasps_reset_start_lies_within_its_jitter_of_an_item(
+    scene: DeskScene, jitter_cm: float, height_cm: float
+) -> None:
+    """``reset_jitter_cm`` and ``reset_height_cm`` bound where a grasp's reset start leaves the hand."""
     from sim import resets
 
     for seed in range(3):
         rng = np.random.default_rng(seed)
         start = samplers.sample_skill(scene, "grasp-from-desk/single", rng)
         assert start.action is not None
-        oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, jitter_cm), 80)
+        oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, jitter_cm, height_cm), 80)
         ee, _ = scene.ee_pose()
-        item = min(np.linalg.norm((ee - scene.pose(scene.items[t].body)[0])[:2]) for t in start.targets)
-        assert item < (jitter_cm * np.sqrt(2) + 1.5) / 100
+        offsets = [ee - scene.pose(scene.items[t].body)[0] for t in start.targets]
+        nearest = min(offsets, key=lambda d: float(np.linalg.norm(d[:2])))
+        assert np.linalg.norm(nearest[:2]) < (jitter_cm * np.sqrt(2) + 1.5) / 100
+        assert abs(nearest[2] - height_cm / 100) < 0.04  # the vertical jitter, ±3 cm, and the controller's tolerance
 
 
 def test_a_layout_without_room_is_drawn_again(scene: DeskScene, monkeypatch: pytest.MonkeyPatch) -> None:
