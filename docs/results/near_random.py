@@ -2,14 +2,15 @@
 
 Run from the repository root::
 
-    python docs/results/near_random.py ROW N JITTER_CM [MAX_CM] [SPLIT]
+    python docs/results/near_random.py ROW N JITTER_CM [MAX_CM] [HEIGHT_CM] [SPLIT]
 
 N training-style starts of ROW (the reset motion of `sim/resets.py`, `reset_jitter_cm` =
-JITTER_CM, four items at the site as `grasp_items: 4` puts them), then 50 uniformly random
-actions each (the learner's action space, translations up to MAX_CM per axis, 4 by default as
-the learner's, a fresh gripper command every step): the frames where
-each of the skill's stages truly holds, and the true successes. What a learned skill's own
-frames (`own_frames.py`) are to be set against. Nothing is rendered.
+JITTER_CM, `reset_height_cm` = HEIGHT_CM, 8 by default, four items at the site as
+`grasp_items: 4` puts them), then 50 uniformly random actions each (the learner's action
+space, translations up to MAX_CM per axis, 4 by default as the learner's, a fresh gripper
+command every step): the frames where each of the skill's stages truly holds, and the true
+successes. What a learned skill's own frames (`own_frames.py`) are to be set against. Nothing
+is rendered.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from sim import oracle, resets, samplers, stages
 from sim.scene import DeskScene
 
 
-def main(row: str, n: int, jitter_cm: float, max_cm: float, split: str) -> None:
+def main(row: str, n: int, jitter_cm: float, max_cm: float, height_cm: float, split: str) -> None:
     spec = find_skill(row.split("/")[0])
     space = ActionSpace(max_cm)
     domain = load_domain(paths.DOMAIN)
@@ -37,7 +38,7 @@ def main(row: str, n: int, jitter_cm: float, max_cm: float, split: str) -> None:
         rng = np.random.default_rng([7, i])
         with DeskScene() as scene:
             start = samplers.sample_skill(scene, row, rng, split, 4)
-            oracle.run(scene, resets.approach(scene, spec.action, start.targets, rng, jitter_cm), 80)
+            oracle.run(scene, resets.approach(scene, spec.action, start.targets, rng, jitter_cm, height_cm), 80)
             for a in space.sample(50, None).numpy():
                 scene.step(a)
                 total += 1
@@ -51,4 +52,11 @@ def main(row: str, n: int, jitter_cm: float, max_cm: float, split: str) -> None:
 
 if __name__ == "__main__":
     a = sys.argv[1:]
-    main(a[0], int(a[1]), float(a[2]), float(a[3]) if len(a) > 3 else 4.0, a[4] if len(a) > 4 else "train")
+    main(
+        a[0],
+        int(a[1]),
+        float(a[2]),
+        float(a[3]) if len(a) > 3 else 4.0,
+        float(a[4]) if len(a) > 4 else 8.0,
+        a[5] if len(a) > 5 else "train",
+    )
