@@ -104,7 +104,7 @@ def _over(scene: DeskScene, where: str, ee: np.ndarray) -> bool:
     return bool(abs(ee[0] - dpos[0]) < 0.06 and abs(ee[1] - dpos[1]) < 0.08 and ee[2] < 0.18)
 
 
-def stage_holds(scene: DeskScene, when: tuple[str, ...]) -> bool:
-    """Whether every line of a stage's ``when`` holds."""
-    atoms = truth.ground_truth(scene)
+def stage_holds(scene: DeskScene, when: tuple[str, ...], atoms: frozenset[str] | None = None) -> bool:
+    """Whether every line of a stage's ``when`` holds (``atoms``: the scene's true atoms, if known)."""
+    atoms = truth.ground_truth(scene) if atoms is None else atoms
     return all(holds(scene, line, atoms) for line in when)

@@ -488,10 +488,10 @@ class Trainer:
         if not random_actions and self.rng.random() < self.cfg.reset_start:
             from sim import oracle, resets
 
-            near = resets.approach(
+            to_site = resets.approach(
                 scene, spec.action, start.targets, self.rng, self.cfg.reset_jitter_cm, self.cfg.reset_height_cm
             )
-            oracle.run(scene, near, 80)
+            oracle.run(scene, to_site, 80)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
@@ -509,8 +509,9 @@ class Trainer:
         obs, acts, stage_ids, atoms, reached = [scene.render()], [], [], [], []
 
         def record_truth() -> None:
-            atoms.append(sorted(truth.ground_truth(scene)))
-            reached.append([s.name for s in spec.stages if stages_sim.stage_holds(scene, s.when)])
+            now = truth.ground_truth(scene)
+            atoms.append(sorted(now))
+            reached.append([s.name for s in spec.stages if stages_sim.stage_holds(scene, s.when, now)])
 
         record_truth()
         for _ in range(cfg.H_train):
