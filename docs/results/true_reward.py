@@ -29,7 +29,6 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from torch.nn import functional as F
 
 from ember_tamp.learning import losses
 from ember_tamp.learning.config import LearnerConfig
@@ -40,6 +39,7 @@ from ember_tamp.skillspec import SkillSpec, load_skills
 
 sys.path.insert(0, str(Path(__file__).parent))
 from pu_experiment import final_stage_truth
+from true_stages import true_head_losses
 
 
 class TrueRewardTrainer(Trainer):
@@ -72,24 +72,7 @@ class TrueRewardTrainer(Trainer):
             z, a, at = self._windows_at(usable, B, L)
             r = torch.stack([self._label(i)[t : t + L + 1] for i, t in at]).float()
             dyn = losses.dynamics_loss(model.f_T, z, a)
-            feat = z.shape[-1]
-            z_all, r_all = z.reshape(-1, feat), r.reshape(-1)
-            # The classifier on the true labels, both classes weighted equally (as Eq. 3).
-            logits = model.R(stage)(z_all)
-            share = r_all.mean().clamp(1e-3, 1 - 1e-3)
-            weight = torch.where(r_all > 0, 0.5 / share, 0.5 / (1 - share))
-            cls = (F.binary_cross_entropy_with_logits(logits, r_all, reduction="none") * weight).mean()
-            # Eq. 4 with r = the truth in the next frame.
-            z_t, z_next, a_t = z[:, :-1].reshape(-1, feat), z[:, 1:].reshape(-1, feat), a.reshape(-1, 5)
-            r_next = r[:, 1:].reshape(-1)
-            with torch.no_grad():
-                m1 = cfg.q_actions
-                a_next = self.space.normalize(self.space.sample(len(z_next) * m1, self.generator)).view(-1, m1, 5)
-                q_next = model.Q(stage, target=True)(z_next.unsqueeze(1).expand(-1, m1, -1), a_next).amax(dim=1)
-                y = r_next + cfg.gamma * (1 - r_next) * q_next
-            q = losses.q_loss(model, stage, z_t, a_t, y)
-            target_v = losses.value_target(model, stage, z_t, self.space, cfg.q_actions, self.generator)
-            v = F.mse_loss(model.V(stage)(z_t), target_v)
+            cls, q, v = true_head_losses(self, stage, z, a, r)
             self._step({"dynamics": dyn, "classifier": cls, "q": q, "value": v}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
 

@@ -34,6 +34,36 @@ from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 
 
+def true_head_losses(
+    trainer: Trainer, stage: str, z: torch.Tensor, a: torch.Tensor, r: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """A stage's classifier, Eq. 4 and value-head losses, with the truth as label and reward.
+
+    On windows z (B, L + 1, feat) and a (B, L, 5); r (B, L + 1) is whether the stage truly holds
+    at each frame. ``true_reward.py`` uses it too, for a final stage alone.
+    """
+    cfg, model, space = trainer.cfg, trainer.model, trainer.space
+    feat = z.shape[-1]
+    z_all, r_all = z.reshape(-1, feat), r.reshape(-1)
+    # The classifier on the true labels, both classes weighted equally (as Eq. 3).
+    share = r_all.mean().clamp(1e-3, 1 - 1e-3)
+    weight = torch.where(r_all > 0, 0.5 / share, 0.5 / (1 - share))
+    logits = model.R(stage)(z_all)
+    cls = (F.binary_cross_entropy_with_logits(logits, r_all, reduction="none") * weight).mean()
+    # Eq. 4 with r = the truth in the next frame.
+    z_t, z_next, a_t = z[:, :-1].reshape(-1, feat), z[:, 1:].reshape(-1, feat), a.reshape(-1, 5)
+    r_next = r[:, 1:].reshape(-1)
+    with torch.no_grad():
+        m1 = cfg.q_actions
+        a_next = space.normalize(space.sample(len(z_next) * m1, trainer.generator)).view(-1, m1, 5)
+        q_next = model.Q(stage, target=True)(z_next.unsqueeze(1).expand(-1, m1, -1), a_next).amax(dim=1)
+        y = r_next + cfg.gamma * (1 - r_next) * q_next
+    q = losses.q_loss(model, stage, z_t, a_t, y)
+    target_v = losses.value_target(model, stage, z_t, space, cfg.q_actions, trainer.generator)
+    v = F.mse_loss(model.V(stage)(z_t), target_v)
+    return cls, q, v
+
+
 class TrueStagesTrainer(Trainer):
     """The per-skill phase with every stage's reward and classifier taken from the recorded truth."""
 
@@ -53,37 +83,19 @@ class TrueStagesTrainer(Trainer):
         return self._labels[key]
 
     def _update_latent(self, steps: int, stages: list[str], skill: str) -> dict[str, float]:
-        cfg, model = self.cfg, self.model
-        L, B = cfg.mpc.L, cfg.batch_size
+        L, B = self.cfg.mpc.L, self.cfg.batch_size
         usable = [e.index for e in self.D.entries if e.length >= L]
         own = [e.index for e in self.D.entries if e.skill == skill and e.length >= L]
         totals: dict[str, float] = {}
         for _ in range(steps):
             z, a = self._windows(usable, B, L)
-            dyn = losses.dynamics_loss(model.f_T, z, a)
+            dyn = losses.dynamics_loss(self.model.f_T, z, a)
             z, a, at = self._windows_at(own, B, L)  # the heads on the skill's own windows (head_data: skill)
-            feat = z.shape[-1]
-            z_all = z.reshape(-1, feat)
-            z_t, z_next, a_t = z[:, :-1].reshape(-1, feat), z[:, 1:].reshape(-1, feat), a.reshape(-1, 5)
-            cls = q = v = torch.zeros(())
-            for s in stages:
-                r = torch.stack([self._label(i, s)[t : t + L + 1] for i, t in at])
-                r_all = r.reshape(-1)
-                # The classifier on the true labels, both classes weighted equally (as Eq. 3).
-                share = r_all.mean().clamp(1e-3, 1 - 1e-3)
-                weight = torch.where(r_all > 0, 0.5 / share, 0.5 / (1 - share))
-                logits = model.R(s)(z_all)
-                cls = cls + (F.binary_cross_entropy_with_logits(logits, r_all, reduction="none") * weight).mean()
-                # Eq. 4 with r = the truth in the next frame.
-                r_next = r[:, 1:].reshape(-1)
-                with torch.no_grad():
-                    m1 = cfg.q_actions
-                    a_next = self.space.normalize(self.space.sample(len(z_next) * m1, self.generator)).view(-1, m1, 5)
-                    q_next = model.Q(s, target=True)(z_next.unsqueeze(1).expand(-1, m1, -1), a_next).amax(dim=1)
-                    y = r_next + cfg.gamma * (1 - r_next) * q_next
-                q = q + losses.q_loss(model, s, z_t, a_t, y)
-                target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
-                v = v + F.mse_loss(model.V(s)(z_t), target_v)
+            terms = [
+                true_head_losses(self, s, z, a, torch.stack([self._label(i, s)[t : t + L + 1] for i, t in at]))
+                for s in stages
+            ]
+            cls, q, v = (sum(parts, torch.zeros(())) for parts in zip(*terms, strict=True))
             self._step({"dynamics": dyn, "classifier": cls, "q": q, "value": v}, totals, steps)
         return {k: round(val, 4) for k, val in totals.items()}
 
