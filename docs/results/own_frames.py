@@ -42,7 +42,7 @@ def main(run: Path, skill: str, every: int) -> None:
     obs = np.concatenate([np.array(D.obs(i)) for i in read])
     z = torch.cat([model.encode(obs[j : j + 256]) for j in range(0, len(obs), 256)])
     print(f"{run}: {len(read)} of its {len(own)} {skill} trajectories, {len(z)} frames")
-    reached = [records[own.index(i)]["info"].get("stages") for i in read]
+    reached = [r["info"].get("stages") for r in records[::every]]
     for stage in model.stages_of(skill):
         with torch.no_grad():
             v, p = model.V(stage)(z).numpy(), model.success_prob(z, stage).numpy()

@@ -23,7 +23,6 @@ Each skill gets its own run directory ``OUT_DIR/<skill>``; export and evaluate i
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Any
@@ -39,7 +38,7 @@ from ember_tamp.skillspec import SkillSpec, load_skills
 
 sys.path.insert(0, str(Path(__file__).parent))
 from pu_experiment import final_stage_truth
-from true_stages import true_head_losses
+from true_stages import train_and_report, true_head_losses
 
 
 class TrueRewardTrainer(Trainer):
@@ -88,17 +87,7 @@ def main(source: Path, out: Path, names: list[str]) -> None:
         cfg = LearnerConfig.load(CONFIG).model_copy(update={"method": "ember-skill-reward"})
         if not (run / "progress.json").exists():
             adopt_pretraining(source, run, cfg, domain)
-        trainer = TrueRewardTrainer(cfg, run, domain, skills)
-
-        def show(event: dict[str, Any]) -> None:
-            if "skill" in event:
-                keys = ("skill", "trajectory", "believed", "true", "seconds")
-                print(json.dumps({k: event[k] for k in keys}), flush=True)
-
-        trainer.train([name], show)
-        state = trainer.progress[name]
-        print(f"{name}: {sum(state['truth'])} true successes in {state['trajectories']} trajectories", flush=True)
-        trainer.close()
+        train_and_report(TrueRewardTrainer(cfg, run, domain, skills), name)
 
 
 if __name__ == "__main__":

@@ -108,7 +108,11 @@ def main(source: Path, run: Path, name: str, config: Path, skills_dir: Path | No
     cfg = LearnerConfig.load(config)
     if not (run / "progress.json").exists():
         adopt_pretraining(source, run, cfg, domain)
-    trainer = TrueStagesTrainer(cfg, run, domain, skills)
+    train_and_report(TrueStagesTrainer(cfg, run, domain, skills), name)
+
+
+def train_and_report(trainer: Trainer, name: str) -> None:
+    """Run a diagnosis trainer's per-skill phase for ``name``, a JSON line per trajectory, then its tally."""
 
     def show(event: dict[str, Any]) -> None:
         if "skill" in event:
