@@ -354,6 +354,36 @@ def test_d_records_which_stages_truly_held_beside_the_atoms(tmp_path: Path) -> N
         assert [("opened" in r) for r in reached] == [("(opened cabinet)" in a) for a in record["truth"]]
 
 
+def test_a_reset_schedule_moves_the_starts_by_trajectory_count(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``reset_schedule``: each trajectory's start follows the level in effect at its count."""
+    from sim import resets
+
+    levels = [
+        {"after": 1, "start": 1.0, "jitter_cm": 1.0, "height_cm": 1.0},
+        {"after": 2, "start": 1.0, "jitter_cm": 3.0, "height_cm": 6.0},
+        {"after": 3, "start": 0.0, "jitter_cm": 4.0, "height_cm": 8.0},
+    ]
+    cfg = TINY.model_copy(update={"max_trajectories": 4, "min_trajectories": 4, "window": 1})
+    cfg = LearnerConfig.model_validate({**cfg.model_dump(), "reset_start": 1.0, "reset_schedule": levels})
+    assert [cfg.reset_at(i) for i in range(5)] == [(1.0, 4.0, 8.0), (1.0, 1.0, 1.0), (1.0, 3.0, 6.0)] + [
+        (0.0, 4.0, 8.0)
+    ] * 2
+    real, asked = resets.approach, []
+
+    def approach(scene: Any, action: str, targets: Any, rng: Any, jitter_cm: float, height_cm: float) -> Any:
+        asked.append((jitter_cm, height_cm))
+        return real(scene, action, targets, rng, jitter_cm, height_cm)
+
+    monkeypatch.setattr(resets, "approach", approach)
+    spec = _examples(tmp_path, "grasp-from-desk")
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    assert asked == [(4.0, 8.0), (1.0, 1.0), (3.0, 6.0)]  # the fourth starts at home
+    with pytest.raises(ValueError, match="must exceed"):
+        LearnerConfig.model_validate({"reset_schedule": [levels[1], levels[0]]})
+
+
 FROZEN = TINY.model_copy(
     update={"schedule": "frozen-latent", "pretrain_trajectories": 2, "pretrain_updates": 3, "pretrain_batch": 2}
 )
@@ -940,6 +970,54 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     assert result.exit_code == 2 and "no heads for skill 'close-left-drawer'" in result.output
     result = export("--skills-from", "open-left-drawer")
     assert result.exit_code == 2 and "expected --skills-from RUN:SKILL" in result.output
+
+
+def test_a_grafted_skill_brings_its_own_colour_cue_and_acts_as_in_its_run(tmp_path: Path) -> None:
+    """A skill trained with ``cue: rare-colour`` on the base's encoder, grafted into weights without
+    a cue: only its heads and f_T read the cue (its own), and it chooses and grounds as it did in its
+    run; every other skill reads z as before. Saved and loaded, it is the same."""
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import Binding
+
+    sha = load_domain(DOMAIN).sha256
+    torch.manual_seed(0)
+    base = EmberModel(FROZEN)
+    for stage in ("grasp-from-desk/grasped", "close-left-drawer/closed"):
+        base.add_stage(stage)
+    donor = EmberModel(FROZEN.model_copy(update={"cue": "rare-colour"}))
+    donor.f_enc.load_state_dict(base.f_enc.state_dict())
+    frames = np.random.default_rng(0).integers(0, 255, (8, len(TINY.cameras), 64, 64, 3), dtype=np.uint8)
+    assert donor.cue is not None
+    donor.cue.fit(frames)
+    for stage in ("grasp-from-desk/around-object", "grasp-from-desk/grasped"):
+        donor.add_stage(stage)
+    merged = checkpoint.graft(base, donor, ["grasp-from-desk"], tmp_path)
+    checkpoint.save(merged, tmp_path / "merged.safetensors", sha)
+    loaded, _ = checkpoint.load(tmp_path / "merged.safetensors", sha)
+    obs = frames[:3]
+    for model in (merged, loaded):
+        assert model.cue is None and model.own_cues == ["grasp-from-desk"] and model.own_dynamics == ["grasp-from-desk"]
+        assert torch.equal(model.encode(obs, "grasp-from-desk"), donor.encode(obs))
+        assert torch.equal(model.encode(obs, "close-left-drawer"), base.encode(obs))
+        stages = ["grasp-from-desk/grasped", "close-left-drawer/closed"]
+        z = model.latents(obs, stages)
+        assert torch.equal(model.R(stages[0])(z[stages[0]]), donor.R(stages[0])(donor.encode(obs)))
+        assert torch.equal(model.R(stages[1])(z[stages[1]]), base.R(stages[1])(base.encode(obs)))
+        grounder = Grounder(model, [Binding("(holding ?o)", (stages[0],))])
+        assert torch.equal(grounder.logits(obs)[stages[0]], donor.R(stages[0])(donor.encode(obs)))
+        for skill, reference in (("grasp-from-desk", donor), ("close-left-drawer", base)):
+            ours, theirs = (EmberPolicy(m, m.stages_of(skill), TINY, SPACE, seed=3) for m in (model, reference))
+            assert np.array_equal(ours.act(obs[0]), theirs.act(obs[0])), skill
+    cued = EmberModel(FROZEN.model_copy(update={"cue": "rare-colour"}))
+    cued.f_enc.load_state_dict(base.f_enc.state_dict())
+    with pytest.raises(BadInput, match="read no colour cue"):
+        checkpoint.graft(cued, base, ["close-left-drawer"], tmp_path)
+    from ember_tamp.learning.trainer import adopt_pretraining
+
+    with pytest.raises(BadInput, match="its own colour cue"):  # its cue and heads go on from its own run
+        adopt_pretraining(
+            tmp_path / "merged.safetensors", tmp_path / "run", FROZEN, load_domain(DOMAIN), "grasp-from-desk"
+        )
 
 
 def test_export_grafts_into_exported_weights_keeping_their_training_record(tmp_path: Path) -> None:

@@ -19,7 +19,7 @@ from ember_tamp.grounding import heads as hd
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import load_registry, stage_keys
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import EmberModel
+from ember_tamp.learning.models import EmberModel, skill_of
 
 
 def run() -> dict[str, Any]:
@@ -43,7 +43,10 @@ def run() -> dict[str, Any]:
 
     @torch.no_grad()
     def naive_stages() -> list[float]:
-        return [max(float(model.success_prob(model.encode(obs[None]), s)[0]) for s in b.stages) for b in bindings]
+        return [
+            max(float(model.success_prob(model.encode(obs[None], skill_of(s)), s)[0]) for s in b.stages)
+            for b in bindings
+        ]
 
     fast, slow = median_ms(lambda: by_heads.ground(obs)), median_ms(naive_heads)
     fast_stages, slow_stages = median_ms(lambda: by_stages.ground(obs)), median_ms(naive_stages)

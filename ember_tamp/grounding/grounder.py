@@ -130,8 +130,8 @@ class Grounder:
         """Every stage classifier's logit for a batch of observations (B, n_cameras, H, W, 3)."""
         if not self.stages:
             return {}
-        z = self.model.encode(obs)
-        return {s: self.model.R(s)(z) for s in self.stages}
+        z = self.model.latents(obs, self.stages)
+        return {s: self.model.R(s)(z[s]) for s in self.stages}
 
     def atom_logits(self, obs: np.ndarray) -> np.ndarray:
         """Each bound atom's logit, (B, n_bindings).

@@ -18,7 +18,7 @@ from safetensors.torch import load_file, save_file
 from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import EmberModel, skill_of
+from ember_tamp.learning.models import ColourCue, Dynamics, EmberModel, skill_of
 
 KIND = "ember-tamp learner"
 
@@ -51,6 +51,7 @@ def save(
         "input_shape": [len(model.cfg.cameras), model.cfg.image_size, model.cfg.image_size, 3],
         "stages": model.stages,
         "dynamics": model.own_dynamics,
+        "cues": model.own_cues,
         "config": model.cfg.model_dump(mode="json"),
         **(extra or {}),
     }
@@ -96,10 +97,12 @@ def load(
         )
     cfg = LearnerConfig.model_validate(meta["config"])
     model = EmberModel(cfg)
+    for skill in meta.get("cues", []):  # the shapes first; every weight and buffer is loaded below
+        model.cue_own[skill] = ColourCue(len(cfg.cameras), cfg.image_size)
     for stage in meta["stages"]:
         model.add_stage(stage)
     for skill in meta.get("dynamics", []):
-        model.set_dynamics(skill, model.f_T)  # the shape; its weights are loaded below
+        model.set_dynamics(skill, Dynamics(model.latent_dim_of(skill), cfg.hidden))
     state = {k: v.float() if v.is_floating_point() else v for k, v in load_file(str(path)).items()}
     if not any(k.startswith(TARGET_PREFIX) for k in state):  # shipped weights: targets from Q
         state.update({TARGET_PREFIX + k[len("f_Q.") :]: v for k, v in state.items() if k.startswith("f_Q.")})
@@ -112,8 +115,17 @@ def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
     write_via(path, lambda tmp: torch.save(opt.state_dict(), tmp))
 
 
-#: What the heads' shapes and inputs depend on: a donor of heads must agree on all of it.
-HEAD_KEYS = ("method", "cameras", "image_size", "encoder", "z_dim", "cue", "channels", "hidden", "head_layers")
+#: What the heads' shapes and inputs depend on: a donor of heads must agree on all of it (its colour
+#: cue aside, which a skill may bring as its own into weights without one).
+HEAD_KEYS = ("method", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "head_layers")
+
+
+def _same_buffers(a: torch.nn.Module, b: torch.nn.Module | None) -> bool:
+    """Whether two colour cues are one fitting (a run begun --pretrained-from the other adopts it)."""
+    if b is None:
+        return False
+    theirs = b.state_dict()
+    return all(torch.allclose(v, theirs[k], rtol=1e-3, atol=1e-4) for k, v in a.state_dict().items())
 
 
 def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Path) -> EmberModel:
@@ -124,12 +136,20 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
     run under ``schedule: frozen-latent``. A skill's heads and the f_T its MPC rolls go together
     (docs/results.md measured the donor's heads with the base's f_T: they lost most of their
     successes), so the grafted skill also takes the donor's f_T as its own
-    (``EmberModel.dynamics``); every other skill keeps the base's heads and shared f_T. BadInput
-    if the encoders or the head shapes differ, or the donor has no heads for a skill.
+    (``EmberModel.dynamics``); every other skill keeps the base's heads and shared f_T.
+
+    A donor skill that read a colour cue the base lacks (``cue: rare-colour`` on a base without
+    it) brings that cue as its own (``EmberModel.cue_own``): only its heads and f_T read it.
+    BadInput if the encoders or the head shapes differ, the donor has no heads for a skill, or the
+    base's latent has a cue that the donor's heads never read.
     """
     differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]
     if differ:
         raise BadInput(Problem(f"these heads were trained with another {', '.join(differ)}", donor_path))
+    if base.cue is not None and donor.cfg.cue != base.cfg.cue:
+        raise BadInput(
+            Problem(f"these heads read no colour cue, but the weights' latent has one ({base.cfg.cue})", donor_path)
+        )
     ours, theirs = base.f_enc.state_dict(), donor.f_enc.state_dict()
     if any(not torch.allclose(ours[k], theirs[k], rtol=1e-3, atol=1e-4) for k in ours):
         raise BadInput(
@@ -143,6 +163,8 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
             raise BadInput(Problem(f"no heads for skill {skill!r} here; it has {has}", donor_path))
         for stage in model.stages_of(skill):
             model.remove_stage(stage)
+        cue = donor.cue_of(skill)
+        model.set_cue(skill, None if cue is None or _same_buffers(cue, base.cue) else cue)
         for stage in given:
             model.copy_stage(stage, donor)
         model.set_dynamics(skill, donor.dynamics(given[0]))

@@ -48,6 +48,16 @@ class MPCConfig(BaseModel):
     )
 
 
+class ResetLevel(BaseModel):
+    """One step of ``reset_schedule``: from a skill's ``after``-th training trajectory on, its starts."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    after: int = Field(ge=0, description="the skill's training trajectories before this level takes over")
+    start: float = Field(ge=0.0, le=1.0, description="as reset_start")
+    jitter_cm: float = Field(ge=0.0, description="as reset_jitter_cm")
+    height_cm: float = Field(ge=0.0, description="as reset_height_cm")
+
+
 class LearnerConfig(BaseModel):
     """Everything Algorithm 1 needs; ``ember-tamp train --config PATH`` reads it from YAML."""
 
@@ -105,6 +115,12 @@ class LearnerConfig(BaseModel):
         8.0,
         ge=0.0,
         description="how high above the item's centre a grasp's such start leaves the open hand, cm",
+    )
+    reset_schedule: tuple[ResetLevel, ...] = Field(
+        (),
+        description="a reverse curriculum by trajectory count: from each level's `after`-th trajectory of a skill "
+        "on, its start, jitter_cm and height_cm replace reset_start, reset_jitter_cm and reset_height_cm "
+        "(ours, the twentieth session; docs/learning.md)",
     )
     grasp_items: int = Field(
         0,
@@ -173,6 +189,14 @@ class LearnerConfig(BaseModel):
         "--pretrained-from another keeps that run's pretraining, so there it redraws the skill phase alone (ours)",
     )
 
+    def reset_at(self, trajectory: int) -> tuple[float, float, float]:
+        """(start, jitter_cm, height_cm) of a skill's ``trajectory``-th training start."""
+        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm)
+        for step in self.reset_schedule:
+            if trajectory >= step.after:
+                level = (step.start, step.jitter_cm, step.height_cm)
+        return level
+
     @classmethod
     def load(cls, path: Path | None) -> LearnerConfig:
         """Defaults, overridden by a YAML file if given; BadInput names what is wrong in it."""
@@ -192,6 +216,9 @@ class LearnerConfig(BaseModel):
             raise ValueError("cue needs schedule: frozen-latent (it is fitted on the pretraining's random-action data)")
         if self.head_data != "all" and self.schedule != "frozen-latent":
             raise ValueError("head_data: skill needs schedule: frozen-latent (the joint schedule draws all of D)")
+        afters = [level.after for level in self.reset_schedule]
+        if afters != sorted(set(afters)):
+            raise ValueError(f"reset_schedule: each level's `after` must exceed the one before it, got {afters}")
         if self.method not in METHODS:
             from ember_tamp.errors import closest
 

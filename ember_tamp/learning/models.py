@@ -313,6 +313,10 @@ class EmberModel(nn.Module):
         #: Per skill, the f_T a grafted skill trained beside (``checkpoint.graft``); a skill not
         #: here plans with the shared f_T. Training never fills it.
         self.f_T_own = nn.ModuleDict()
+        #: Per skill, the colour cue a grafted skill was trained with (``checkpoint.graft``) on a
+        #: model without one: that skill's heads and own f_T read f_enc's mean with this cue
+        #: appended (``encode(obs, skill)``); every other skill reads the model's latent.
+        self.cue_own = nn.ModuleDict()
         #: ``ember-no-vae``: the heads work on pixels through CNNs; there is no latent and no f_T.
         self.pixels = cfg.method == "ember-no-vae"
         self.f_R = nn.ModuleDict()
@@ -331,16 +335,43 @@ class EmberModel(nn.Module):
         k = _key(stage)
         if k in self.f_R:
             return
-        c = self.cfg
+        c, width = self.cfg, self.latent_dim_of(skill_of(stage))
         if self.pixels:
             n = 3 * len(c.cameras)
             self.f_R[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=False)
             self.f_Q[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=True)
         else:
-            self.f_R[k] = LatentHead(self.latent_dim, c.hidden, c.head_layers, with_action=False)
-            self.f_Q[k] = LatentHead(self.latent_dim, c.hidden, c.head_layers, with_action=True)
+            self.f_R[k] = LatentHead(width, c.hidden, c.head_layers, with_action=False)
+            self.f_Q[k] = LatentHead(width, c.hidden, c.head_layers, with_action=True)
         self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
-        self.f_V[k] = LatentHead(self.latent_dim, c.hidden, 3, with_action=False)
+        self.f_V[k] = LatentHead(width, c.hidden, 3, with_action=False)
+
+    def latent_dim_of(self, skill: str) -> int:
+        """The width of the latent a skill's heads and f_T read: z, and its own cue or the model's."""
+        cue = self.cue_of(skill)
+        return self.cfg.z_dim + (cue.dim if cue is not None else 0)
+
+    def cue_of(self, skill: str) -> ColourCue | None:
+        """The colour cue a skill's latent has: its own, else the model's (None: z alone)."""
+        own = self.cue_own
+        return own[skill] if skill in own else self.cue  # type: ignore[return-value]  # noqa: SIM401 (ModuleDict has no .get)
+
+    def set_cue(self, skill: str, cue: ColourCue | None) -> None:
+        """Give a skill a fitted colour cue of its own (a copy), or with None take it back.
+
+        Its heads and f_T must then be its own too: they read the wider latent.
+        """
+        if cue is None:
+            if skill in self.cue_own:
+                del self.cue_own[skill]
+            return
+        if not cue.is_fitted:
+            raise ValueError("a skill's own colour cue must be fitted")
+        self.cue_own[skill] = copy.deepcopy(cue)
+
+    @property
+    def own_cues(self) -> list[str]:
+        return list(self.cue_own)
 
     def dynamics(self, stage: str) -> Dynamics:
         """The f_T that MPC rolls for a stage ``"<skill>/<stage>"``: the skill's own, else the shared one."""
@@ -380,16 +411,31 @@ class EmberModel(nn.Module):
     # -- the latent -----------------------------------------------------------------------------
 
     @torch.no_grad()
-    def encode(self, obs: torch.Tensor | np.ndarray) -> torch.Tensor:
+    def encode(self, obs: torch.Tensor | np.ndarray, skill: str | None = None) -> torch.Tensor:
         """z_t: the posterior mean of f_enc for uint8 observations (B, n_cameras, H, W, 3), the cue appended.
 
-        For ``ember-no-vae`` there is no latent: the scaled pixels themselves are returned.
+        The latent ``skill``'s heads read: with its own cue where it has one (``cue_own``), else
+        the model's. For ``ember-no-vae`` there is no latent: the scaled pixels themselves are returned.
         """
         x = to_input(obs)
         if self.pixels:
             return x
         mu, _ = self.f_enc(x)
+        if skill is not None and skill in self.cue_own:
+            return torch.cat([mu, self.cue_own[skill](x)], dim=-1)
         return self.with_cue(mu, x)
+
+    @torch.no_grad()
+    def latents(self, obs: torch.Tensor | np.ndarray, stages: list[str]) -> dict[str, torch.Tensor]:
+        """Per stage, the latent its heads read (``encode(obs, skill)``), f_enc run once."""
+        x = to_input(obs)
+        if self.pixels:
+            return dict.fromkeys(stages, x)
+        mu, _ = self.f_enc(x)
+        shared = self.with_cue(mu, x) if any(skill_of(s) not in self.cue_own for s in stages) else mu
+        skills = {skill_of(s) for s in stages} & set(self.cue_own)
+        own = {k: torch.cat([mu, self.cue_own[k](x)], dim=-1) for k in skills}
+        return {s: own.get(skill_of(s), shared) for s in stages}
 
     def with_cue(self, mu: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
         """The latent f_T and the heads read: f_enc's mean of float images x, and the cue of x when there is one."""

@@ -11,7 +11,7 @@ import numpy as np
 import torch
 
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import ActionSpace, EmberModel
+from ember_tamp.learning.models import ActionSpace, EmberModel, skill_of
 from ember_tamp.learning.mpc import select_action
 
 
@@ -46,6 +46,7 @@ class EmberPolicy:
             raise ValueError("a skill needs at least one stage")
         check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
+        self.skill = skill_of(stages[0])  # whose latent it reads (its own cue, where it has one)
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
         self.reset(grip)
@@ -68,7 +69,7 @@ class EmberPolicy:
 
     def observe(self, obs: np.ndarray) -> torch.Tensor:
         """Encode an observation and move through the stages its classifiers say are done."""
-        z = self.model.encode(obs[None])  # (1, z_dim), or (1, C, H, W) for ember-no-vae
+        z = self.model.encode(obs[None], self.skill)  # (1, latent), or (1, C, H, W) for ember-no-vae
         with torch.no_grad():
             self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         while self.k < len(self.stages) - 1 and self.probs[self.k] > 0.5:

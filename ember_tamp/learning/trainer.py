@@ -214,6 +214,12 @@ def _adopt_weights(
     model = _shared_model(src_model, cfg)
     pre: dict[str, Any] = {"trajectories": {}, "updates": cfg.pretrain_updates, "seconds": 0.0, "every_skill": True}
     pre = _pretrain_state(src_model, cfg, pre)
+    if warm_start is not None and warm_start in src_model.cue_own:
+        raise BadInput(
+            Problem(
+                f"{warm_start} reads its own colour cue in these weights; train it on from the run it came from", source
+            )
+        )
     if warm_start is not None and not _same_latent(src_model.cfg, cfg):
         raise BadInput(Problem(f"--warm-start needs the weights' own latent (their cue: {src_model.cfg.cue})", source))
     if warm_start is not None:
@@ -485,12 +491,11 @@ class Trainer:
             self.split,
             self.cfg.grasp_items or None,
         )
-        if not random_actions and self.rng.random() < self.cfg.reset_start:
+        reset_start, jitter_cm, height_cm = self.cfg.reset_at(index)
+        if not random_actions and self.rng.random() < reset_start:
             from sim import oracle, resets
 
-            to_site = resets.approach(
-                scene, spec.action, start.targets, self.rng, self.cfg.reset_jitter_cm, self.cfg.reset_height_cm
-            )
+            to_site = resets.approach(scene, spec.action, start.targets, self.rng, jitter_cm, height_cm)
             oracle.run(scene, to_site, 80)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
