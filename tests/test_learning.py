@@ -524,6 +524,17 @@ def test_a_resumed_run_may_raise_its_budget_but_not_change_the_model(tmp_path: P
     assert state["trajectories"] == 3 and state["done"]
     with pytest.raises(BadInput, match="differs in lr"):
         Trainer(more.model_copy(update={"lr": 1e-3}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    # The starts may change for the trajectories still to come (a curriculum begun later), not for those collected.
+    level = {"start": 1.0, "jitter_cm": 1.0, "height_cm": 1.0}
+    for after, allowed in ((3, True), (2, False)):
+        later = LearnerConfig.model_validate({**more.model_dump(), "reset_schedule": [{"after": after, **level}]})
+        if allowed:
+            Trainer(later, run, domain, {spec.name: spec}).close()  # type: ignore[attr-defined, dict-item]
+        else:
+            with pytest.raises(BadInput, match="differs in reset_schedule"):
+                Trainer(later, run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    with pytest.raises(BadInput, match="differs in reset_start"):
+        Trainer(more.model_copy(update={"reset_start": 0.5}), run, domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
     # A run begun before a setting existed (its checkpoint's configuration lacks the key) resumes.
     from safetensors import safe_open
     from safetensors.torch import load_file, save_file

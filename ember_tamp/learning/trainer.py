@@ -62,11 +62,20 @@ def skill_config(spec: SkillSpec, cfg: LearnerConfig, mpc: dict[str, Any] | None
 
 
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
+#: Where training trajectories start: may change on resume for the trajectories still to come only.
+STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_schedule")
 
 
 def _without_budget(config: dict[str, Any]) -> dict[str, Any]:
-    """A configuration without its stopping rule: what must match for a run to resume."""
-    return {k: v for k, v in config.items() if k not in BUDGET}
+    """A configuration without its stopping rule and its starts: what must match for a run to resume."""
+    return {k: v for k, v in config.items() if k not in BUDGET + STARTS}
+
+
+def _starts_changed(then: LearnerConfig, now: LearnerConfig, collected: int) -> list[str]:
+    """The start settings that differ where they decided one of the ``collected`` trajectories' starts."""
+    if all(then.reset_at(i) == now.reset_at(i) for i in range(collected)):
+        return []
+    return [k for k in STARTS if getattr(then, k) != getattr(now, k)]
 
 
 def _write_json(path: Path, data: Any) -> None:
@@ -264,14 +273,17 @@ class Trainer:
             self.model, meta = checkpoint.load(self.weights, domain.sha256, cfg.cameras)
             # The saved configuration read with today's defaults: a setting added since the run began
             # takes its default (the behaviour the run had), so an older run still resumes.
-            then = LearnerConfig.model_validate(meta["config"]).model_dump(mode="json")
-            saved, wanted = (_without_budget(c) for c in (then, cfg.model_dump(mode="json")))
-            if saved != wanted:
-                changed = sorted(k for k in saved.keys() | wanted.keys() if saved.get(k) != wanted.get(k))
+            then_cfg = LearnerConfig.model_validate(meta["config"])
+            saved, wanted = (_without_budget(c.model_dump(mode="json")) for c in (then_cfg, cfg))
+            collected = max((p["trajectories"] for k, p in self.progress.items() if not k.startswith("_")), default=0)
+            changed = sorted(k for k in saved.keys() | wanted.keys() if saved.get(k) != wanted.get(k))
+            changed += _starts_changed(then_cfg, cfg, collected)
+            if changed:
                 raise BadInput(
                     Problem(
                         f"the run was started with another configuration (differs in {', '.join(changed)}); "
-                        "use --fresh or the same --config (only the stopping rule may change on resume)",
+                        "use --fresh or the same --config (only the stopping rule, and the starts of the "
+                        "trajectories still to come, may change on resume)",
                         self.weights,
                     )
                 )
