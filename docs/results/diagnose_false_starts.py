@@ -37,7 +37,7 @@ def main(run: Path) -> None:
     for e in store.entries[first:]:
         info = store.record(e.index)["info"]
         obs = np.array(store.obs(e.index))[[0, 1, 2, -1]]
-        p = model.success_prob(model.encode(obs), final[e.skill]).numpy()
+        p = model.success_prob(model.encode(obs, e.skill), final[e.skill]).numpy()
         r = rows.setdefault(e.skill, {"start": [], "success, last frame": [], "failure, last frame": []})
         r["start"] += [float(x) for x in p[:3]]
         r["success, last frame" if info["true"] else "failure, last frame"].append(float(p[3]))

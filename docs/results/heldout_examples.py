@@ -41,13 +41,13 @@ def main(argv: list[str]) -> dict[str, object]:
     model, _ = checkpoint.load(Path(weights))
     cfg = model.cfg
     with torch.no_grad():
-        z_train = model.encode(load_examples(Path(train_dir), len(cfg.cameras))[: int(n)])
-        z_held = model.encode(load_examples(Path(held_dir), len(cfg.cameras)))
+        z_train = model.encode(load_examples(Path(train_dir), len(cfg.cameras))[: int(n)], skill)
+        z_held = model.encode(load_examples(Path(held_dir), len(cfg.cameras)), skill)
         D = EpisodeStore(Path(run) / "data", readonly=True)
         z_d, held = [], []
         for e in D.entries:
             if e.skill == skill:
-                z_d.append(model.encode(np.array(D.obs(e.index))))
+                z_d.append(model.encode(np.array(D.obs(e.index)), skill))
                 held += ["(grasped robot)" in atoms for atoms in D.record(e.index)["truth"]]
     zd, mask = torch.cat(z_d), torch.tensor(held)
     out: dict[str, object] = {
@@ -62,7 +62,7 @@ def main(argv: list[str]) -> dict[str, object]:
     gen = torch.Generator().manual_seed(0)
     for noise in noises:
         torch.manual_seed(0)
-        head = LatentHead(cfg.z_dim, cfg.hidden, cfg.head_layers, with_action=False)
+        head = LatentHead(zd.shape[1], cfg.hidden, cfg.head_layers, with_action=False)
         opt = torch.optim.Adam(head.parameters(), lr=cfg.lr)
         for _ in range(2400):
             pos = z_train[torch.randint(len(z_train), (32,), generator=gen)]

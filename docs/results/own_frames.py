@@ -40,7 +40,7 @@ def main(run: Path, skill: str, every: int) -> None:
     print(f"{run}: {true} of {len(own)} succeeded by the simulator's judgement")
     read = own[::every]
     obs = np.concatenate([np.array(D.obs(i)) for i in read])
-    z = torch.cat([model.encode(obs[j : j + 256]) for j in range(0, len(obs), 256)])
+    z = torch.cat([model.encode(obs[j : j + 256], skill) for j in range(0, len(obs), 256)])
     print(f"{run}: {len(read)} of its {len(own)} {skill} trajectories, {len(z)} frames")
     reached = [r["info"].get("stages") for r in records[::every]]
     for stage in model.stages_of(skill):

@@ -67,7 +67,7 @@ def main(weights: Path, run: Path, skill: str) -> dict[str, dict[str, object]]:
     for e, at_home in zip(episodes, home, strict=True):
         held, placed = truth_labels(spec, D.record(e.index)["truth"])
         released = ~held & ~placed
-        z = model.encode(np.asarray(D.obs(e.index)))
+        z = model.encode(np.asarray(D.obs(e.index)), spec.name)
         start = "home" if at_home else "site"
         for name, mask in ((f"held, {start} start", held), (f"released, {start} start", released), ("placed", placed)):
             if mask.any():
