@@ -1171,7 +1171,7 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     from ember_tamp.learning.trainer import skill_config
     from ember_tamp.skillspec import load_skill
 
-    spec = find_skill("grasp-from-desk")
+    spec = find_skill("grasp-from-left-drawer")
     assert skill_config(spec, TINY) is TINY, "no settings of its own: the run's"
     tuned = spec.model_copy(update={"mpc": {"gripper_keep": 0.7, "m0": 9}})
     got = skill_config(tuned, TINY)
@@ -1183,11 +1183,11 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
         ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),
         ("gripper_keep: 2", "less than or equal to 1"),
     ]:
-        path = tmp_path / "grasp-from-desk.yaml"
+        path = tmp_path / "grasp-from-left-drawer.yaml"
         path.write_text(text + f"mpc:\n  {bad}\n")
         with pytest.raises(BadInput) as e:
             load_skill(path)
-        assert said in str(e.value) and "grasp-from-desk.yaml" in str(e.value)
+        assert said in str(e.value) and "grasp-from-left-drawer.yaml" in str(e.value)
 
 
 def test_another_draw_redraws_the_skill_phase_on_the_same_pretraining(tmp_path: Path) -> None:
