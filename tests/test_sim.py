@@ -327,7 +327,7 @@ def test_staged_examples_hand_an_item_over_for_every_held_stage(tmp_path) -> Non
     base = find_skill("grasp-from-desk")
     held = StageSpec(name="closed-on-object", description="an item held", when=("holds (in ? robot)",))
     spec = SkillSpec.model_validate(
-        {**base.model_dump(), "stages": [base.stages[0], held, base.stages[1]], "examples": str(tmp_path)}
+        {**base.model_dump(), "stages": [base.stages[0], held, base.stages[-1]], "examples": str(tmp_path)}
     )
     with DeskScene() as scene:
         counts = generate(spec, 3, scene, staged=3)
