@@ -2,7 +2,7 @@
 # configuration (configs/ember-cpu-curriculum.yaml) with another draw of its skill phase (draw: 3; the
 # pretraining is the same run's): is its validation score a draw?
 #   ember-tamp train --skill grasp-from-desk --skills docs/results/nineteenth-session/skills-keep \
-#       --config configs/ember-cpu-curriculum-draw1.yaml --run runs/s21/desk-curriculum-draw3 --pretrained-from runs/s20/desk-cue
+#       --config configs/ember-cpu-curriculum-draw3.yaml --run runs/s21/desk-curriculum-draw3 --pretrained-from runs/s20/desk-cue
 draw: 3
 schedule: frozen-latent
 pretrain_trajectories: 16
