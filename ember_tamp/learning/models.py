@@ -421,9 +421,7 @@ class EmberModel(nn.Module):
         if self.pixels:
             return x
         mu, _ = self.f_enc(x)
-        if skill is not None and skill in self.cue_own:
-            return torch.cat([mu, self.cue_own[skill](x)], dim=-1)
-        return self.with_cue(mu, x)
+        return self._latent(mu, x, skill)
 
     @torch.no_grad()
     def latents(self, obs: torch.Tensor | np.ndarray, stages: list[str]) -> dict[str, torch.Tensor]:
@@ -432,10 +430,15 @@ class EmberModel(nn.Module):
         if self.pixels:
             return dict.fromkeys(stages, x)
         mu, _ = self.f_enc(x)
-        shared = self.with_cue(mu, x) if any(skill_of(s) not in self.cue_own for s in stages) else mu
-        skills = {skill_of(s) for s in stages} & set(self.cue_own)
-        own = {k: torch.cat([mu, self.cue_own[k](x)], dim=-1) for k in skills}
-        return {s: own.get(skill_of(s), shared) for s in stages}
+        # None: the model's own latent, shared by every skill without a cue of its own
+        keys = {s: skill_of(s) if skill_of(s) in self.cue_own else None for s in stages}
+        z = {k: self._latent(mu, x, k) for k in set(keys.values())}
+        return {s: z[k] for s, k in keys.items()}
+
+    def _latent(self, mu: torch.Tensor, x: torch.Tensor, skill: str | None) -> torch.Tensor:
+        if skill is not None and skill in self.cue_own:
+            return torch.cat([mu, self.cue_own[skill](x)], dim=-1)
+        return self.with_cue(mu, x)
 
     def with_cue(self, mu: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
         """The latent f_T and the heads read: f_enc's mean of float images x, and the cue of x when there is one."""
