@@ -120,8 +120,12 @@ def save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
 HEAD_KEYS = ("method", "cameras", "image_size", "encoder", "z_dim", "channels", "hidden", "head_layers")
 
 
-def _same_buffers(a: torch.nn.Module, b: torch.nn.Module | None) -> bool:
-    """Whether two colour cues are one fitting (a run begun --pretrained-from the other adopts it)."""
+def _same_weights(a: torch.nn.Module, b: torch.nn.Module | None) -> bool:
+    """Whether two modules hold the same parameters and buffers, to fp16's precision.
+
+    Shipped weights are fp16. Used for one encoder, or one fitting of a colour cue: a run begun
+    --pretrained-from the other adopts both.
+    """
     if b is None:
         return False
     theirs = b.state_dict()
@@ -150,8 +154,7 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
         raise BadInput(
             Problem(f"these heads read no colour cue, but the weights' latent has one ({base.cfg.cue})", donor_path)
         )
-    ours, theirs = base.f_enc.state_dict(), donor.f_enc.state_dict()
-    if any(not torch.allclose(ours[k], theirs[k], rtol=1e-3, atol=1e-4) for k in ours):
+    if not _same_weights(donor.f_enc, base.f_enc):
         raise BadInput(
             Problem("these heads read another encoder's latent (start the run with --pretrained-from)", donor_path)
         )
@@ -164,7 +167,7 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
         for stage in model.stages_of(skill):
             model.remove_stage(stage)
         cue = donor.cue_of(skill)
-        model.set_cue(skill, None if cue is None or _same_buffers(cue, base.cue) else cue)
+        model.set_cue(skill, None if cue is None or _same_weights(cue, base.cue) else cue)
         for stage in given:
             model.copy_stage(stage, donor)
         model.set_dynamics(skill, donor.dynamics(given[0]))

@@ -66,8 +66,8 @@ BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "d
 STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_schedule")
 
 
-def _without_budget(config: dict[str, Any]) -> dict[str, Any]:
-    """A configuration without its stopping rule and its starts: what must match for a run to resume."""
+def _fixed_on_resume(config: dict[str, Any]) -> dict[str, Any]:
+    """What must match for a run to resume: its configuration but the stopping rule and the starts."""
     return {k: v for k, v in config.items() if k not in BUDGET + STARTS}
 
 
@@ -274,7 +274,7 @@ class Trainer:
             # The saved configuration read with today's defaults: a setting added since the run began
             # takes its default (the behaviour the run had), so an older run still resumes.
             then_cfg = LearnerConfig.model_validate(meta["config"])
-            saved, wanted = (_without_budget(c.model_dump(mode="json")) for c in (then_cfg, cfg))
+            saved, wanted = (_fixed_on_resume(c.model_dump(mode="json")) for c in (then_cfg, cfg))
             collected = max((p["trajectories"] for k, p in self.progress.items() if not k.startswith("_")), default=0)
             changed = sorted(k for k in saved.keys() | wanted.keys() if saved.get(k) != wanted.get(k))
             changed += _starts_changed(then_cfg, cfg, collected)
