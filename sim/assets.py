@@ -49,9 +49,13 @@ def _cylinder(
     )
 
 
-def _link(name: str, shapes: list[str], mass: float = 0.0) -> str:
+def _link(name: str, shapes: list[str], mass: float = 0.0, com: tuple[float, ...] = (0.0, 0.0, 0.0)) -> str:
+    """A link; ``com`` is its centre of mass in the link frame (the joint's origin by default)."""
+    origin = f'<origin xyz="{" ".join(f"{v:.5f}" for v in com)}" rpy="0 0 0"/>'
     inertia = '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>'
-    return f'<link name="{name}"><inertial><mass value="{mass}"/>{inertia}</inertial>{"".join(shapes)}</link>'
+    return (
+        f'<link name="{name}"><inertial>{origin}<mass value="{mass}"/>{inertia}</inertial>{"".join(shapes)}</link>'
+    )
 
 
 def _joint(
@@ -135,8 +139,11 @@ def furniture_urdf(cfg: SceneConfig) -> str:
         joints.append(_joint(f"{name}-handle-fix", "fixed", name, f"{name}-handle", (0, 0, 0)))
 
     # Cabinet door: a lid hinged along the back (+y) edge; positive angles lift its front edge.
+    # Its weight acts at its middle, so that gravity holds it shut, lets it lean on the stop past
+    # vertical, and closes it once pushed back past vertical (with its mass at the hinge, before
+    # the twenty-first session, it stayed at any angle it was left at).
     door = [_box((0, -hy, w / 2), (hx, hy, w / 2), cab.door.rgba)]
-    links.append(_link("cabinet", door, mass=0.6))
+    links.append(_link("cabinet", door, mass=0.6, com=(0, -hy, w / 2)))
     joints.append(
         _joint(
             "cabinet-hinge",
