@@ -53,9 +53,7 @@ def _link(name: str, shapes: list[str], mass: float = 0.0, com: tuple[float, ...
     """A link; ``com`` is its centre of mass in the link frame (the joint's origin by default)."""
     origin = f'<origin xyz="{" ".join(f"{v:.5f}" for v in com)}" rpy="0 0 0"/>'
     inertia = '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>'
-    return (
-        f'<link name="{name}"><inertial>{origin}<mass value="{mass}"/>{inertia}</inertial>{"".join(shapes)}</link>'
-    )
+    return f'<link name="{name}"><inertial>{origin}<mass value="{mass}"/>{inertia}</inertial>{"".join(shapes)}</link>'
 
 
 def _joint(

@@ -55,6 +55,7 @@ def approach(
     rng: np.random.Generator,
     jitter_cm: float = 4.0,
     height_cm: float = 8.0,
+    share: float = 1.0,
 ) -> oracle.Controller:
     """Move the arm to where the paper's reset motion leaves it: at the skill's site, jittered.
 
@@ -64,7 +65,8 @@ def approach(
     asks random exploration to find the site first. This is that reset's end, as a scripted
     Cartesian motion (up, across, down to a jittered point near the site); none of its actions
     enter D. The point is jittered by up to ``jitter_cm`` horizontally and 3 cm vertically; a
-    grasp's lies ``height_cm`` above the item's centre.
+    grasp's lies ``height_cm`` above the item's centre. With ``share`` < 1 the motion stops that
+    share of the way along its path (by length), between home and the site.
     """
     jitter = rng.uniform(-1.0, 1.0, 3) * np.array([jitter_cm / 100, jitter_cm / 100, 0.03])
     verb, _, where = action.partition("-")
@@ -83,6 +85,26 @@ def approach(
         return
     site = site + jitter
     yaw = scene.target_yaw
-    yield from oracle.go(scene, np.array([*scene.target_pos[:2], oracle.SAFE_Z]), yaw, grip, tol=0.03)
-    yield from oracle.go(scene, np.array([site[0], site[1], max(oracle.SAFE_Z, site[2])]), yaw, grip, tol=0.02)
-    yield from oracle.go(scene, site, yaw, grip, tol=0.01, max_steps=20)
+    waypoints = [
+        np.array([*scene.target_pos[:2], oracle.SAFE_Z]),
+        np.array([site[0], site[1], max(oracle.SAFE_Z, site[2])]),
+        site,
+    ]
+    tols, steps = (0.03, 0.02, 0.01), (30, 30, 20)
+    if share < 1.0:
+        waypoints, tols, steps = _part_of(scene.target_pos, waypoints, share), (0.02,) * 3, (30,) * 3
+    for point, tol, n in zip(waypoints, tols, steps, strict=False):
+        yield from oracle.go(scene, point, yaw, grip, tol=tol, max_steps=n)
+
+
+def _part_of(start: np.ndarray, waypoints: list[np.ndarray], share: float) -> list[np.ndarray]:
+    """The waypoints of the path from ``start`` through ``waypoints`` up to ``share`` of its length."""
+    legs = [float(np.linalg.norm(b - a)) for a, b in zip([start, *waypoints[:-1]], waypoints, strict=True)]
+    left = share * sum(legs)
+    out: list[np.ndarray] = []
+    for a, b, leg in zip([start, *waypoints[:-1]], waypoints, legs, strict=True):
+        if left <= leg:
+            return [*out, a + (b - a) * (left / leg if leg > 0 else 0.0)]
+        out.append(b)
+        left -= leg
+    return out

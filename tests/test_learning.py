@@ -360,26 +360,29 @@ def test_a_reset_schedule_moves_the_starts_by_trajectory_count(tmp_path: Path, m
 
     levels = [
         {"after": 1, "start": 1.0, "jitter_cm": 1.0, "height_cm": 1.0},
-        {"after": 2, "start": 1.0, "jitter_cm": 3.0, "height_cm": 6.0},
+        {"after": 2, "start": 1.0, "jitter_cm": 3.0, "height_cm": 6.0, "path": 0.5},
         {"after": 3, "start": 0.0, "jitter_cm": 4.0, "height_cm": 8.0},
     ]
     cfg = TINY.model_copy(update={"max_trajectories": 4, "min_trajectories": 4, "window": 1})
     cfg = LearnerConfig.model_validate({**cfg.model_dump(), "reset_start": 1.0, "reset_schedule": levels})
-    assert [cfg.reset_at(i) for i in range(5)] == [(1.0, 4.0, 8.0), (1.0, 1.0, 1.0), (1.0, 3.0, 6.0)] + [
-        (0.0, 4.0, 8.0)
+    assert [cfg.reset_at(i) for i in range(5)] == [(1.0, 4.0, 8.0, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 3.0, 6.0, 0.5)] + [
+        (0.0, 4.0, 8.0, 1.0)
     ] * 2
     real, asked = resets.approach, []
 
-    def approach(scene: Any, action: str, targets: Any, rng: Any, jitter_cm: float, height_cm: float) -> Any:
-        asked.append((jitter_cm, height_cm))
-        return real(scene, action, targets, rng, jitter_cm, height_cm)
+    def approach(
+        scene: Any, action: str, targets: Any, rng: Any, jitter_cm: float, height_cm: float, share: float
+    ) -> Any:
+        asked.append((jitter_cm, height_cm, share))
+        return real(scene, action, targets, rng, jitter_cm, height_cm, share)
 
     monkeypatch.setattr(resets, "approach", approach)
     spec = _examples(tmp_path, "grasp-from-desk")
     trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
     trainer.train([spec.name])  # type: ignore[attr-defined]
     trainer.close()
-    assert asked == [(4.0, 8.0), (1.0, 1.0), (3.0, 6.0)]  # the fourth starts at home
+    assert asked[:2] == [(4.0, 8.0, 1.0), (1.0, 1.0, 1.0)]  # the fourth starts at home
+    assert len(asked) == 3 and asked[2][:2] == (3.0, 6.0) and 0.5 <= asked[2][2] < 1.0  # part of the way
     with pytest.raises(ValueError, match="must exceed"):
         LearnerConfig.model_validate({"reset_schedule": [levels[1], levels[0]]})
 

@@ -56,6 +56,7 @@ class ResetLevel(BaseModel):
     start: float = Field(ge=0.0, le=1.0, description="as reset_start")
     jitter_cm: float = Field(ge=0.0, description="as reset_jitter_cm")
     height_cm: float = Field(ge=0.0, description="as reset_height_cm")
+    path: float = Field(1.0, ge=0.0, le=1.0, description="as reset_path")
 
 
 class LearnerConfig(BaseModel):
@@ -116,10 +117,18 @@ class LearnerConfig(BaseModel):
         ge=0.0,
         description="how high above the item's centre a grasp's such start leaves the open hand, cm",
     )
+    reset_path: float = Field(
+        1.0,
+        ge=0.0,
+        le=1.0,
+        description="such a start stops the reset's approach after a uniformly drawn share of its path from home, "
+        "between this and 1 (1: always at the site; ours, the twenty-first session)",
+    )
     reset_schedule: tuple[ResetLevel, ...] = Field(
         (),
         description="a reverse curriculum by trajectory count: from each level's `after`-th trajectory of a skill "
-        "on, its start, jitter_cm and height_cm replace reset_start, reset_jitter_cm and reset_height_cm "
+        "on, its start, jitter_cm, height_cm and path replace reset_start, reset_jitter_cm, reset_height_cm and "
+        "reset_path "
         "(ours, the twentieth session; docs/learning.md)",
     )
     grasp_items: int = Field(
@@ -189,12 +198,12 @@ class LearnerConfig(BaseModel):
         "--pretrained-from another keeps that run's pretraining, so there it redraws the skill phase alone (ours)",
     )
 
-    def reset_at(self, trajectory: int) -> tuple[float, float, float]:
-        """(start, jitter_cm, height_cm) of a skill's ``trajectory``-th training start."""
-        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm)
+    def reset_at(self, trajectory: int) -> tuple[float, float, float, float]:
+        """(start, jitter_cm, height_cm, path) of a skill's ``trajectory``-th training start."""
+        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm, self.reset_path)
         for step in self.reset_schedule:
             if trajectory >= step.after:
-                level = (step.start, step.jitter_cm, step.height_cm)
+                level = (step.start, step.jitter_cm, step.height_cm, step.path)
         return level
 
     @classmethod

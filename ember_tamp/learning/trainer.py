@@ -63,7 +63,7 @@ def skill_config(spec: SkillSpec, cfg: LearnerConfig, mpc: dict[str, Any] | None
 
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
 #: Where training trajectories start: may change on resume for the trajectories still to come only.
-STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_schedule")
+STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_path", "reset_schedule")
 
 
 def _fixed_on_resume(config: dict[str, Any]) -> dict[str, Any]:
@@ -503,11 +503,12 @@ class Trainer:
             self.split,
             self.cfg.grasp_items or None,
         )
-        reset_start, jitter_cm, height_cm = self.cfg.reset_at(index)
+        reset_start, jitter_cm, height_cm, path = self.cfg.reset_at(index)
         if not random_actions and self.rng.random() < reset_start:
             from sim import oracle, resets
 
-            to_site = resets.approach(scene, spec.action, start.targets, self.rng, jitter_cm, height_cm)
+            share = 1.0 if path >= 1.0 else path + (1.0 - path) * float(self.rng.random())
+            to_site = resets.approach(scene, spec.action, start.targets, self.rng, jitter_cm, height_cm, share)
             oracle.run(scene, to_site, 80)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)

@@ -1,0 +1,75 @@
+"""Where a learned open- or close-cabinet trial goes (docs/results.md, "A twenty-first session").
+
+Run from the repository root::
+
+    python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START]]]
+
+ROW is open-cabinet or close-cabinet. The row's learned skill runs from `eval skills`' seeded
+starts (seed 0) for its full 100 steps, never stopped by its classifier, as `run_learned` runs
+it; with START ``site`` the arm is first moved where the skill's training starts leave it
+(`resets.approach`, 4 cm jitter), as half of its training trajectories began. Per trial it prints
+the step its last stage's classifier first fired, the hand's closest approach to the door's
+bar, the door's angle at the start, its least and greatest angle on the way and at the end,
+and the simulator's verdict at step 100. The bar's position and the angles are the simulator's
+truth, read for this report only.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ember_tamp.evaluation import judge_skill, start_action
+from ember_tamp.learning import checkpoint
+from ember_tamp.learning.models import ActionSpace
+from ember_tamp.learning.policy import EmberPolicy
+from ember_tamp.learning.trainer import skill_config, skill_stages
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import load_skills
+from sim import oracle, resets, samplers
+from sim.scene import DeskScene
+
+
+def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
+    torch.set_num_threads(1)
+    model = checkpoint.load(weights)[0]
+    skills, domain = load_skills(Path("skills")), load_domain(Path("domain/ember.pddl"))
+    spec = skills[start_action(row)]
+    cfg = skill_config(spec, model.cfg.model_copy(update={"method": "ember"}))
+    stages = skill_stages(spec, cfg)
+    index = samplers.SKILL_ROWS.index(row)
+    wins = 0
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        for i in range(trials):
+            rng = np.random.default_rng([0, index, i])
+            start = samplers.sample_skill(scene, row, rng, split)
+            assert start.action is not None
+            if where == "site":
+                oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
+            seed = int(np.random.default_rng([0, index, i]).integers(2**31))
+            policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
+            believed, angles, gaps = None, [scene.location_q("cabinet")], []
+            for t in range(cfg.H_test):
+                z = policy.observe(scene.render())
+                if policy.succeeded and believed is None:
+                    believed = t
+                scene.step(policy.choose(z))
+                angles.append(scene.location_q("cabinet"))
+                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - oracle.handle_point(scene, "cabinet"))))
+            ok = judge_skill(domain, start.action, start.targets, scene)
+            wins += ok
+            print(
+                f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to the bar "
+                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}); door {angles[0]:.2f} rad, "
+                f"{min(angles):.2f}-{max(angles):.2f} on the way, {angles[-1]:.2f} at the end; success {ok}",
+                flush=True,
+            )
+    print(f"{row} ({where}, {split}): {wins}/{trials}")
+
+
+if __name__ == "__main__":
+    a = [*sys.argv[1:], "", "", ""]
+    main(Path(a[0]), a[1], int(a[2] or 10), a[3] or "val", a[4] or "home")
