@@ -5,6 +5,7 @@
 # half of them at home:
 #   ember-tamp train --skill close-cabinet --config configs/ember-cpu-path.yaml \
 #       --run runs/s22/close-path --pretrained-from runs/s22/close-cabinet
+# and the same for place-in-cabinet, arm "place-path" (--run runs/s22/place-path).
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

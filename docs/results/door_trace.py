@@ -1,16 +1,16 @@
-"""Where a learned open- or close-cabinet trial goes (docs/results.md, "A twenty-first session").
+"""Where a learned open or close trial goes (docs/results.md, "A twenty-first session").
 
 Run from the repository root::
 
     python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START]]]
 
-ROW is open-cabinet or close-cabinet. The row's learned skill runs from `eval skills`' seeded
+ROW is an open or close row (open-cabinet, close-left-drawer, ...). The row's learned skill runs from `eval skills`' seeded
 starts (seed 0) for its full 100 steps, never stopped by its classifier, as `run_learned` runs
 it; with START ``site`` the arm is first moved where the skill's training starts leave it
 (`resets.approach`, 4 cm jitter), as half of its training trajectories began. Per trial it prints
-the step its last stage's classifier first fired, the hand's closest approach to the door's
-bar, the door's angle at the start, its least and greatest angle on the way and at the end,
-and the simulator's verdict at step 100. The bar's position and the angles are the simulator's
+the step its last stage's classifier first fired, the hand's closest approach to the handle,
+the door's angle (a drawer's slide, m) at the start, its least and greatest on the way and at the end,
+and the simulator's verdict at step 100. The handle's position and the angles are the simulator's
 truth, read for this report only.
 """
 
@@ -41,6 +41,7 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
     cfg = skill_config(spec, model.cfg.model_copy(update={"method": "ember"}))
     stages = skill_stages(spec, cfg)
     index = samplers.SKILL_ROWS.index(row)
+    where_is = row.partition("-")[2]
     wins = 0
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(trials):
@@ -51,19 +52,19 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
                 oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
             seed = int(np.random.default_rng([0, index, i]).integers(2**31))
             policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
-            believed, angles, gaps = None, [scene.location_q("cabinet")], []
+            believed, angles, gaps = None, [scene.location_q(where_is)], []
             for t in range(cfg.H_test):
                 z = policy.observe(scene.render())
                 if policy.succeeded and believed is None:
                     believed = t
                 scene.step(policy.choose(z))
-                angles.append(scene.location_q("cabinet"))
-                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - oracle.handle_point(scene, "cabinet"))))
+                angles.append(scene.location_q(where_is))
+                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - oracle.handle_point(scene, where_is))))
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok
             print(
-                f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to the bar "
-                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}); door {angles[0]:.2f} rad, "
+                f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to the handle "
+                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}); {where_is} {angles[0]:.2f}, "
                 f"{min(angles):.2f}-{max(angles):.2f} on the way, {angles[-1]:.2f} at the end; success {ok}",
                 flush=True,
             )
