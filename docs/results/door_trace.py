@@ -4,14 +4,15 @@ Run from the repository root::
 
     python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START]]]
 
-ROW is an open or close row (open-cabinet, close-left-drawer, ...). The row's learned skill runs from `eval skills`' seeded
-starts (seed 0) for its full 100 steps, never stopped by its classifier, as `run_learned` runs
-it; with START ``site`` the arm is first moved where the skill's training starts leave it
-(`resets.approach`, 4 cm jitter), as half of its training trajectories began. Per trial it prints
-the step its last stage's classifier first fired, the hand's closest approach to the handle,
-the door's angle (a drawer's slide, m) at the start, its least and greatest on the way and at the end,
-and the simulator's verdict at step 100. The handle's position and the angles are the simulator's
-truth, read for this report only.
+ROW is an open or close row (open-cabinet, close-left-drawer, ...) or place-in-cabinet. The row's
+learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 steps, never
+stopped by its classifier, as `run_learned` runs it; with START ``site`` the arm is first moved
+where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
+training trajectories began. Per trial it prints the step its last stage's classifier first
+fired, the hand's closest approach to the handle (place-in-cabinet: to the point 30 cm above
+the desk over the cabinet's centre), the door's angle (a drawer's slide, m) at the start, its
+least and greatest on the way and at the end, and the simulator's verdict at step 100. The
+handle's position and the angles are the simulator's truth, read for this report only.
 """
 
 from __future__ import annotations
@@ -41,7 +42,9 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
     cfg = skill_config(spec, model.cfg.model_copy(update={"method": "ember"}))
     stages = skill_stages(spec, cfg)
     index = samplers.SKILL_ROWS.index(row)
-    where_is = row.partition("-")[2]
+    placing = row == "place-in-cabinet"
+    where_is = "cabinet" if placing else row.partition("-")[2]
+    label = "the point over the cabinet" if placing else "the handle"
     wins = 0
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(trials):
@@ -59,11 +62,12 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
                     believed = t
                 scene.step(policy.choose(z))
                 angles.append(scene.location_q(where_is))
-                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - oracle.handle_point(scene, where_is))))
+                aim = np.array([*scene.cfg.cabinet.center, 0.30]) if placing else oracle.handle_point(scene, where_is)
+                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - aim)))
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok
             print(
-                f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to the handle "
+                f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to {label} "
                 f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}); {where_is} {angles[0]:.2f}, "
                 f"{min(angles):.2f}-{max(angles):.2f} on the way, {angles[-1]:.2f} at the end; success {ok}",
                 flush=True,
