@@ -8,7 +8,8 @@ ROW is an open or close row (open-cabinet, close-left-drawer, ...) or place-in-c
 learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 steps, never
 stopped by its classifier, as `run_learned` runs it; with START ``site`` the arm is first moved
 where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
-training trajectories began. Per trial it prints the step its last stage's classifier first
+training trajectories began; with START a number in (0, 1) it stops that share of the way there
+(`reset_path`'s starts). Per trial it prints the step its last stage's classifier first
 fired, the hand's closest approach to the handle (place-in-cabinet: to the point 30 cm above
 the desk over the cabinet's centre), the door's angle (a drawer's slide, m) at the start, its
 least and greatest on the way and at the end, and the simulator's verdict at step 100. The
@@ -51,8 +52,9 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
             rng = np.random.default_rng([0, index, i])
             start = samplers.sample_skill(scene, row, rng, split)
             assert start.action is not None
-            if where == "site":
-                oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
+            if where != "home":
+                share = 1.0 if where == "site" else float(where)
+                oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, share=share), 80)
             seed = int(np.random.default_rng([0, index, i]).integers(2**31))
             policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
             believed, angles, gaps = None, [scene.location_q(where_is)], []
