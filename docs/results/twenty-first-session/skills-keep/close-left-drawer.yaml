@@ -1,0 +1,14 @@
+# close-left-drawer: stages and examples (see docs/sim.md)
+name: close-left-drawer
+action: close-left-drawer
+description: Push the open left drawer shut.
+rows:
+- close-left-drawer
+# One stage (ours): with an "at-handle" (or "handle-grasped") stage first, its classifier never
+# fired on the robot's own frames in the fourth training and the skill never left it; the final
+# stage's own Q-function closed the drawer from the same data (docs/results.md, "A fourth training").
+stages:
+- name: closed
+  description: the left drawer shut
+  when:
+  - shut left-drawer

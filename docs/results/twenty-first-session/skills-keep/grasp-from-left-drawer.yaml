@@ -1,0 +1,18 @@
+# grasp-from-left-drawer: stages and examples (see docs/sim.md)
+name: grasp-from-left-drawer
+action: grasp-from-left-drawer
+description: Pick up one object from the open left drawer (alone, or in a clutter of three), not from
+  its corners.
+rows:
+- grasp-from-left-drawer/single
+- grasp-from-left-drawer/clutter
+stages:
+- name: around-object
+  description: the open gripper around an object at the left drawer
+  when:
+  - around-item left-drawer
+- name: grasped
+  description: an object held in the closed gripper, lifted
+  when:
+  - holds (in ? robot)
+  - lifted

@@ -1,0 +1,18 @@
+# grasp-from-right-drawer: stages and examples (see docs/sim.md)
+name: grasp-from-right-drawer
+action: grasp-from-right-drawer
+description: Pick up one object from the open right drawer (alone, or in a clutter of three), not from
+  its corners.
+rows:
+- grasp-from-right-drawer/single
+- grasp-from-right-drawer/clutter
+stages:
+- name: around-object
+  description: the open gripper around an object at the right drawer
+  when:
+  - around-item right-drawer
+- name: grasped
+  description: an object held in the closed gripper, lifted
+  when:
+  - holds (in ? robot)
+  - lifted

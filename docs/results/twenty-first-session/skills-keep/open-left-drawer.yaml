@@ -1,0 +1,19 @@
+# open-left-drawer: stages and examples (see docs/sim.md)
+name: open-left-drawer
+action: open-left-drawer
+description: Pull the left drawer open by its handle.
+rows:
+- open-left-drawer
+stages:
+- name: at-handle
+  description: the open gripper at the handle
+  when:
+  - near-handle left-drawer
+- name: handle-grasped
+  description: the handle held in the gripper
+  when:
+  - holding-handle left-drawer
+- name: opened
+  description: the left drawer open
+  when:
+  - holds (opened left-drawer)
