@@ -362,6 +362,6 @@ def test_a_reset_start_part_of_the_way_lies_on_the_approachs_path(scene: DeskSce
         oracle.run(scene, resets.approach(scene, start.action, (), np.random.default_rng(1), 0.0, 8.0, share), 80)
         ee, _ = scene.ee_pose()
         gaps.append((float(np.linalg.norm(ee - home)), float(np.linalg.norm(ee - site))))
-    assert gaps[0][0] < 0.08  # stays by home (the path's first leg only lowers the hand)
+    assert gaps[0][0] < 0.08  # share 0: the hand stays at home
     assert gaps[1][0] > 0.15 and gaps[1][1] > 0.15  # half way: away from both ends
     assert gaps[2][1] < 0.06
