@@ -17,3 +17,5 @@ stages:
   description: the left drawer open
   when:
   - holds (opened left-drawer)
+mpc:
+  gripper_keep: 0.97  # the twenty-first session's Q8: the gripper command kept, in training and at test

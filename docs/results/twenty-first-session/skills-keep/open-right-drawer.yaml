@@ -17,3 +17,5 @@ stages:
   description: the right drawer open
   when:
   - holds (opened right-drawer)
+mpc:
+  gripper_keep: 0.97  # the twenty-first session's Q8: the gripper command kept, in training and at test
