@@ -6,7 +6,7 @@ Run from the repository root::
 
 ROW is an open or close row (open-cabinet, close-left-drawer, ...) or place-in-cabinet. The row's
 learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 steps, never
-stopped by its classifier, as `run_learned` runs it; with START ``site`` the arm is first moved
+stopped by its classifier (`run_learned`, as `eval skills` runs it); with START ``site`` the arm is first moved
 where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
 training trajectories began; with START a number in (0, 1) it stops that share of the way there
 (`reset_path`'s starts). Per trial it prints the step its last stage's classifier first
@@ -24,11 +24,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, start_action
+from ember_tamp.evaluation import judge_skill, run_learned, start_action
 from ember_tamp.learning import checkpoint
-from ember_tamp.learning.models import ActionSpace
-from ember_tamp.learning.policy import EmberPolicy
-from ember_tamp.learning.trainer import skill_config, skill_stages
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 from sim import oracle, resets, samplers
@@ -40,8 +37,6 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
     model = checkpoint.load(weights)[0]
     skills, domain = load_skills(Path("skills")), load_domain(Path("domain/ember.pddl"))
     spec = skills[start_action(row)]
-    cfg = skill_config(spec, model.cfg.model_copy(update={"method": "ember"}))
-    stages = skill_stages(spec, cfg)
     index = samplers.SKILL_ROWS.index(row)
     placing = row == "place-in-cabinet"
     where_is = "cabinet" if placing else row.partition("-")[2]
@@ -55,17 +50,15 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
             if where != "home":
                 share = 1.0 if where == "site" else float(where)
                 oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, share=share), 80)
-            seed = int(np.random.default_rng([0, index, i]).integers(2**31))
-            policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
-            believed, angles, gaps = None, [scene.location_q(where_is)], []
-            for t in range(cfg.H_test):
-                z = policy.observe(scene.render())
-                if policy.succeeded and believed is None:
-                    believed = t
-                scene.step(policy.choose(z))
+            angles, gaps = [scene.location_q(where_is)], []
+
+            def record(_: int, angles: list[float] = angles, gaps: list[float] = gaps) -> None:
                 angles.append(scene.location_q(where_is))
                 aim = np.array([*scene.cfg.cabinet.center, 0.30]) if placing else oracle.handle_point(scene, where_is)
                 gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - aim)))
+
+            seed = [0, index, i]
+            believed = run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, record)
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok
             print(
