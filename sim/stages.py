@@ -4,7 +4,8 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
 
 - ``holds (ATOM)`` / ``not (ATOM)``: a ground-truth atom holds (or not); ``?`` matches any
   argument, as in ``holds (in ? robot)``.
-- ``near-handle LOC``: the fingertips within 3 cm of the location's handle, nothing held.
+- ``near-handle LOC`` / ``near-handle LOC CM``: the fingertips within 3 cm (or CM cm) of the
+  location's handle, nothing held (a wider radius is a reaching stage: ``near-handle cabinet 10``).
 - ``holding-handle LOC``: the gripper holds that handle.
 - ``around-item LOC``: the open gripper straddles an item resting at LOC, at grasping height.
 - ``over LOC`` / ``over holder``: an item held, the hand above the location's (or holder's)
@@ -28,6 +29,7 @@ from sim import oracle, truth
 from sim.scene import DeskScene
 
 CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut", "past")
+NEAR = 0.03  # m: ``near-handle LOC`` without a radius
 #: The locations with a joint (a drawer's slide, the door's hinge), which ``past`` reads.
 JOINTED = ("left-drawer", "right-drawer", "cabinet")
 
@@ -39,6 +41,13 @@ def check_when(line: str) -> str | None:
         return f"unknown stage condition {head!r}; conditions are {', '.join(CONDITIONS)}"
     if head in {"holds", "not"} and not re.fullmatch(r"(holds|not) \([a-z-]+( [a-z0-9?-]+)*\)", line):
         return f"expected '{head} (predicate arg ...)', got {line!r}"
+    if head == "near-handle":
+        where, _, cm = line.removeprefix("near-handle ").partition(" ")
+        if where not in JOINTED or not re.fullmatch(r"(\d+(\.\d+)?)?", cm):
+            return (
+                f"expected 'near-handle LOCATION [CM]' with LOCATION one of {', '.join(JOINTED)} and CM a "
+                f"number of centimetres, got {line!r}"
+            )
     if head == "past":
         where, _, q = line.removeprefix("past ").partition(" ")
         if where not in JOINTED or not re.fullmatch(r"\d+(\.\d+)?", q):
@@ -59,7 +68,9 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
         return atom_matches(arg, atoms) == (head == "holds")
     ee, _ = scene.ee_pose()
     if head == "near-handle":
-        return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, arg))) < 0.03
+        where, _, cm = arg.partition(" ")
+        radius = float(cm) / 100 if cm else NEAR
+        return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, where))) < radius
     if head == "shut":
         return truth.shut(scene, arg)
     if head == "past":

@@ -297,6 +297,20 @@ def test_a_stage_part_way_open_reads_the_joint(scene: DeskScene) -> None:
     assert not stages.holds(scene, "past right-drawer 0.06")
 
 
+def test_a_reaching_stage_is_the_hand_within_its_radius_of_the_handle(scene: DeskScene) -> None:
+    from sim import oracle, stages
+
+    scene.reset_world()
+    assert stages.check_when("near-handle cabinet 10") is None and stages.check_when("near-handle cabinet") is None
+    assert "LOCATION one of" in (stages.check_when("near-handle desk 10") or "")
+    assert "CM a number" in (stages.check_when("near-handle cabinet far") or "")
+    gap = float(np.linalg.norm(scene.ee_pose()[0] - oracle.handle_point(scene, "left-drawer")))
+    assert gap > 0.03, "home is not at the handle"
+    assert stages.holds(scene, f"near-handle left-drawer {100 * gap + 1:.1f}")
+    assert not stages.holds(scene, f"near-handle left-drawer {100 * gap - 1:.1f}")
+    assert not stages.holds(scene, "near-handle left-drawer")
+
+
 @pytest.mark.parametrize(
     "row, where", [("grasp-from-desk/single", "desk"), ("grasp-from-right-drawer/clutter", "right-drawer")]
 )
