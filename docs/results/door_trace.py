@@ -2,15 +2,16 @@
 
 Run from the repository root::
 
-    python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START]]]
+    python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START [SKILLS]]]]
 
 ROW is an open or close row (open-cabinet, close-left-drawer, ...) or place-in-cabinet. The row's
 learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 steps, never
 stopped by its classifier (`run_learned`, as `eval skills` runs it); with START ``site`` the arm is first moved
 where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
 training trajectories began; with START a number in (0, 1) it stops that share of the way there
-(`reset_path`'s starts). Per trial it prints the step its last stage's classifier first
-fired, the hand's closest approach to the handle (place-in-cabinet: to the point 30 cm above
+(`reset_path`'s starts); SKILLS is the folder of skill files (default skills/). Per trial it
+prints the step its last stage's classifier first fired, the hand's closest approach to the
+handle and the step it first came within 10 cm of it (place-in-cabinet: to the point 30 cm above
 the desk over the cabinet's centre), the door's angle (a drawer's slide, m) at the start, its
 least and greatest on the way and at the end, and the simulator's verdict at step 100. The
 handle's position and the angles are the simulator's truth, read for this report only.
@@ -32,10 +33,10 @@ from sim import oracle, resets, samplers
 from sim.scene import DeskScene
 
 
-def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
+def main(weights: Path, row: str, trials: int, split: str, where: str, skills_dir: Path) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
-    skills, domain = load_skills(Path("skills")), load_domain(Path("domain/ember.pddl"))
+    skills, domain = load_skills(skills_dir), load_domain(Path("domain/ember.pddl"))
     spec = skills[start_action(row)]
     index = samplers.SKILL_ROWS.index(row)
     placing = row == "place-in-cabinet"
@@ -61,9 +62,11 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
             believed = run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, record)
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok
+            near = next((t for t, g in enumerate(gaps) if g < 0.10), "-")
             print(
                 f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to {label} "
-                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}); {where_is} {angles[0]:.2f}, "
+                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}, first within 10 cm at {near}); "
+                f"{where_is} {angles[0]:.2f}, "
                 f"{min(angles):.2f}-{max(angles):.2f} on the way, {angles[-1]:.2f} at the end; success {ok}",
                 flush=True,
             )
@@ -71,5 +74,5 @@ def main(weights: Path, row: str, trials: int, split: str, where: str) -> None:
 
 
 if __name__ == "__main__":
-    a = [*sys.argv[1:], "", "", ""]
-    main(Path(a[0]), a[1], int(a[2] or 10), a[3] or "val", a[4] or "home")
+    a = [*sys.argv[1:], "", "", "", ""]
+    main(Path(a[0]), a[1], int(a[2] or 10), a[3] or "val", a[4] or "home", Path(a[5] or "skills"))
