@@ -4,10 +4,16 @@ action: close-cabinet
 description: Lower the cabinet's open door shut.
 rows:
 - close-cabinet
-# One stage (ours): with an "at-handle" (or "handle-grasped") stage first, its classifier never
-# fired on the robot's own frames in the fourth training and the skill never left it; the final
-# stage's own Q-function closed the drawer from the same data (docs/results.md, "A fourth training").
+# Two stages (since the twenty-second session): reach the open door's bar, the hand within
+# 10 cm of it, where half of the training starts leave the arm; then shut the door. With one
+# stage the skill shut the door from near the bar but never found its way there from home; a
+# first stage at the handle itself (3 cm) never fired on the robot's own frames in the fourth
+# training (docs/results.md, "A fourth training" and "A twenty-second session").
 stages:
+- name: reach
+  description: the open hand within 10 cm of the open door's bar
+  when:
+  - near-handle cabinet 10
 - name: closed
   description: the cabinet's door shut
   when:
