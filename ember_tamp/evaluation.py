@@ -72,6 +72,19 @@ def judge_goal(goal: Iterable[Literal], scene: Any) -> tuple[bool, list[str]]:
 
 #: Executors that need no weights: the privileged oracle, and uniformly random actions.
 REFERENCES = ("oracle", "random")
+TEST_SALT = 1  # appended to a test trial's seed (trial_seed)
+
+
+def trial_seed(seed: int, row_index: int, trial: int, split: str) -> list[int]:
+    """The seed of one trial of ``evaluate_skills``: its start, and a learned or random executor's draws.
+
+    A test trial's seed carries the split as well. The open and close rows' starts hold no
+    objects, so without it their validation and test trials were the same runs, action for
+    action, and a skill chosen on validation objects was chosen on its test trials
+    (docs/results.md, "A twenty-second session"). Training and validation objects keep
+    ``(seed, row, trial)``, the seeds every validation figure of this project was measured with.
+    """
+    return [seed, row_index, trial, *((TEST_SALT,) if split == "test" else ())]
 
 
 def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -> None:
@@ -125,8 +138,9 @@ def evaluate_skills(
     (EMBER's trained weights, loaded once): it acts from pixels until its skill's last-stage
     classifier fires or ``max_steps`` (the paper's 100) are spent; ``mpc`` overrides the MPC
     settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
-    "trials": n}}``. Trial ``i`` of row ``r`` starts from the seed ``(seed, r, i)``, so a row's
-    starts do not depend on which other rows run, and every method meets the same starts.
+    "trials": n}}``. Trial ``i`` of row ``r`` starts from the seed ``(seed, r, i)`` (on test
+    objects ``(seed, r, i, 1)``: ``trial_seed``), so a row's starts do not depend on which other
+    rows run, and every method meets the same starts.
     With a ``log`` each trial is recorded as it ends, and trials it already holds are not rerun.
     """
     import numpy as np
@@ -167,16 +181,16 @@ def evaluate_skills(
             # Every trial in a world of its own (0.1 s to build), so its outcome depends on its
             # seed alone, not on the rows or trials run before it in this process.
             with DeskScene(cameras=cameras) as scene:
-                rng = np.random.default_rng([seed, index, i])
-                start = samplers.sample_skill(scene, row, rng, split)
+                trial = trial_seed(seed, index, i, split)
+                start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
                 assert start.action is not None
                 if executor == "oracle":
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 elif executor == "random":
-                    run_random(scene, max_steps, [seed, index, i], keeps.get(skill or start.action, 0.0))
+                    run_random(scene, max_steps, trial, keeps.get(skill or start.action, 0.0))
                 else:
                     assert skills is not None
-                    run_learned(scene, model, skills[skill or start.action], executor, max_steps, [seed, index, i], mpc)
+                    run_learned(scene, model, skills[skill or start.action], executor, max_steps, trial, mpc)
                 success = judge_skill(domain, judged or start.action, start.targets, scene)
             wins += success
             if log is not None:

@@ -182,6 +182,26 @@ def test_eval_skills_random_reference_needs_no_weights_and_is_seeded() -> None:
     assert code == 2 and "unknown executor 'random'" in stderr
 
 
+def test_a_test_trial_is_not_a_validation_trial_on_rows_without_objects() -> None:
+    """An open or close row's start holds no objects: only the seed tells its val and test trials apart."""
+    import numpy as np
+
+    from ember_tamp.evaluation import run_random, trial_seed
+    from sim import samplers
+    from sim.scene import DeskScene
+
+    assert trial_seed(0, 14, 3, "val") == [0, 14, 3] == trial_seed(0, 14, 3, "train"), "validation seeds as measured"
+    ends = {}
+    for split in ("val", "test", "test"):
+        with DeskScene() as scene:
+            seed = trial_seed(0, samplers.SKILL_ROWS.index("close-left-drawer"), 3, split)
+            samplers.sample_skill(scene, "close-left-drawer", np.random.default_rng(seed), split)
+            run_random(scene, 5, seed)
+            ends.setdefault(split, []).append(scene.ee_pose()[0])
+    assert np.allclose(ends["test"][0], ends["test"][1]), "a test trial is seeded"
+    assert not np.allclose(ends["val"][0], ends["test"][0]), "and is not the validation trial"
+
+
 def test_eval_skills_bad_input() -> None:
     code, _, stderr = invoke("eval", "skills", "--methods", "embr", "--trials", "1", "--rows", "open-cabinet")
     assert code == 2 and "unknown executor" in stderr and "did you mean 'ember'" in stderr
