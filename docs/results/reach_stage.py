@@ -9,8 +9,8 @@ SKILLS: the folder of skill files it was trained with, default skills/), in bloc
 (default 30), it prints how many trajectories had the first stage truly hold at some frame, in
 how many the executor left the first stage (its classifier fired: D records the stage the
 executor was in at each frame), in how many of those it left on a frame where the stage truly
-held, and the true successes. The truth is the record
-D keeps beside the frames for evaluation (`truth.json`); the learner never reads it.
+held, and the true successes. The truth is the record D keeps beside the frames for
+evaluation (`truth.json`); the learner never reads it.
 """
 
 from __future__ import annotations
