@@ -4,7 +4,8 @@
 #   ember-tamp train --skill close-cabinet --config configs/ember-cpu-staged-draw1.yaml \
 #       --run runs/s23/reach-draw1 --pretrained-from runs/s23/reach
 # and, with --skills runs/s23/skills-ladder (docs/results/twenty-second-session/skills-ladder), the
-# ladder arm's second draw, --run runs/s23/ladder-draw1.
+# ladder arm's second draw, --run runs/s23/ladder-draw1; with --skills runs/s23/skills-reach6
+# (docs/results/twenty-second-session/skills-reach6), R3-draw1, --run runs/s23/reach6-draw1.
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
