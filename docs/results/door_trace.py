@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, run_learned, start_action
+from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
@@ -45,7 +45,8 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
     wins = 0
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(trials):
-            rng = np.random.default_rng([0, index, i])
+            seed = trial_seed(0, index, i, split)
+            rng = np.random.default_rng(seed)
             start = samplers.sample_skill(scene, row, rng, split)
             assert start.action is not None
             if where != "home":
@@ -58,7 +59,6 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
                 aim = np.array([*scene.cfg.cabinet.center, 0.30]) if placing else oracle.handle_point(scene, where_is)
                 gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - aim)))
 
-            seed = [0, index, i]
             believed = run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, record)
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok

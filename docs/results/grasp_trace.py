@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, start_action
+from ember_tamp.evaluation import judge_skill, start_action, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import ActionSpace
 from ember_tamp.learning.policy import EmberPolicy
@@ -49,8 +49,9 @@ def main(weights: Path, skills_dir: Path, row: str, trials: int, split: str) -> 
     index = samplers.SKILL_ROWS.index(row)
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(trials):
-            start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), split)
-            seed = int(np.random.default_rng([0, index, i]).integers(2**31))
+            trial = trial_seed(0, index, i, split)
+            start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
+            seed = int(np.random.default_rng(trial).integers(2**31))
             policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=seed, grip=scene.gripper)
             believed, entered, held, grips = None, [0], [], []
             for t in range(cfg.H_test):

@@ -8,7 +8,9 @@ Each row's learned skill (fast MPC, the eval's seeded starts on test objects) ru
 steps, never stopped by its own classifier; success is judged by the simulator at the end. This
 separates what the Q-functions learned from what the final-stage classifiers detect (in `eval
 skills` a skill stops at the first frame its classifier calls a success). Beside each row it
-prints, per trial, the step at which that first belief came (``-`` for never).
+prints, per trial, the step at which that first belief came (``-`` for never). Its figures in
+docs/results.md predate the twenty-second session, when test trials were seeded ``(0, row, i)``
+(``evaluation.trial_seed`` since); rerun, it meets today's test trials.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, run_learned
+from ember_tamp.evaluation import judge_skill, run_learned, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
@@ -44,11 +46,10 @@ def main(weights: Path, trials: int, method: str = "ember", rows: tuple[str, ...
         for row in rows:
             index, wins, believed = samplers.SKILL_ROWS.index(row), 0, []
             for i in range(trials):  # the starts and policy seeds of `eval skills --seed 0`
-                start = samplers.sample_skill(scene, row, np.random.default_rng([0, index, i]), "test")
+                seed = trial_seed(0, index, i, "test")
+                start = samplers.sample_skill(scene, row, np.random.default_rng(seed), "test")
                 spec = skills[row.split("/")[0]]
-                first = run_learned(
-                    scene, model, spec, method, model.cfg.H_test, [0, index, i], None, stop_when_believed=False
-                )
+                first = run_learned(scene, model, spec, method, model.cfg.H_test, seed, None, stop_when_believed=False)
                 believed.append("-" if first is None else str(first))
                 assert start.action is not None
                 wins += judge_skill(domain, start.action, start.targets, scene)

@@ -26,8 +26,8 @@ from ember_tamp.skillspec import load_skills
 def main(run: Path, skill: str, skills_dir: Path, per: int) -> None:
     first = load_skills(skills_dir)[skill].stages[0].name
     store = EpisodeStore(run / "data", readonly=True)
-    random = json.loads((run / "progress.json").read_text())["_pretrain"]["trajectories"][skill]
-    own = [e.index for e in store.entries if e.skill == skill][random:]  # after its random-action episodes
+    pretrain = json.loads((run / "progress.json").read_text())["_pretrain"]["trajectories"][skill]
+    own = [e.index for e in store.entries if e.skill == skill][pretrain:]  # after its random-action episodes
     print(f"{run} {skill}: {len(own)} trajectories of its own; first stage {first!r}")
     print("trajectories | first stage truly held | executor left it | left on a true frame | true successes")
     totals = [0, 0, 0, 0]
