@@ -14,7 +14,7 @@ from ember_tamp import paths
 from ember_tamp.errors import closest
 from ember_tamp.grounding.registry import ANY, GROUNDING_YAML, Binding, load_registry
 from ember_tamp.planning.domain import DomainSpec, load_domain
-from ember_tamp.skillspec import SkillSpec, load_skills
+from ember_tamp.skillspec import SkillSources, SkillSpec, load_skills
 
 ROBOT = "robot"  # the paper's entity name for the robot, used by every problem
 
@@ -32,13 +32,13 @@ class Finding:
 def check(
     domain_path: Path = paths.DOMAIN,
     grounding_path: Path = GROUNDING_YAML,
-    skills_dir: Path = paths.SKILLS,
+    skills: SkillSources = paths.SKILLS,
 ) -> tuple[DomainSpec, list[Finding]]:
     """The domain, and every mismatch between it, the grounding registry and the skills."""
     domain = load_domain(domain_path)
     bindings = load_registry(grounding_path)
-    skills = load_skills(skills_dir)
-    return domain, check_grounding(domain, bindings, skills) + check_skills(domain, skills)
+    specs = load_skills(skills)
+    return domain, check_grounding(domain, bindings, specs) + check_skills(domain, specs)
 
 
 def check_grounding(domain: DomainSpec, bindings: list[Binding], skills: dict[str, SkillSpec]) -> list[Finding]:

@@ -93,7 +93,14 @@ DomainOpt = Annotated[Path, typer.Option("--domain", "-d", help="PDDL domain fil
 PlannerOpt = Annotated[str, typer.Option("--planner", "-p", help="Search engine: pyperplan or fast-downward.")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of a table.")]
 TimeoutOpt = Annotated[float, typer.Option("--timeout", help="Planner time limit in seconds.", min=0.001)]
-SkillsOpt = Annotated[Path, typer.Option("--skills", help="Folder of skills/<name>.yaml files.")]
+SkillsOpt = Annotated[
+    list[Path] | None,
+    typer.Option(
+        "--skills",
+        help="A folder of <name>.yaml skill files (default skills/), or one skill's file, which replaces that skill "
+        "of skills/; repeat to combine, later ones replacing earlier skills of the same name.",
+    ),
+]
 
 
 @app.command()
@@ -169,16 +176,25 @@ def _check_split(split: str) -> None:
 @app.command("check")
 @handles_errors
 def check_command(
-    domain: DomainOpt = Path("domain/ember.pddl"), skills: SkillsOpt = Path("skills"), as_json: JsonOpt = False
+    domain: DomainOpt = Path("domain/ember.pddl"), skills: SkillsOpt = None, as_json: JsonOpt = False
 ) -> None:
     """Hold the domain against the grounding registry and the skills; exit 2 on any mismatch."""
-    _require_clean(paths.resolve(domain), as_json, report_clean=True, skills=paths.resolve(skills))
+    _require_clean(paths.resolve(domain), as_json, report_clean=True, skills=_skills(skills))
 
 
-def _require_clean(domain: Path, as_json: bool, report_clean: bool = False, skills: Path = paths.SKILLS) -> None:
+def _skills(given: list[Path] | None) -> tuple[Path, ...]:
+    """The folders and files of --skills, resolved (skills/ when none is given)."""
+    from ember_tamp.skillspec import skill_sources
+
+    return skill_sources([paths.resolve(p) for p in given] if given else paths.SKILLS)
+
+
+def _require_clean(
+    domain: Path, as_json: bool, report_clean: bool = False, skills: tuple[Path, ...] = (paths.SKILLS,)
+) -> None:
     from ember_tamp.check import check
 
-    spec, findings = check(domain, skills_dir=skills)
+    spec, findings = check(domain, skills=skills)
     if as_json and (findings or report_clean):
         print(json.dumps({"domain": spec.name, "problems": [f.__dict__ for f in findings]}))
     if findings:
@@ -333,7 +349,7 @@ def run(
     ] = None,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
-    skills_dir: SkillsOpt = Path("skills"),
+    skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Algorithm 2: ground, plan, run a skill, ground again, replan when the world surprises, until the goal holds."""
@@ -357,7 +373,7 @@ def run(
             )
         )
     domain_path = paths.resolve(domain)
-    _require_clean(domain_path, as_json=False, skills=paths.resolve(skills_dir))
+    _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
     service = PlanningService(domain_path, paths.resolve(goal))
     cls = executor_class(executor)
     learned = executor in LEARNED_METHODS
@@ -415,7 +431,7 @@ def run(
         executive = Executive(
             scene,
             service,
-            load_skills(paths.resolve(skills_dir)),
+            load_skills(_skills(skills_dir)),
             ex,
             grounding=grounding,
             grounder=grounder,
@@ -534,7 +550,7 @@ def examples(
     out_dir: Annotated[
         Path | None, typer.Option("--out", help="Folder for the stage folders (default skills/<name>/examples).")
     ] = None,
-    skills: SkillsOpt = Path("skills"),
+    skills: SkillsOpt = None,
     wander: Annotated[
         int,
         typer.Option(
@@ -572,7 +588,7 @@ def examples(
     from sim.scene import DeskScene
 
     _check_split(objects)
-    spec = find_skill(skill, paths.resolve(skills))
+    spec = find_skill(skill, _skills(skills))
     _check_when(spec)
     if spec.action not in oracle_actions():
         raise BadInput(
@@ -748,7 +764,7 @@ def eval_skills(
             help="Evaluate this skill (e.g. a new one) on its own rows (or --rows), judged by its own action.",
         ),
     ] = None,
-    skills_dir: SkillsOpt = Path("skills"),
+    skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Table 1: successes per skill row from seeded starts, by the simulator's ground truth."""
@@ -763,9 +779,10 @@ def eval_skills(
     _check_split(objects)
     chosen_methods = _methods(methods, extra=("random",))
     mpc_update = _mpc(mpc)
-    skills = load_skills(paths.resolve(skills_dir))
+    skills = load_skills(_skills(skills_dir))
     if skill is not None and skill not in skills:
-        raise BadInput(Problem(f"no skill {skill!r} in {skills_dir}", hint=closest(skill, skills)))
+        where = ", ".join(str(s) for s in _skills(skills_dir))
+        raise BadInput(Problem(f"no skill {skill!r} in {where}", hint=closest(skill, skills)))
     default_rows = skills[skill].rows if skill is not None else SKILL_ROWS
     chosen = tuple(r.strip() for r in rows.split(",")) if rows else default_rows
     for wanted in chosen:
@@ -783,9 +800,9 @@ def eval_skills(
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
         for method in chosen_methods:
             context = {"table": "skills", "method": method, "objects": objects, "seed": seed, "mpc": mpc_update}
-            folder = paths.resolve(skills_dir).resolve()
-            if skill is not None or folder != paths.SKILLS.resolve():  # the shipped skills' logs read as before
-                context |= {"skill": skill, "skills": str(folder)}
+            sources = [str(s.resolve()) for s in _skills(skills_dir)]
+            if skill is not None or sources != [str(paths.SKILLS.resolve())]:  # the shipped skills' logs as before
+                context |= {"skill": skill, "skills": sources[0] if len(sources) == 1 else sources}
             results[method] = evaluate_skills(
                 spec,
                 chosen,
@@ -824,7 +841,7 @@ def eval_tasks(
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
-    skills_dir: SkillsOpt = Path("skills"),
+    skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
@@ -844,7 +861,7 @@ def eval_tasks(
         if not g.exists():
             raise BadInput(Problem("no such goal file", g))
     domain_path = paths.resolve(domain)
-    _require_clean(domain_path, as_json=False, skills=paths.resolve(skills_dir))
+    _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
     grounder = model = None
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.planning.domain import load_domain
@@ -852,7 +869,7 @@ def eval_tasks(
         grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages)
         model = grounder.model
         _check_methods(model, chosen_methods)
-    skills = load_skills(paths.resolve(skills_dir))
+    skills = load_skills(_skills(skills_dir))
     results: dict[str, dict[str, dict[str, Any]]] = {}
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(goal_files) * trials * len(chosen_methods))
@@ -1173,7 +1190,7 @@ def train(
     ] = None,
     objects: ObjectsOpt = "train",
     domain: DomainOpt = Path("domain/ember.pddl"),
-    skills_dir: SkillsOpt = Path("skills"),
+    skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Algorithm 1: learn skills from the robot's own data and example images (resumes by default)."""
@@ -1191,8 +1208,8 @@ def train(
     if (skill is None) == (not all_skills):
         raise BadInput(Problem("say which skills: --skill NAME or --all"))
     cfg = LearnerConfig.load(config)
-    skills = load_skills(paths.resolve(skills_dir))
-    names = list(skills) if all_skills else [find_skill(skill or "", paths.resolve(skills_dir)).name]
+    skills = load_skills(_skills(skills_dir))
+    names = list(skills) if all_skills else [find_skill(skill or "", _skills(skills_dir)).name]
     if dataset is not None and pretrained_from is not None:
         raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
     if dataset is not None and dataset.resolve() == run_dir.resolve():

@@ -9,6 +9,7 @@ are read only by ``ember-tamp examples`` (see ``sim/stages.py`` for the vocabula
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -80,17 +81,41 @@ def load_skill(path: Path) -> SkillSpec:
     )
 
 
-def load_skills(directory: Path = paths.SKILLS) -> dict[str, SkillSpec]:
-    """Every ``*.yaml`` in the skills directory, by skill name."""
-    specs = [load_skill(p) for p in sorted(directory.glob("*.yaml"))]
-    return {s.name: s for s in specs}
+#: Where skills come from: a folder (every ``*.yaml`` in it) or one skill file, or several of them.
+SkillSources = Path | Sequence[Path]
 
 
-def find_skill(name: str, directory: Path = paths.SKILLS) -> SkillSpec:
+def skill_sources(sources: SkillSources = paths.SKILLS) -> tuple[Path, ...]:
+    """``sources`` as the ordered folders and files to read; files alone go on top of skills/.
+
+    ``--skills my/insert-marker.yaml`` is thus the shipped repertoire with that one skill replaced;
+    ``--skills other-folder`` is that folder's skills alone. BadInput for a path that is neither.
+    """
+    items = (sources,) if isinstance(sources, Path) else tuple(sources)
+    for item in items:
+        if not item.is_dir() and not (item.is_file() and item.suffix == ".yaml"):
+            raise BadInput(Problem("expected a folder of <name>.yaml skill files, or one such file", item))
+    if items and not any(item.is_dir() for item in items):
+        items = (paths.SKILLS, *items)
+    return items
+
+
+def load_skills(sources: SkillSources = paths.SKILLS) -> dict[str, SkillSpec]:
+    """The skills of ``sources`` (``skill_sources``) by name; a later file replaces an earlier skill."""
+    out: dict[str, SkillSpec] = {}
+    for item in skill_sources(sources):
+        for file in sorted(item.glob("*.yaml")) if item.is_dir() else [item]:
+            spec = load_skill(file)
+            out[spec.name] = spec
+    return out
+
+
+def find_skill(name: str, sources: SkillSources = paths.SKILLS) -> SkillSpec:
     """The skill called ``name``, or BadInput naming the closest one."""
     from ember_tamp.errors import closest
 
-    skills = load_skills(directory)
+    skills = load_skills(sources)
     if name not in skills:
-        raise BadInput(Problem(f"unknown skill {name!r}; skills are in {directory}/", hint=closest(name, skills)))
+        where = ", ".join(f"{s}" for s in skill_sources(sources))
+        raise BadInput(Problem(f"unknown skill {name!r}; skills are read from {where}", hint=closest(name, skills)))
     return skills[name]

@@ -97,6 +97,31 @@ def approach(
         yield from oracle.go(scene, point, yaw, grip, tol=tol, max_steps=n)
 
 
+def solve_part(
+    scene: DeskScene, action: str, targets: tuple[str, ...], share: float, goal: tuple[str, ...], max_steps: int = 150
+) -> int:
+    """Run ``action``'s scripted solution (``oracle.ORACLES``) for ``share`` of its steps to ``goal``; return them.
+
+    A reverse curriculum's start (``reset_solve``): the solution is run once from a snapshot to
+    count the steps until the stage condition ``goal`` (``sim/stages.py``) first holds, the scene
+    is put back, and the solution runs again for that share of them. The learner sees none of its
+    actions, only where it leaves the scene (the hand on a handle, the door part way up, the
+    marker lowered over the holder).
+    """
+    from sim import stages
+
+    snap = scene.snapshot()
+    total = 0
+    for a in oracle.ORACLES[action](scene, targets):
+        if total >= max_steps or stages.stage_holds(scene, goal):
+            break
+        scene.step(a)
+        total += 1
+    scene.restore(snap)
+    scene.forget(snap)
+    return oracle.run(scene, oracle.ORACLES[action](scene, targets), int(share * total))
+
+
 def _part_of(start: np.ndarray, waypoints: list[np.ndarray], share: float) -> list[np.ndarray]:
     """The waypoints of the path from ``start`` through ``waypoints`` up to ``share`` of its length."""
     legs = [float(np.linalg.norm(b - a)) for a, b in zip([start, *waypoints[:-1]], waypoints, strict=True)]

@@ -127,3 +127,29 @@ def test_check_names_a_skill_the_domain_lacks(tmp_path: Path) -> None:
     r = runner.invoke(app, ["check", "--skills", str(skills)])
     assert r.exit_code == 2
     assert "nudge-left-drawer" in r.stderr and "does not have" in " ".join(r.stderr.split())
+
+
+def test_a_skill_file_given_alone_replaces_that_skill_of_the_shipped_folder(tmp_path: Path) -> None:
+    from ember_tamp.skillspec import load_skills, skill_sources
+
+    shipped = load_skills()
+    variant = tmp_path / "insert-marker.yaml"
+    variant.write_text((ROOT / "skills" / "insert-marker.yaml").read_text() + "mpc:\n  gripper_keep: 0.9\n")
+    assert skill_sources(variant) == (ROOT / "skills", variant)
+    skills = load_skills(variant)
+    assert set(skills) == set(shipped), "every shipped skill, that one replaced"
+    assert (
+        skills["insert-marker"].mpc == {"gripper_keep": 0.9}
+        and shipped["insert-marker"].mpc != skills["insert-marker"].mpc
+    )
+    assert skills["close-cabinet"] == shipped["close-cabinet"]
+    # A folder given is read alone; a file after it replaces its skill there.
+    folder = tmp_path / "two"
+    folder.mkdir()
+    shutil.copy(ROOT / "skills" / "open-cabinet.yaml", folder)
+    assert set(load_skills(folder)) == {"open-cabinet"}
+    assert set(load_skills([folder, variant])) == {"open-cabinet", "insert-marker"}
+    r = runner.invoke(app, ["check", "--skills", str(variant), "--json"])
+    assert r.exit_code == 0 and json.loads(r.stdout)["problems"] == []
+    r = runner.invoke(app, ["check", "--skills", str(tmp_path / "nothing.yaml")])
+    assert r.exit_code == 2 and "expected a folder of <name>.yaml skill files" in " ".join(r.stderr.split())

@@ -363,11 +363,13 @@ def test_a_reset_schedule_moves_the_starts_by_trajectory_count(tmp_path: Path, m
         {"after": 2, "start": 1.0, "jitter_cm": 3.0, "height_cm": 6.0, "path": 0.5},
         {"after": 3, "start": 0.0, "jitter_cm": 4.0, "height_cm": 8.0},
     ]
-    cfg = TINY.model_copy(update={"max_trajectories": 4, "min_trajectories": 4, "window": 1})
+    cfg = TINY.model_copy(update={"max_trajectories": 4, "min_trajectories": 4, "window": 1, "reset_solve": 0.5})
     cfg = LearnerConfig.model_validate({**cfg.model_dump(), "reset_start": 1.0, "reset_schedule": levels})
-    assert [cfg.reset_at(i) for i in range(5)] == [(1.0, 4.0, 8.0, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 3.0, 6.0, 0.5)] + [
-        (0.0, 4.0, 8.0, 1.0)
-    ] * 2
+    assert [cfg.reset_at(i) for i in range(5)] == [
+        (1.0, 4.0, 8.0, 1.0, 0.5),
+        (1.0, 1.0, 1.0, 1.0, 0.0),
+        (1.0, 3.0, 6.0, 0.5, 0.0),
+    ] + [(0.0, 4.0, 8.0, 1.0, 0.0)] * 2
     real, asked = resets.approach, []
 
     def approach(
@@ -376,13 +378,22 @@ def test_a_reset_schedule_moves_the_starts_by_trajectory_count(tmp_path: Path, m
         asked.append((jitter_cm, height_cm, share))
         return real(scene, action, targets, rng, jitter_cm, height_cm, share)
 
+    real_solve, solved = resets.solve_part, []
+
+    def solve_part(scene: Any, action: str, targets: Any, share: float, goal: Any) -> int:
+        solved.append((share, goal))
+        return real_solve(scene, action, targets, share, goal)
+
     monkeypatch.setattr(resets, "approach", approach)
+    monkeypatch.setattr(resets, "solve_part", solve_part)
     spec = _examples(tmp_path, "grasp-from-desk")
     trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
     trainer.train([spec.name])  # type: ignore[attr-defined]
     trainer.close()
     assert asked[:2] == [(4.0, 8.0, 1.0), (1.0, 1.0, 1.0)]  # the fourth starts at home
     assert len(asked) == 3 and asked[2][:2] == (3.0, 6.0) and 0.5 <= asked[2][2] < 1.0  # part of the way
+    # Only the first start (reset_solve 0.5, the levels' solve 0) goes part way through the solution.
+    assert len(solved) == 1 and 0.0 <= solved[0][0] < 0.5 and solved[0][1] == spec.stages[-1].when
     with pytest.raises(ValueError, match="must exceed"):
         LearnerConfig.model_validate({"reset_schedule": [levels[1], levels[0]]})
 

@@ -361,6 +361,23 @@ def test_staged_examples_hand_an_item_over_for_every_held_stage(tmp_path) -> Non
     assert sources["staged"] >= 1, sources
 
 
+def test_a_start_part_way_through_the_solution_lies_that_far_along_it(scene: DeskScene) -> None:
+    """``reset_solve``: the scripted solution, run for a share of its steps to the skill's goal."""
+    from sim import resets
+
+    goal = ("holds (opened cabinet)",)
+    angles, steps = [], []
+    for share in (0.0, 0.5, 0.9):
+        start = samplers.sample_skill(scene, "open-cabinet", np.random.default_rng(0))
+        oracle.run(scene, resets.approach(scene, "open-cabinet", start.targets, np.random.default_rng(1), 0.0), 80)
+        steps.append(resets.solve_part(scene, "open-cabinet", start.targets, share, goal))
+        angles.append(scene.location_q("cabinet"))
+        assert not truth.opened(scene, "cabinet"), "short of the goal"
+    assert steps[0] == 0 and 0 < steps[1] < steps[2]
+    assert angles[0] < 0.05 and angles[2] > 0.8, angles  # at 90 % of the way the door is well up
+    assert scene.grasp is not None and scene.grasp.handle == "cabinet", "the hand holds the handle there"
+
+
 def test_a_reset_start_part_of_the_way_lies_on_the_approachs_path(scene: DeskScene) -> None:
     """``reset_path``: a start stopped at a share of the approach lies between home and the site."""
     from sim import resets

@@ -57,6 +57,7 @@ class ResetLevel(BaseModel):
     jitter_cm: float = Field(ge=0.0, description="as reset_jitter_cm")
     height_cm: float = Field(ge=0.0, description="as reset_height_cm")
     path: float = Field(1.0, ge=0.0, le=1.0, description="as reset_path")
+    solve: float = Field(0.0, ge=0.0, lt=1.0, description="as reset_solve")
 
 
 class LearnerConfig(BaseModel):
@@ -124,12 +125,19 @@ class LearnerConfig(BaseModel):
         description="such a start stops the reset's approach after a uniformly drawn share of its path from home, "
         "between this and 1 (1: always at the site; ours, the twenty-first session)",
     )
+    reset_solve: float = Field(
+        0.0,
+        ge=0.0,
+        lt=1.0,
+        description="such a start then runs the skill's scripted solution (sim/oracle.py) for a uniformly drawn "
+        "share, between 0 and this, of the steps it takes to the skill's last stage; none of its actions enter D "
+        "(0: none; a reverse curriculum from the goal; ours, the twenty-third session)",
+    )
     reset_schedule: tuple[ResetLevel, ...] = Field(
         (),
         description="a reverse curriculum by trajectory count: from each level's `after`-th trajectory of a skill "
-        "on, its start, jitter_cm, height_cm and path replace reset_start, reset_jitter_cm, reset_height_cm and "
-        "reset_path "
-        "(ours, the twentieth session; docs/learning.md)",
+        "on, its start, jitter_cm, height_cm, path and solve replace reset_start, reset_jitter_cm, "
+        "reset_height_cm, reset_path and reset_solve (ours, the twentieth session; docs/learning.md)",
     )
     grasp_items: int = Field(
         0,
@@ -198,12 +206,12 @@ class LearnerConfig(BaseModel):
         "--pretrained-from another keeps that run's pretraining, so there it redraws the skill phase alone (ours)",
     )
 
-    def reset_at(self, trajectory: int) -> tuple[float, float, float, float]:
-        """(start, jitter_cm, height_cm, path) of a skill's ``trajectory``-th training start."""
-        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm, self.reset_path)
+    def reset_at(self, trajectory: int) -> tuple[float, float, float, float, float]:
+        """(start, jitter_cm, height_cm, path, solve) of a skill's ``trajectory``-th training start."""
+        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm, self.reset_path, self.reset_solve)
         for step in self.reset_schedule:
             if trajectory >= step.after:
-                level = (step.start, step.jitter_cm, step.height_cm, step.path)
+                level = (step.start, step.jitter_cm, step.height_cm, step.path, step.solve)
         return level
 
     @classmethod

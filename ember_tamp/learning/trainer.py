@@ -63,7 +63,7 @@ def skill_config(spec: SkillSpec, cfg: LearnerConfig, mpc: dict[str, Any] | None
 
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
 #: Where training trajectories start: may change on resume for the trajectories still to come only.
-STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_path", "reset_schedule")
+STARTS = ("reset_start", "reset_jitter_cm", "reset_height_cm", "reset_path", "reset_solve", "reset_schedule")
 
 
 def _fixed_on_resume(config: dict[str, Any]) -> dict[str, Any]:
@@ -503,13 +503,16 @@ class Trainer:
             self.split,
             self.cfg.grasp_items or None,
         )
-        reset_start, jitter_cm, height_cm, path = self.cfg.reset_at(index)
+        reset_start, jitter_cm, height_cm, path, solve = self.cfg.reset_at(index)
         if not random_actions and self.rng.random() < reset_start:
             from sim import oracle, resets
 
             share = 1.0 if path >= 1.0 else path + (1.0 - path) * float(self.rng.random())
             to_site = resets.approach(scene, spec.action, start.targets, self.rng, jitter_cm, height_cm, share)
             oracle.run(scene, to_site, 80)
+            if solve > 0.0:  # part of the way to the goal, by the scripted solution (a reverse curriculum)
+                last = spec.stages[-1].when
+                resets.solve_part(scene, spec.action, start.targets, solve * float(self.rng.random()), last)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
