@@ -4,7 +4,7 @@ Run from the repository root::
 
     python docs/results/door_trace.py WEIGHTS ROW [TRIALS [SPLIT [START [SKILLS]]]]
 
-ROW is an open or close row (open-cabinet, close-left-drawer, ...) or place-in-cabinet. The row's
+ROW is an open or close row (open-cabinet, close-left-drawer, ...), place-in-cabinet or insert-marker. The row's
 learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 steps, never
 stopped by its classifier (`run_learned`, as `eval skills` runs it); with START ``site`` the arm is first moved
 where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
@@ -12,7 +12,8 @@ training trajectories began; with START a number in (0, 1) it stops that share o
 (`reset_path`'s starts); SKILLS is the folder of skill files (default skills/). Per trial it
 prints the step its last stage's classifier first fired, the hand's closest approach to the
 handle and the step it first came within 10 cm of it (place-in-cabinet: to the point 30 cm above
-the desk over the cabinet's centre), the door's angle (a drawer's slide, m) at the start, its
+the desk over the cabinet's centre; insert-marker: horizontally to the holder's centre, and the
+step it first came within the ``over holder`` stage's 1.5 cm), the door's angle (a drawer's slide, m) at the start, its
 least and greatest on the way and at the end, and the simulator's verdict at step 100. The
 handle's position and the angles are the simulator's truth, read for this report only.
 """
@@ -39,9 +40,10 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
     skills, domain = load_skills(skills_dir), load_domain(Path("domain/ember.pddl"))
     spec = skills[start_action(row)]
     index = samplers.SKILL_ROWS.index(row)
-    placing = row == "place-in-cabinet"
-    where_is = "cabinet" if placing else row.partition("-")[2]
-    label = "the point over the cabinet" if placing else "the handle"
+    placing, inserting = row == "place-in-cabinet", row == "insert-marker"
+    where_is = "cabinet" if placing else "left-drawer" if inserting else row.partition("-")[2]
+    label = "the point over the cabinet" if placing else "the holder (across)" if inserting else "the handle"
+    within = 0.015 if inserting else 0.10
     wins = 0
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         for i in range(trials):
@@ -52,25 +54,38 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
             if where != "home":
                 share = 1.0 if where == "site" else float(where)
                 oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, share=share), 80)
-            angles, gaps = [scene.location_q(where_is)], []
+            angles, gaps, held = [scene.location_q(where_is)], [], []
 
-            def record(_: int, angles: list[float] = angles, gaps: list[float] = gaps) -> None:
+            def record(_: int, angles: list[float] = angles, gaps: list[float] = gaps, held: list[str] = held) -> None:
                 angles.append(scene.location_q(where_is))
+                ee = scene.ee_pose()[0]
+                if inserting:
+                    to_holder = ee - scene.pose(scene.holder)[0]
+                    gaps.append(float(np.linalg.norm(to_holder[:2])))
+                    carried = scene.grasp is not None and scene.grasp.item is not None
+                    held.append(f"{'held' if carried else 'not held'}, hand {100 * to_holder[2]:.0f} cm up")
+                    return
                 aim = np.array([*scene.cfg.cabinet.center, 0.30]) if placing else oracle.handle_point(scene, where_is)
-                gaps.append(float(np.linalg.norm(scene.ee_pose()[0] - aim)))
+                gaps.append(float(np.linalg.norm(ee - aim)))
 
             believed = run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, record)
             ok = judge_skill(domain, start.action, start.targets, scene)
             wins += ok
-            near = next((t for t, g in enumerate(gaps) if g < 0.10), "-")
+            near = next((t for t, g in enumerate(gaps) if g < within), "-")
+            there = f" ({held[int(np.argmin(gaps))]}; the marker let go at step {_let_go(held)})" if inserting else ""
             print(
                 f"{row} #{i} ({where}): believed at {believed if believed is not None else '-'}; closest to {label} "
-                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}, first within 10 cm at {near}); "
+                f"{100 * min(gaps):.1f} cm (step {int(np.argmin(gaps))}{there}, "
+                f"first within {100 * within:g} cm at {near}); "
                 f"{where_is} {angles[0]:.2f}, "
                 f"{min(angles):.2f}-{max(angles):.2f} on the way, {angles[-1]:.2f} at the end; success {ok}",
                 flush=True,
             )
     print(f"{row} ({where}, {split}): {wins}/{trials}")
+
+
+def _let_go(held: list[str]) -> int | str:
+    return next((t for t, h in enumerate(held) if h.startswith("not")), "-")
 
 
 if __name__ == "__main__":
