@@ -9,7 +9,9 @@ learned skill runs from `eval skills`' seeded starts (seed 0) for its full 100 s
 stopped by its classifier (`run_learned`, as `eval skills` runs it); with START ``site`` the arm is first moved
 where the skill's training starts leave it (`resets.approach`, 4 cm jitter), as half of its
 training trajectories began; with START a number in (0, 1) it stops that share of the way there
-(`reset_path`'s starts); SKILLS is the folder of skill files (default skills/). Per trial it
+(`reset_path`'s starts); with START ``solveS`` (``solve0.8``) it goes to the site and then runs the
+scripted solution for the share S of its steps to the skill's last stage (`reset_solve`'s starts);
+SKILLS is the folder of skill files, or one skill's file (default skills/). Per trial it
 prints the step its last stage's classifier first fired, the hand's closest approach to the
 handle and the step it first came within 10 cm of it (place-in-cabinet: to the point 30 cm above
 the desk over the cabinet's centre; insert-marker: horizontally to the holder's centre, and the
@@ -52,8 +54,11 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
             start = samplers.sample_skill(scene, row, rng, split)
             assert start.action is not None
             if where != "home":
-                share = 1.0 if where == "site" else float(where)
+                share = 1.0 if where == "site" or where.startswith("solve") else float(where)
                 oracle.run(scene, resets.approach(scene, start.action, start.targets, rng, share=share), 80)
+            if where.startswith("solve"):  # then part way through the scripted solution (reset_solve's starts)
+                goal = spec.stages[-1].when
+                resets.solve_part(scene, start.action, start.targets, float(where.removeprefix("solve")), goal)
             angles, gaps, held = [scene.location_q(where_is)], [], []
 
             def record(_: int, angles: list[float] = angles, gaps: list[float] = gaps, held: list[str] = held) -> None:
