@@ -4,8 +4,9 @@
 # solution (reset_solve: the hand takes the handle and lifts the door along its arc; none of its
 # actions enter D), for a uniformly drawn share of its steps up to 95 %, later up to 70 % and 40 %,
 # then the shipped starts (half at the handle, half at home). Random motion with a kept gripper
-# opens the door from 80 % of the way in 3 of 10 probes, 95 % in 5, 50 % in none
-# (docs/results/solve_probe.py); from the shipped starts it never has.
+# opens the door from 80 % of the way in 1 of 30 probes, 95 % in 1 of 10, 50 % in none
+# (docs/results/solve_probe.py; 5 of 30, 5 of 10 and none with the wrist turning ±0.2 rad a step,
+# the probe's first version); from the shipped starts it never has.
 #   ember-tamp examples --skill open-cabinet --count 100 --staged 70 --wander 30
 #   ember-tamp train --skill open-cabinet --skills docs/results/twenty-third-session/open-cabinet.yaml \
 #       --config configs/ember-cpu-solve.yaml --run runs/s24/O1 --pretrained-from weights/ember.safetensors

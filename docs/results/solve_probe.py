@@ -7,8 +7,9 @@ Run from the repository root::
 N training starts of SKILL (training objects, seed 0): the training reset's approach
 (``sim/resets.py``), then the scripted solution for SHARE of its steps to the skill's last stage
 (``resets.solve_part``, what ``reset_solve`` does in training), then 100 uniformly random actions
-whose gripper command repeats the one before it with probability KEEP (default 0.97, the kept
-gripper of ``mpc.gripper_keep``; it starts as the robot's command). Prints, per start, whether the
+as Table 1's ``random`` column draws them (``evaluation.run_random``), the gripper command repeating
+the one before it with probability KEEP (default 0.97, ``mpc.gripper_keep``; it starts as the
+robot's command). Prints, per start, whether the
 last stage held at the start and whether the skill succeeded by the simulator's truth at the end;
 this measures the starts, it trains nothing.
 """
@@ -20,13 +21,11 @@ import sys
 import numpy as np
 
 from ember_tamp import paths
-from ember_tamp.evaluation import judge_skill
+from ember_tamp.evaluation import judge_skill, run_random
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import find_skill
 from sim import oracle, resets, samplers, stages
 from sim.scene import DeskScene
-
-LOW, HIGH = np.array([-4.0, -4.0, -4.0, -0.2, 0.0]), np.array([4.0, 4.0, 4.0, 0.2, 1.0])
 
 
 def main(skill: str, share: float, n: int, keep: float = 0.97) -> tuple[int, int]:
@@ -41,12 +40,7 @@ def main(skill: str, share: float, n: int, keep: float = 0.97) -> tuple[int, int
             steps = resets.solve_part(scene, spec.action, start.targets, share, spec.stages[-1].when)
             there = stages.stage_holds(scene, spec.stages[-1].when)
             at_goal += there
-            grip = scene.gripper
-            for _ in range(100):
-                a = rng.uniform(LOW, HIGH)
-                grip = grip if rng.random() < keep else float(rng.integers(2))
-                a[4] = grip
-                scene.step(a)
+            run_random(scene, 100, [0, i], keep)
             ok = judge_skill(domain, spec.action, start.targets, scene)
             ended += ok
             print(f"{i}: {steps} scripted steps, at the last stage {there}; success at the end {ok}", flush=True)
