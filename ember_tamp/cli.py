@@ -779,9 +779,10 @@ def eval_skills(
     _check_split(objects)
     chosen_methods = _methods(methods, extra=("random",))
     mpc_update = _mpc(mpc)
-    skills = load_skills(_skills(skills_dir))
+    sources = _skills(skills_dir)
+    skills = load_skills(sources)
     if skill is not None and skill not in skills:
-        where = ", ".join(str(s) for s in _skills(skills_dir))
+        where = ", ".join(str(s) for s in sources)
         raise BadInput(Problem(f"no skill {skill!r} in {where}", hint=closest(skill, skills)))
     default_rows = skills[skill].rows if skill is not None else SKILL_ROWS
     chosen = tuple(r.strip() for r in rows.split(",")) if rows else default_rows
@@ -800,9 +801,9 @@ def eval_skills(
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
         for method in chosen_methods:
             context = {"table": "skills", "method": method, "objects": objects, "seed": seed, "mpc": mpc_update}
-            sources = [str(s.resolve()) for s in _skills(skills_dir)]
-            if skill is not None or sources != [str(paths.SKILLS.resolve())]:  # the shipped skills' logs as before
-                context |= {"skill": skill, "skills": sources[0] if len(sources) == 1 else sources}
+            read = [str(s.resolve()) for s in sources]
+            if skill is not None or read != [str(paths.SKILLS.resolve())]:  # the shipped skills' logs as before
+                context |= {"skill": skill, "skills": read[0] if len(read) == 1 else read}
             results[method] = evaluate_skills(
                 spec,
                 chosen,
@@ -1208,8 +1209,9 @@ def train(
     if (skill is None) == (not all_skills):
         raise BadInput(Problem("say which skills: --skill NAME or --all"))
     cfg = LearnerConfig.load(config)
-    skills = load_skills(_skills(skills_dir))
-    names = list(skills) if all_skills else [find_skill(skill or "", _skills(skills_dir)).name]
+    sources = _skills(skills_dir)
+    skills = load_skills(sources)
+    names = list(skills) if all_skills else [find_skill(skill or "", sources).name]
     if dataset is not None and pretrained_from is not None:
         raise BadInput(Problem("--dataset fits heads on another run's data; --pretrained-from starts a run: pick one"))
     if dataset is not None and dataset.resolve() == run_dir.resolve():

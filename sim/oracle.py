@@ -472,12 +472,19 @@ ORACLES: dict[str, Callable[[DeskScene, tuple[str, ...]], Controller]] = {
 
 
 def run(
-    scene: DeskScene, controller: Controller, max_steps: int = 100, on_step: Callable[[np.ndarray], None] | None = None
+    scene: DeskScene,
+    controller: Controller,
+    max_steps: int = 100,
+    on_step: Callable[[np.ndarray], None] | None = None,
+    until: Callable[[], bool] | None = None,
 ) -> int:
-    """Step the scene with a controller's actions until it ends or ``max_steps``; return steps."""
+    """Step the scene with a controller's actions until it ends, ``max_steps``, or ``until()``; return steps.
+
+    ``until`` is asked before each step (``resets.solve_part``: the skill's last stage holds).
+    """
     steps = 0
     for action in controller:
-        if steps >= max_steps:
+        if steps >= max_steps or (until is not None and until()):
             break
         scene.step(action)
         steps += 1

@@ -111,12 +111,8 @@ def solve_part(
     from sim import stages
 
     snap = scene.snapshot()
-    total = 0
-    for a in oracle.ORACLES[action](scene, targets):
-        if total >= max_steps or stages.stage_holds(scene, goal):
-            break
-        scene.step(a)
-        total += 1
+    solution = oracle.ORACLES[action](scene, targets)
+    total = oracle.run(scene, solution, max_steps, until=lambda: stages.stage_holds(scene, goal))
     scene.restore(snap)
     scene.forget(snap)
     return oracle.run(scene, oracle.ORACLES[action](scene, targets), int(share * total))
