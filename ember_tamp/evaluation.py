@@ -87,6 +87,13 @@ def trial_seed(seed: int, row_index: int, trial: int, split: str) -> list[int]:
     return [seed, row_index, trial, *((TEST_SALT,) if split == "test" else ())]
 
 
+def executor_seed(seed: list[int]) -> int:
+    """The integer seed a trial's executor draws from (a random executor's generator, a policy's)."""
+    import numpy as np
+
+    return int(np.random.default_rng(seed).integers(2**31))
+
+
 def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -> None:
     """``max_steps`` uniformly random actions of the paper's 5-D action space (``ActionSpace.sample``).
 
@@ -94,12 +101,11 @@ def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -
     skill's MPC samples it, from the robot's command at the start; ``keep = 0`` draws exactly
     what ``ActionSpace.sample`` does.
     """
-    import numpy as np
     import torch
 
     from ember_tamp.learning.models import ActionSpace
 
-    generator = torch.Generator().manual_seed(int(np.random.default_rng(seed).integers(2**31)))
+    generator = torch.Generator().manual_seed(executor_seed(seed))
     for a in ActionSpace().sample_sequences(1, max_steps, keep, scene.gripper, generator)[0].numpy():
         scene.step(a)
 
@@ -219,8 +225,6 @@ def run_learned(
     after each step (docs/results/heads_vs_stages.py records frames there). Returns that step,
     or None if the classifier never fired.
     """
-    import numpy as np
-
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
     from ember_tamp.learning.trainer import skill_config, skill_stages
@@ -230,9 +234,7 @@ def run_learned(
     missing = [s for s in stages if s not in model.stages]
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
-    policy = EmberPolicy(
-        model, stages, cfg, ActionSpace(), seed=int(np.random.default_rng(seed).integers(2**31)), grip=scene.gripper
-    )
+    policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=executor_seed(seed), grip=scene.gripper)
     first: int | None = None
     for t in range(max_steps):
         z = policy.observe(scene.render())

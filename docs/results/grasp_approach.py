@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, start_action, trial_seed
+from ember_tamp.evaluation import executor_seed, judge_skill, start_action, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import ActionSpace
 from ember_tamp.learning.policy import EmberPolicy
@@ -45,7 +45,7 @@ def main(weights: Path, skills_dir: Path, row: str, trials: int, split: str) -> 
         with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
             trial = trial_seed(0, index, i, split)
             start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
-            seed = int(np.random.default_rng(trial).integers(2**31))
+            seed = executor_seed(trial)
             policy = EmberPolicy(model, skill_stages(spec, cfg), cfg, ActionSpace(), seed=seed, grip=scene.gripper)
             around, closing, held, heights, dist, low, grips = [], [], [], [], [], [], []
             for _ in range(cfg.H_test):
