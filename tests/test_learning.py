@@ -486,6 +486,49 @@ def test_head_data_skill_trains_the_heads_on_the_skills_own_windows(tmp_path: Pa
         LearnerConfig(head_data="skill")
 
 
+def test_frames_a_person_labels_join_their_stages_positives_and_survive_a_resume(tmp_path: Path) -> None:
+    """label_queries: the asked frames carry the person's answers; frames said to hold a stage are its positives."""
+    spec = _examples(tmp_path, "close-right-drawer")
+    key = f"{spec.name}/closed"  # type: ignore[attr-defined]
+    cfg = FROZEN.model_copy(update={"label_queries": 2, "max_trajectories": 2, "min_trajectories": 2})
+    domain = load_domain(DOMAIN)
+    trainer = Trainer(cfg, tmp_path / "run", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    # An episode of the skill in which the person said the stage holds at frames 2 and 5 only.
+    T = 6
+    said = np.full((T + 1, 1), -1, np.int8)
+    said[[1, 3], 0], said[[2, 5], 0] = 0, 1
+    frames = np.random.default_rng(0).integers(0, 255, (T + 1, 2, 64, 64, 3), dtype=np.uint8)
+    trainer.D.append(Episode(spec.name, frames, np.zeros((T, 5), np.float32), np.zeros(T + 1, np.int16), labels=said))  # type: ignore[attr-defined]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    own = [e.index for e in trainer.D.entries if e.skill == spec.name][1:]  # type: ignore[attr-defined]
+    collected = [i for i in own if "labels" in trainer.D.steps(i)]
+    assert len(own) == cfg.pretrain_trajectories + 2, "the random-action episodes and the two collected"
+    assert len(collected) == 2, "random-action episodes are not asked about"
+    asked = 0
+    for index in collected:
+        labels = trainer.D.steps(index)["labels"]
+        truly = trainer.D.record(index)["info"]["stages"]
+        rows = np.flatnonzero(labels[:, 0] >= 0)
+        assert list(rows) == [cfg.H_train // 2, cfg.H_train], "evenly spaced, the last frame among them"
+        assert all(labels[t, 0] == ("closed" in truly[t]) for t in rows)
+        asked += int((labels[:, 0] == 1).sum())
+    positives = trainer._z_positives[key]
+    examples = len(trainer._examples[key])
+    assert len(positives) == examples + 2 + asked
+    z = trainer._latent(0)[0]
+    assert torch.cdist(z[[2, 5]], positives[examples:]).amin(dim=1).max() < 1e-6
+    assert torch.cdist(z[[0, 1, 3, 4, 6]], positives).amin(dim=1).min() > 1e-6, "unasked and said-not frames stay out"
+    resumed = Trainer(cfg, tmp_path / "run", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    resumed.train([spec.name])  # type: ignore[attr-defined]  (done: it only reads its pools again)
+    resumed._load_examples(spec)  # type: ignore[arg-type]
+    resumed._read_labels(spec)  # type: ignore[arg-type]
+    resumed.close()
+    assert torch.allclose(resumed._z_positives[key], positives)
+    with pytest.raises(ValueError, match="frozen-latent"):
+        LearnerConfig(label_queries=1)
+
+
 def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:
     domain = load_domain(DOMAIN)
     z = torch.zeros(4000, 8)

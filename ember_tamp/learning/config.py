@@ -170,6 +170,14 @@ class LearnerConfig(BaseModel):
         "holds; Eq. 3 then reads D as unlabelled rather than negative (nnPU; ours; docs/learning.md). "
         "A stage not named keeps the paper's Eq. 3",
     )
+    label_queries: int = Field(
+        0,
+        ge=0,
+        description="after each skill-phase trajectory a person is shown this many of its frames (evenly spaced, "
+        "the last among them) and says which of the skill's stages hold; frames said to hold a stage join its "
+        "Eq. 3 positives beside the example images (ours, after VICE-RAQ, Singh et al. 2019; 0: the paper's Eq. 3; "
+        "frozen-latent only; docs/learning.md)",
+    )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories
@@ -231,6 +239,8 @@ class LearnerConfig(BaseModel):
             raise ValueError("skill_negatives needs schedule: frozen-latent (the joint schedule draws all of D)")
         if self.cue != "none" and self.schedule != "frozen-latent":
             raise ValueError("cue needs schedule: frozen-latent (it is fitted on the pretraining's random-action data)")
+        if self.label_queries and self.schedule != "frozen-latent":
+            raise ValueError("label_queries needs schedule: frozen-latent (the labelled frames' latents are cached)")
         if self.head_data != "all" and self.schedule != "frozen-latent":
             raise ValueError("head_data: skill needs schedule: frozen-latent (the joint schedule draws all of D)")
         afters = [level.after for level in self.reset_schedule]

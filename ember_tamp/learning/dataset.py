@@ -5,7 +5,10 @@ Layout of ``<run>/data``::
     manifest.jsonl            one line per complete episode, appended after it is in place
     000017/obs.npy            uint8 (T + 1, n_cameras, 64, 64, 3): the pixels, memory-mapped
     000017/steps.npz          actions (T, 5) float32, stage (T + 1,) int16: the stage index
-                              the executor was in at each frame
+                              the executor was in at each frame; and, where a person was asked
+                              about some frames (``label_queries``), labels (T + 1, n_stages)
+                              int8: 1 where they said the skill's stage holds, 0 where not,
+                              -1 where they were not asked. The learner may read these.
     000017/truth.json         the simulator's true atoms per frame, and in ``info`` the row,
                               the judged outcome and (``stages``) which of the skill's stages
                               truly held at each frame: for evaluation only; the learner never
@@ -41,6 +44,7 @@ class Episode:
     stages: np.ndarray  # int16 (T + 1,)
     truth: list[list[str]] = field(default_factory=list)  # privileged, evaluation only
     info: dict[str, Any] = field(default_factory=dict)
+    labels: np.ndarray | None = None  # int8 (T + 1, n_stages): a person's answers, -1 unasked
 
 
 @dataclass(frozen=True)
@@ -108,7 +112,11 @@ class EpisodeStore:
         tmp = self.root / f".{index:06d}.tmp"
         tmp.mkdir()
         np.save(tmp / "obs.npy", np.ascontiguousarray(ep.obs, dtype=np.uint8))
-        np.savez(tmp / "steps.npz", actions=ep.actions.astype(np.float32), stages=ep.stages.astype(np.int16))
+        actions, stages = ep.actions.astype(np.float32), ep.stages.astype(np.int16)
+        if ep.labels is None:
+            np.savez(tmp / "steps.npz", actions=actions, stages=stages)
+        else:
+            np.savez(tmp / "steps.npz", actions=actions, stages=stages, labels=ep.labels.astype(np.int8))
         (tmp / "truth.json").write_text(json.dumps({"truth": ep.truth, "info": ep.info}))
         for f in tmp.iterdir():
             with open(f, "rb") as fh:
@@ -134,9 +142,10 @@ class EpisodeStore:
         return arr
 
     def steps(self, index: int) -> dict[str, np.ndarray]:
+        """An episode's ``actions`` and ``stages``, and its ``labels`` where it has any."""
         if index not in self._steps:
             with np.load(self._dir(index) / "steps.npz") as z:
-                self._steps[index] = {"actions": z["actions"], "stages": z["stages"]}
+                self._steps[index] = {k: z[k] for k in z.files}
         return self._steps[index]
 
     def record(self, index: int) -> dict[str, Any]:

@@ -155,6 +155,7 @@ def adopt_pretraining(
                 steps["stages"],
                 record["truth"],
                 record["info"],
+                steps.get("labels"),
             )
         )
     _save_shared_model(src_model, source, run, cfg, domain)
@@ -244,6 +245,26 @@ def _adopt_weights(
     return 0
 
 
+def query_frames(frames: int, k: int) -> list[int]:
+    """The frames of a ``frames``-frame episode a person is asked about: ``k``, evenly spaced, the last among them."""
+    k = min(k, frames)
+    return sorted({frames - 1 - (i * frames) // k for i in range(k)})
+
+
+def person_labels(reached: list[list[str]], stage_names: list[str], k: int) -> np.ndarray:
+    """A person's answers about ``k`` frames of an episode (``query_frames``): which of the skill's stages hold.
+
+    ``reached[t]`` names the stages whose conditions hold at frame t. The simulator's check of
+    those conditions stands in for the person (as it does for the example images, which
+    ``ember-tamp examples`` renders where the stage holds); a real robot would show the frames
+    to someone. Returns int8 (frames, stages): 1 said to hold, 0 said not, -1 not asked.
+    """
+    labels = np.full((len(reached), len(stage_names)), -1, np.int8)
+    for t in query_frames(len(reached), k):
+        labels[t] = [name in reached[t] for name in stage_names]
+    return labels
+
+
 class Trainer:
     """Runs Algorithm 1 in a run directory, resuming whatever it finds there."""
 
@@ -301,7 +322,9 @@ class Trainer:
         if (run / RNG_FILE).exists() and self.weights.exists():
             self._restore_rng(torch.load(run / RNG_FILE, weights_only=True))
         self._examples: dict[str, torch.Tensor] = {}
-        self._z_examples: dict[str, torch.Tensor] = {}
+        self._z_positives: dict[str, torch.Tensor] = {}  # frozen-latent: the examples' latents, and labelled frames'
+        self._labels_read: set[int] = set()  # episodes of D whose labelled frames are in _z_positives
+        self._labelled: dict[str, int] = {}  # how many labelled frames each stage's positives hold
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
 
@@ -429,11 +452,13 @@ class Trainer:
         for s in stages:
             self._add_stage(s)
         self._load_examples(spec)
+        self._read_labels(spec)
         cfg = self.cfg
         while not state["done"]:
             t0 = time.perf_counter()
             episode, believed, true = self._collect(spec, stages, state["trajectories"])
             self.D.append(episode)
+            self._read_labels(spec)
             metrics = self._update_latent(cfg.J, stages, spec.name) if self.frozen else self._update(cfg.J)
             state["trajectories"] += 1
             state["classifier"].append(bool(believed))
@@ -459,6 +484,7 @@ class Trainer:
                 "true": bool(true),
                 "seconds": round(time.perf_counter() - t0, 2),
                 "done": state["done"],
+                **({"labelled": {k: n for k, n in self._labelled.items() if k in stages}} if cfg.label_queries else {}),
                 **metrics,
             }
             self._record(event, emit)
@@ -545,6 +571,9 @@ class Trainer:
         if not random_actions:
             policy.observe(obs[-1])
         stage_ids.append(policy.k)
+        labels = None
+        if not random_actions and cfg.label_queries:
+            labels = person_labels(reached, [s.name for s in spec.stages], cfg.label_queries)
         # Judged by this skill's own action's effects (its start may be another action's row).
         true = judge_skill(self.domain, spec.action, start.targets, scene)
         ep = Episode(
@@ -554,6 +583,7 @@ class Trainer:
             np.asarray(stage_ids, np.int16),
             atoms,
             {"row": row, "targets": list(start.targets), "believed": policy.succeeded, "true": true, "stages": reached},
+            labels,
         )
         return ep, policy.succeeded, true
 
@@ -584,7 +614,32 @@ class Trainer:
                 )
             self._examples[key] = torch.as_tensor(images)
             if self.frozen:
-                self._z_examples[key] = self.model.encode(self._examples[key])
+                self._z_positives[key] = self.model.encode(self._examples[key])
+                self._labelled[key] = 0
+        self._labels_read -= {e.index for e in self.D.entries if e.skill == spec.name}  # read again into the new pools
+
+    def _read_labels(self, spec: SkillSpec) -> None:
+        """Add the frames of this skill's trajectories that a person said hold a stage to its positives.
+
+        Only the answers (the episode's ``labels``) are read, never its privileged record. Each
+        episode is read once; a resumed run reads them all again from D.
+        """
+        if not self.frozen:
+            return
+        for entry in self.D.entries:
+            if entry.skill != spec.name or entry.index in self._labels_read:
+                continue
+            self._labels_read.add(entry.index)
+            labels = self.D.steps(entry.index).get("labels")
+            if labels is None:
+                continue
+            z = self._latent(entry.index)[0]
+            for column, stage in enumerate(spec.stages):
+                said = np.flatnonzero(labels[:, column] == 1)
+                key = f"{spec.name}/{stage.name}"
+                if len(said) and key in self._z_positives:
+                    self._z_positives[key] = torch.cat([self._z_positives[key], z[said]])
+                    self._labelled[key] += len(said)
 
     def _update_latent(self, steps: int, stages: list[str], skill: str) -> dict[str, float]:
         """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D.
@@ -614,7 +669,7 @@ class Trainer:
             if n_own:
                 frames = [self._latent(int(i))[0] for i in self.rng.choice(own, size=n_own)]
                 extra = torch.stack([f[int(self.rng.integers(len(f)))] for f in frames])
-            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_examples[s]), extra)
+            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_positives[s]), extra)
             self._step({"dynamics": dyn, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
 
