@@ -9,7 +9,7 @@ given in the paper and are ours; each says so.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -46,6 +46,16 @@ class MPCConfig(BaseModel):
         "a sequence's first) with this probability, else is drawn uniformly from {open, close}; also the "
         "exploration's random actions (ours; 0: the paper's uniform samples; docs/learning.md)",
     )
+
+
+class Start(NamedTuple):
+    """Where one training trajectory starts (``LearnerConfig.reset_at``): the reset's settings in effect."""
+
+    start: float  # the chance it starts at the skill's site (reset_start)
+    jitter_cm: float
+    height_cm: float
+    path: float
+    solve: float
 
 
 class ResetLevel(BaseModel):
@@ -214,12 +224,12 @@ class LearnerConfig(BaseModel):
         "--pretrained-from another keeps that run's pretraining, so there it redraws the skill phase alone (ours)",
     )
 
-    def reset_at(self, trajectory: int) -> tuple[float, float, float, float, float]:
-        """(start, jitter_cm, height_cm, path, solve) of a skill's ``trajectory``-th training start."""
-        level = (self.reset_start, self.reset_jitter_cm, self.reset_height_cm, self.reset_path, self.reset_solve)
+    def reset_at(self, trajectory: int) -> Start:
+        """The reset settings of a skill's ``trajectory``-th training start (``reset_schedule``'s level then)."""
+        level = Start(self.reset_start, self.reset_jitter_cm, self.reset_height_cm, self.reset_path, self.reset_solve)
         for step in self.reset_schedule:
             if trajectory >= step.after:
-                level = (step.start, step.jitter_cm, step.height_cm, step.path, step.solve)
+                level = Start(step.start, step.jitter_cm, step.height_cm, step.path, step.solve)
         return level
 
     @classmethod

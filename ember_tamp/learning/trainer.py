@@ -529,16 +529,16 @@ class Trainer:
             self.split,
             self.cfg.grasp_items or None,
         )
-        reset_start, jitter_cm, height_cm, path, solve = self.cfg.reset_at(index)
-        if not random_actions and self.rng.random() < reset_start:
+        at = self.cfg.reset_at(index)
+        if not random_actions and self.rng.random() < at.start:
             from sim import oracle, resets
 
-            share = 1.0 if path >= 1.0 else path + (1.0 - path) * float(self.rng.random())
-            to_site = resets.approach(scene, spec.action, start.targets, self.rng, jitter_cm, height_cm, share)
+            share = 1.0 if at.path >= 1.0 else at.path + (1.0 - at.path) * float(self.rng.random())
+            to_site = resets.approach(scene, spec.action, start.targets, self.rng, at.jitter_cm, at.height_cm, share)
             oracle.run(scene, to_site, 80)
-            if solve > 0.0:  # part of the way to the goal, by the scripted solution (a reverse curriculum)
+            if at.solve > 0.0:  # part of the way to the goal, by the scripted solution (a reverse curriculum)
                 last = spec.stages[-1].when
-                resets.solve_part(scene, spec.action, start.targets, solve * float(self.rng.random()), last)
+                resets.solve_part(scene, spec.action, start.targets, at.solve * float(self.rng.random()), last)
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
