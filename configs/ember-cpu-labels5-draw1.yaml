@@ -1,0 +1,17 @@
+# configs/ember-cpu-labels.yaml with five queries per trajectory (docs/results/twenty-fourth-session/protocol.md, addendum 6).
+schedule: frozen-latent
+pretrain_trajectories: 16
+pretrain_updates: 1500
+pretrain_batch: 16
+hidden: 192
+batch_size: 32
+J: 20
+q_actions: 8
+mpc:
+  fast: true
+min_trajectories: 20
+max_trajectories: 120
+reset_start: 0.5
+head_data: skill
+label_queries: 5
+draw: 1
