@@ -5,6 +5,8 @@ it to the shared dataset D, take J gradient steps on the VAE and dynamics (Eqs. 
 stage's classifier (Eq. 3) and Q-function (Eq. 4); stop when the skill's own final-stage
 classifier says the target success rate is reached over the last trajectories (or at the
 trajectory budget). The simulator's ground-truth success is logged beside it, never used.
+(With ``label_queries`` a person's answers about a few frames are data the learner reads; in
+the simulator the stages' own check stands in for that person, as it does for the examples.)
 
 With ``schedule: frozen-latent`` (our CPU schedule, docs/learning.md) the shared model is
 learned first: random-action trajectories of every skill are collected into D and the VAE and
