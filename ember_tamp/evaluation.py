@@ -216,14 +216,15 @@ def run_learned(
     seed: list[int],
     mpc: dict[str, Any] | None,
     stop_when_believed: bool = True,
-    on_step: Callable[[int], None] | None = None,
+    on_step: Callable[[int, Any], None] | None = None,
 ) -> int | None:
     """One learned skill from pixels, for up to ``max_steps``; the step of its first believed success.
 
     The skill stops when its last-stage classifier fires (Table 1's protocol), unless
-    ``stop_when_believed`` is False (docs/results/no_early_stop.py). ``on_step(t)`` is called
-    after each step (docs/results/heads_vs_stages.py records frames there). Returns that step,
-    or None if the classifier never fired.
+    ``stop_when_believed`` is False (docs/results/no_early_stop.py). ``on_step(t, policy)`` is
+    called after the skill has observed frame ``t`` and before it acts (docs/results/stop_rules.py
+    reads the stages' beliefs there), and once more after the last step. Returns that step, or
+    None if the classifier never fired.
     """
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
@@ -236,13 +237,15 @@ def run_learned(
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
     policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=executor_seed(seed), grip=scene.gripper)
     first: int | None = None
-    for t in range(max_steps):
+    for t in range(max_steps + 1):
         z = policy.observe(scene.render())
+        if on_step is not None:
+            on_step(t, policy)
         if policy.succeeded and first is None:
             first = t
             if stop_when_believed:
                 break
+        if t == max_steps:
+            break
         scene.step(policy.choose(z))
-        if on_step is not None:
-            on_step(t + 1)
     return first

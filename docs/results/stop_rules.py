@@ -1,0 +1,128 @@
+"""When should a learned skill stop? Its trials recorded whole, then stop rules replayed on them.
+
+Run from the repository root::
+
+    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW...]]]
+    python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
+
+``record`` runs each Table 1 row's learned skill (``ember``, fast MPC, the shipped skills/) from
+the seeded starts of ``eval skills --seed 0 --objects SPLIT`` (each trial in a world of its own,
+exactly as ``evaluate_skills`` runs it) for the full 100 steps, never stopped by its
+classifier, and writes one JSON line per trial: per observed frame t = 0..100 the stage the
+skill was in, every stage classifier's probability and the simulator's verdict on the row's
+action (read for this report only). A rerun skips the trials its file already holds.
+
+``rules`` replays stop rules on those records. Until a rule stops a trial, the trial is the
+same whatever the rule (the policy does not read it), so the verdict at the frame where a rule
+would have stopped it is exactly what ``eval skills`` would have scored with that rule:
+
+- ``paper``: the first frame the last stage's classifier fires (Algorithm 2; Table 1's rule);
+- ``in-order``: the same, counted only once the stages' classifiers have led the skill to its
+  last stage;
+- ``n=2``, ``n=3``, ``n=5``: the last stage's classifier fires on n consecutive frames;
+- ``in-order,n=…``: both;
+- and two references that no skill can run: ``at-100`` (never stop; the verdict at frame 100)
+  and ``any`` (a success at any frame: what a perfect success detector would keep).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
+from ember_tamp.learning import checkpoint
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import load_skills
+from sim import samplers
+from sim.scene import DeskScene
+
+RULES: tuple[tuple[str, bool, int], ...] = (
+    ("paper", False, 1),
+    ("in-order", True, 1),
+    ("n=2", False, 2),
+    ("n=3", False, 3),
+    ("n=5", False, 5),
+    ("in-order,n=2", True, 2),
+    ("in-order,n=3", True, 3),
+)
+
+
+def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str]) -> None:
+    torch.set_num_threads(1)
+    model = checkpoint.load(weights)[0]
+    skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
+    done = {(r["row"], r["trial"]) for r in read([out])} if out.exists() else set()
+    with out.open("a") as sink:
+        for row in rows:
+            index, spec = samplers.SKILL_ROWS.index(row), skills[start_action(row)]
+            for i in range(trials):
+                if (row, i) in done:
+                    continue
+                with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+                    seed = trial_seed(0, index, i, split)
+                    start = samplers.sample_skill(scene, row, np.random.default_rng(seed), split)
+                    assert start.action is not None
+                    frames: list[dict[str, Any]] = []
+
+                    def look(t: int, policy: Any, action: str = start.action, at: Any = (start.targets, scene)) -> None:
+                        truth = judge_skill(domain, action, at[0], at[1])
+                        frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "truth": truth})
+
+                    run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, look)
+                sink.write(json.dumps({"row": row, "trial": i, "split": split, "frames": frames}) + "\n")
+                sink.flush()
+            print(f"{row}: recorded", flush=True)
+
+
+def read(paths: Iterable[Path]) -> list[dict[str, Any]]:
+    return [json.loads(line) for p in paths for line in p.read_text().splitlines() if line.strip()]
+
+
+def stop_frame(frames: list[dict[str, Any]], in_order: bool, n: int) -> int:
+    """The frame a rule stops at (the last frame if it never does)."""
+    run = 0
+    for t, f in enumerate(frames):
+        last = len(f["p"]) - 1
+        fired = f["p"][-1] > 0.5 and (not in_order or f["k"] == last)
+        run = run + 1 if fired else 0
+        if run >= n:
+            return t
+    return len(frames) - 1
+
+
+def rules(paths: list[Path]) -> None:
+    trials = read(paths)
+    rows = list(dict.fromkeys(t["row"] for t in trials))
+    names = [r[0] for r in RULES] + ["at-100", "any"]
+    table: dict[str, list[int]] = {}
+    for row in rows:
+        mine = [t["frames"] for t in trials if t["row"] == row]
+        counts = [sum(f[stop_frame(f, o, n)]["truth"] for f in mine) for _, o, n in RULES]
+        counts += [sum(f[-1]["truth"] for f in mine), sum(any(x["truth"] for x in f) for f in mine)]
+        table[row] = counts
+        print(f"{row:32s} of {len(mine):3d}: " + "  ".join(f"{n} {c}" for n, c in zip(names, counts, strict=True)))
+    totals = [sum(c[j] for c in table.values()) for j in range(len(names))]
+    print(f"{'all rows':32s} of {len(trials):3d}: " + "  ".join(f"{n} {c}" for n, c in zip(names, totals, strict=True)))
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    if args[:1] == ["record"]:
+        record(
+            Path(args[1]),
+            Path(args[2]),
+            args[3] if len(args) > 3 else "val",
+            int(args[4]) if len(args) > 4 else 20,
+            tuple(args[5].split(",")) if len(args) > 5 else samplers.SKILL_ROWS,
+        )
+    elif args[:1] == ["rules"]:
+        rules([Path(a) for a in args[1:]])
+    else:
+        sys.exit(__doc__)
