@@ -650,6 +650,15 @@ MpcOpt = Annotated[
     str | None,
     typer.Option("--mpc", help="paper (m0 x m1 Q evaluations) or fast (value head); default: the weights' own."),
 ]
+StopOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--stop",
+        help="When a learned skill is done: paper (its last stage's classifier fires once, Algorithm 2), or "
+        "n=K (on K consecutive frames), in-order (once its stages have led it to the last), in-order,n=K; "
+        "default: each skill's own (mpc.stop_frames, mpc.stop_in_order in its YAML).",
+    ),
+]
 OutOpt = Annotated[
     Path | None, typer.Option("--out", help="Merge the results into this JSON file (e.g. docs/results/skills.json).")
 ]
@@ -699,12 +708,32 @@ def _check_methods(model: Any, methods: list[str]) -> None:
             check_method(model, "ember" if m == "ember-no-replan" else m)
 
 
-def _mpc(mode: str | None) -> dict[str, Any] | None:
-    if mode is None:
-        return None
-    if mode not in ("paper", "fast"):
+def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
+    if mode is not None and mode not in ("paper", "fast"):
         raise BadInput(Problem(f"unknown MPC mode {mode!r}; modes are paper, fast"))
-    return {"fast": mode == "fast"}
+    update = ({"fast": mode == "fast"} if mode is not None else {}) | (_stop_rule(stop) if stop is not None else {})
+    return update or None
+
+
+def _stop_rule(text: str) -> dict[str, Any]:
+    """``--stop``: paper, n=K, in-order or in-order,n=K as ``mpc`` settings."""
+    rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False}
+    if text.strip() == "paper":
+        return rule
+    for part in (p.strip() for p in text.split(",")):
+        if part == "in-order":
+            rule["stop_in_order"] = True
+        elif part.startswith("n=") and part[2:].isdigit() and int(part[2:]) >= 1:
+            rule["stop_frames"] = int(part[2:])
+        else:
+            raise BadInput(
+                Problem(
+                    f"unknown stop rule {part!r} in --stop {text!r}; expected paper, n=K (K >= 1), in-order "
+                    "or in-order,n=K",
+                    hint="in-order" if part.startswith("in") else "n=3" if part.startswith("n") else "paper",
+                )
+            )
+    return rule
 
 
 def _merge_results(path: Path, results: dict[str, Any]) -> None:
@@ -753,6 +782,7 @@ def eval_skills(
     ] = None,
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     mpc: MpcOpt = None,
+    stop: StopOpt = None,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
@@ -778,7 +808,7 @@ def eval_skills(
 
     _check_split(objects)
     chosen_methods = _methods(methods, extra=("random",))
-    mpc_update = _mpc(mpc)
+    mpc_update = _mpc(mpc, stop)
     sources = _skills(skills_dir)
     skills = load_skills(sources)
     if skill is not None and skill not in skills:

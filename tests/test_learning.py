@@ -323,6 +323,40 @@ def test_a_learned_skill_sees_pixels_only() -> None:
             scene.step(action)
 
 
+@pytest.mark.parametrize(
+    ("frames", "in_order", "done_at"),
+    [(1, False, 1), (2, False, 2), (1, True, 3), (2, True, 4), (5, False, None)],
+)
+def test_a_skill_is_done_when_its_stop_rule_says_so(
+    monkeypatch: pytest.MonkeyPatch, frames: int, in_order: bool, done_at: int | None
+) -> None:
+    """Paper: the last stage's classifier fires once. Ours: on n frames running, and/or after its stages."""
+    stages = ["open-cabinet/reach", "open-cabinet/opened"]
+    model = EmberModel(TINY)
+    for s in stages:
+        model.add_stage(s)
+    # Per frame (first stage, last stage): the last fires at frame 1 before the first ever has,
+    # the first fires at frame 3, the last at 3 and 4, then a frame without.
+    script = iter([(0.1, 0.2), (0.1, 0.9), (0.2, 0.8), (0.9, 0.9), (0.1, 0.7), (0.1, 0.2)])
+    frame: list[tuple[float, float]] = []
+
+    def prob(z: torch.Tensor, stage: str) -> torch.Tensor:
+        if stage == stages[0]:
+            frame[:] = [next(script)]
+        return torch.tensor([frame[0][stages.index(stage)]])
+
+    monkeypatch.setattr(model, "success_prob", prob)
+    rule = {"stop_frames": frames, "stop_in_order": in_order}
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=rule)})
+    policy = EmberPolicy(model, stages, cfg, SPACE)
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    done = []
+    for _ in range(6):
+        policy.observe(obs)
+        done.append(policy.succeeded)
+    assert done.index(True) == done_at if done_at is not None else not any(done)
+
+
 @pytest.mark.parametrize("method", ["ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward"])
 def test_comparison_methods_train_and_act(tmp_path: Path, method: str) -> None:
     """Each comparison method is a configuration of the same code: it trains and it acts."""

@@ -61,24 +61,29 @@ def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str
     done = {(r["row"], r["trial"]) for r in read([out])} if out.exists() else set()
     with out.open("a") as sink:
         for row in rows:
-            index, spec = samplers.SKILL_ROWS.index(row), skills[start_action(row)]
             for i in range(trials):
-                if (row, i) in done:
-                    continue
-                with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-                    seed = trial_seed(0, index, i, split)
-                    start = samplers.sample_skill(scene, row, np.random.default_rng(seed), split)
-                    assert start.action is not None
-                    frames: list[dict[str, Any]] = []
-
-                    def look(t: int, policy: Any, action: str = start.action, at: Any = (start.targets, scene)) -> None:
-                        truth = judge_skill(domain, action, at[0], at[1])
-                        frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "truth": truth})
-
-                    run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, look)
-                sink.write(json.dumps({"row": row, "trial": i, "split": split, "frames": frames}) + "\n")
-                sink.flush()
+                if (row, i) not in done:
+                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split)
+                    sink.write(json.dumps({"row": row, "trial": i, "split": split, "frames": frames}) + "\n")
+                    sink.flush()
             print(f"{row}: recorded", flush=True)
+
+
+def record_trial(model: Any, spec: Any, domain: Any, row: str, i: int, split: str) -> list[dict[str, Any]]:
+    """Trial ``i`` of ``row``, as ``evaluate_skills`` runs it but never stopped: per frame, what it believed."""
+    frames: list[dict[str, Any]] = []
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        seed = trial_seed(0, samplers.SKILL_ROWS.index(row), i, split)
+        start = samplers.sample_skill(scene, row, np.random.default_rng(seed), split)
+        assert start.action is not None
+        action = start.action
+
+        def look(t: int, policy: Any) -> None:
+            truth = judge_skill(domain, action, start.targets, scene)
+            frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "truth": truth})
+
+        run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, look)
+    return frames
 
 
 def read(paths: Iterable[Path]) -> list[dict[str, Any]]:

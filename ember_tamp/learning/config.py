@@ -46,6 +46,17 @@ class MPCConfig(BaseModel):
         "a sequence's first) with this probability, else is drawn uniformly from {open, close}; also the "
         "exploration's random actions (ours; 0: the paper's uniform samples; docs/learning.md)",
     )
+    stop_frames: int = Field(
+        1,
+        ge=1,
+        description="a skill is done when its last stage's classifier has fired on this many consecutive frames "
+        "(paper: 1, Algorithm 2's f_R^k > 0.5 on one frame; ours; docs/learning.md)",
+    )
+    stop_in_order: bool = Field(
+        False,
+        description="count those frames only once the stages' classifiers have led the skill to its last stage "
+        "(ours; paper: the last stage's classifier whatever stage the skill is in; docs/learning.md)",
+    )
 
 
 class Start(NamedTuple):

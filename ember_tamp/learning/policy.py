@@ -2,7 +2,10 @@
 
 This is all a learned skill ever sees of the world: the camera observation. It encodes it with
 f_enc, advances to the next stage when the current stage's classifier fires (f_R^k > 0.5), and
-picks its action by latent MPC (Eq. 5) with that stage's Q-function.
+picks its action by latent MPC (Eq. 5) with that stage's Q-function. It believes itself done
+when its last stage's classifier fires (Algorithm 2), or, with ``mpc.stop_frames`` and
+``mpc.stop_in_order`` (ours), when it has fired on that many consecutive frames, counted only
+once the skill has reached its last stage.
 """
 
 from __future__ import annotations
@@ -61,6 +64,7 @@ class EmberPolicy:
         self.k = 0
         self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
+        self.fired = 0  # consecutive frames on which the stop rule's classifier fired
         self.succeeded = False
 
     @property
@@ -72,9 +76,12 @@ class EmberPolicy:
         z = self.model.encode(obs[None], self.skill)  # (1, latent), or (1, C, H, W) for ember-no-vae
         with torch.no_grad():
             self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
-        while self.k < len(self.stages) - 1 and self.probs[self.k] > 0.5:
+        last = len(self.stages) - 1
+        while self.k < last and self.probs[self.k] > 0.5:
             self.k += 1
-        self.succeeded = self.probs[-1] > 0.5
+        fired = self.probs[-1] > 0.5 and (self.k == last or not self.cfg.mpc.stop_in_order)
+        self.fired = self.fired + 1 if fired else 0
+        self.succeeded = self.fired >= self.cfg.mpc.stop_frames
         return z
 
     def random_action(self) -> np.ndarray:
