@@ -12,3 +12,9 @@ stages:
   description: the left drawer shut
   when:
   - shut left-drawer
+# Done when the last stage's classifier fires on 5 frames running, not on one (ours; the paper
+# stops at the first): it fired a few frames before the door or drawer was shut and fell back.
+# Chosen on validation trials (docs/results.md, "A twenty-fifth session"); in training it also
+# decides the trajectory's believed success, and so the target success rate.
+mpc:
+  stop_frames: 5

@@ -2,13 +2,13 @@
 
 Run from the repository root::
 
-    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW...]]]
+    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED]]]]
     python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
 
 ``record`` runs each Table 1 row's learned skill (``ember``, fast MPC, the shipped skills/) from
-the seeded starts of ``eval skills --seed 0 --objects SPLIT`` (each trial in a world of its own,
-exactly as ``evaluate_skills`` runs it) for the full 100 steps, never stopped by its
-classifier, and writes one JSON line per trial: per observed frame t = 0..100 the stage the
+the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given; each
+trial in a world of its own, exactly as ``evaluate_skills`` runs it) for the full 100 steps,
+never stopped by its classifier, and writes one JSON line per trial: per observed frame t = 0..100 the stage the
 skill was in, every stage classifier's probability and the simulator's verdict on the row's
 action (read for this report only). A rerun skips the trials its file already holds.
 
@@ -54,7 +54,7 @@ RULES: tuple[tuple[str, bool, int], ...] = (
 )
 
 
-def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str]) -> None:
+def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str], seed: int = 0) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
     skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
@@ -63,18 +63,21 @@ def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str
         for row in rows:
             for i in range(trials):
                 if (row, i) not in done:
-                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split)
-                    sink.write(json.dumps({"row": row, "trial": i, "split": split, "frames": frames}) + "\n")
+                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split, seed)
+                    line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
+                    sink.write(json.dumps(line) + "\n")
                     sink.flush()
             print(f"{row}: recorded", flush=True)
 
 
-def record_trial(model: Any, spec: Any, domain: Any, row: str, i: int, split: str) -> list[dict[str, Any]]:
+def record_trial(
+    model: Any, spec: Any, domain: Any, row: str, i: int, split: str, seed: int = 0
+) -> list[dict[str, Any]]:
     """Trial ``i`` of ``row``, as ``evaluate_skills`` runs it but never stopped: per frame, what it believed."""
     frames: list[dict[str, Any]] = []
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-        seed = trial_seed(0, samplers.SKILL_ROWS.index(row), i, split)
-        start = samplers.sample_skill(scene, row, np.random.default_rng(seed), split)
+        trial = trial_seed(seed, samplers.SKILL_ROWS.index(row), i, split)
+        start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
         assert start.action is not None
         action = start.action
 
@@ -82,7 +85,7 @@ def record_trial(model: Any, spec: Any, domain: Any, row: str, i: int, split: st
             truth = judge_skill(domain, action, start.targets, scene)
             frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "truth": truth})
 
-        run_learned(scene, model, spec, "ember", model.cfg.H_test, seed, None, False, look)
+        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look)
     return frames
 
 
@@ -126,6 +129,7 @@ if __name__ == "__main__":
             args[3] if len(args) > 3 else "val",
             int(args[4]) if len(args) > 4 else 20,
             tuple(args[5].split(",")) if len(args) > 5 else samplers.SKILL_ROWS,
+            int(args[6]) if len(args) > 6 else 0,
         )
     elif args[:1] == ["rules"]:
         rules([Path(a) for a in args[1:]])
