@@ -348,16 +348,18 @@ def test_the_executive_tells_each_skill_the_robots_gripper_command(tiny_weights:
     assert learned._policy.grip is None, "told afresh before each skill, never a stale command"
 
 
-def test_run_learned_calls_on_step_after_every_step(tiny_weights: Path) -> None:
+def test_run_learned_shows_on_step_every_frame_it_observes(tiny_weights: Path) -> None:
+    """Frames 0..max_steps, each with the policy that has just read it (stop_rules.py records them)."""
     from ember_tamp.evaluation import run_learned
 
     model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
-    seen: list[int] = []
+    seen: list[tuple[int, int]] = []
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
         samplers.sample_skill(scene, "close-right-drawer", np.random.default_rng(0), "test")
         first = run_learned(scene, model, SKILLS["close-right-drawer"], "ember", 3, [0], {"fast": True},
-                            stop_when_believed=False, on_step=seen.append)  # fmt: skip
-    assert seen == [1, 2, 3] and (first is None or 0 <= first < 3)
+                            stop_when_believed=False,
+                            on_step=lambda t, policy: seen.append((t, len(policy.probs))))  # fmt: skip
+    assert seen == [(0, 1), (1, 1), (2, 1), (3, 1)] and (first is None or 0 <= first <= 3)
 
 
 def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pytest.MonkeyPatch) -> None:
