@@ -4,6 +4,7 @@ Run from the repository root::
 
     python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED]]]]
     python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
+    python docs/results/stop_rules.py why OUT.jsonl [OUT.jsonl ...]
 
 ``record`` runs each Table 1 row's learned skill (``ember``, fast MPC, the shipped skills/) from
 the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given; each
@@ -95,6 +96,12 @@ def read(paths: Iterable[Path]) -> list[dict[str, Any]]:
 
 def stop_frame(frames: list[dict[str, Any]], in_order: bool, n: int) -> int:
     """The frame a rule stops at (the last frame if it never does)."""
+    at = believed_at(frames, in_order, n)
+    return len(frames) - 1 if at is None else at
+
+
+def believed_at(frames: list[dict[str, Any]], in_order: bool, n: int) -> int | None:
+    """The frame at which a rule first says the skill is done, or None."""
     run = 0
     for t, f in enumerate(frames):
         last = len(f["p"]) - 1
@@ -102,7 +109,7 @@ def stop_frame(frames: list[dict[str, Any]], in_order: bool, n: int) -> int:
         run = run + 1 if fired else 0
         if run >= n:
             return t
-    return len(frames) - 1
+    return None
 
 
 def rules(paths: list[Path]) -> None:
@@ -120,6 +127,31 @@ def rules(paths: list[Path]) -> None:
     print(f"{'all rows':32s} of {len(trials):3d}: " + "  ".join(f"{n} {c}" for n, c in zip(names, totals, strict=True)))
 
 
+def why(paths: list[Path]) -> None:
+    """Each row's trials under its skill's own stop rule (its YAML's): won, or lost, and how."""
+    skills = load_skills()
+    trials = read(paths)
+    heads = ("won", "lost: done at a frame, stopped elsewhere", "done at a frame, never believed",
+             "never done, stopped by a belief", "never done, never believed")  # fmt: skip
+    print("| row | rule | " + " | ".join(heads) + " |\n|---|---|" + "---|" * len(heads))
+    totals = [0] * len(heads)
+    for row in dict.fromkeys(t["row"] for t in trials):
+        mpc = skills[start_action(row)].mpc
+        n, in_order = int(mpc.get("stop_frames", 1)), bool(mpc.get("stop_in_order", False))
+        counts = [0] * len(heads)
+        for t in (t["frames"] for t in trials if t["row"] == row):
+            at = believed_at(t, in_order, n)
+            done_ever = any(f["truth"] for f in t)
+            if t[len(t) - 1 if at is None else at]["truth"]:
+                counts[0] += 1
+            else:
+                counts[(1 if at is not None else 2) if done_ever else (3 if at is not None else 4)] += 1
+        totals = [a + b for a, b in zip(totals, counts, strict=True)]
+        rule = ("in-order," if in_order else "") + (f"n={n}" if n > 1 else "paper" if not in_order else "")
+        print(f"| {row} | {rule.rstrip(',')} | " + " | ".join(map(str, counts)) + " |")
+    print("| all rows | | " + " | ".join(map(str, totals)) + " |")
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args[:1] == ["record"]:
@@ -133,5 +165,7 @@ if __name__ == "__main__":
         )
     elif args[:1] == ["rules"]:
         rules([Path(a) for a in args[1:]])
+    elif args[:1] == ["why"]:
+        why([Path(a) for a in args[1:]])
     else:
         sys.exit(__doc__)
