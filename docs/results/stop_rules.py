@@ -5,13 +5,15 @@ Run from the repository root::
     python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED]]]]
     python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
     python docs/results/stop_rules.py why OUT.jsonl [OUT.jsonl ...]
+    python docs/results/stop_rules.py stages OUT.jsonl [OUT.jsonl ...]
 
 ``record`` runs each Table 1 row's learned skill (``ember``, fast MPC, the shipped skills/) from
 the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given; each
 trial in a world of its own, exactly as ``evaluate_skills`` runs it) for the full 100 steps,
-never stopped by its classifier, and writes one JSON line per trial: per observed frame t = 0..100 the stage the
-skill was in, every stage classifier's probability and the simulator's verdict on the row's
-action (read for this report only). A rerun skips the trials its file already holds.
+never stopped by its classifier, and writes one JSON line per trial: per observed frame
+t = 0..100 the stage the skill was in, every stage classifier's probability, which of the
+skill's stages truly held and the simulator's verdict on the row's action (the last two read
+for this report only). A rerun skips the trials its file already holds.
 
 ``rules`` replays stop rules on those records. Until a rule stops a trial, the trial is the
 same whatever the rule (the policy does not read it), so the verdict at the frame where a rule
@@ -43,6 +45,8 @@ from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 from sim import samplers
 from sim.scene import DeskScene
+from sim.stages import stage_holds
+from sim.truth import ground_truth
 
 RULES: tuple[tuple[str, bool, int], ...] = (
     ("paper", False, 1),
@@ -83,8 +87,10 @@ def record_trial(
         action = start.action
 
         def look(t: int, policy: Any) -> None:
+            atoms = ground_truth(scene)
+            held = [int(stage_holds(scene, st.when, atoms)) for st in spec.stages]
             truth = judge_skill(domain, action, start.targets, scene)
-            frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "truth": truth})
+            frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "held": held, "truth": truth})
 
         run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look)
     return frames
@@ -152,6 +158,28 @@ def why(paths: list[Path]) -> None:
     print("| all rows | | " + " | ".join(map(str, totals)) + " |")
 
 
+def moved_on(frame: dict[str, Any], j: int, last: bool) -> bool:
+    """Whether, at this frame, the skill had left stage j (for its last stage: believed itself done)."""
+    return bool(frame["p"][j] > 0.5 if last else frame["k"] > j)
+
+
+def stages(paths: list[Path]) -> None:
+    """Per row and stage: in how many trials the stage truly held, and its classifier moved the skill on."""
+    trials = [t for t in read(paths) if "held" in t["frames"][0]]
+    skills = load_skills()
+    print("| row | stage | truly held (trials) | its classifier moved on / believed done | ... at a frame it held |")
+    print("|---|---|---|---|---|")
+    for row in dict.fromkeys(t["row"] for t in trials):
+        mine = [t["frames"] for t in trials if t["row"] == row]
+        names = [st.name for st in skills[start_action(row)].stages]
+        for j, name in enumerate(names):
+            last = j == len(names) - 1
+            held = sum(any(f["held"][j] for f in fr) for fr in mine)
+            moved = [next((i for i, f in enumerate(fr) if moved_on(f, j, last)), None) for fr in mine]
+            good = sum(m is not None and bool(fr[m]["held"][j]) for m, fr in zip(moved, mine, strict=True))
+            print(f"| {row} | {name} | {held} | {sum(m is not None for m in moved)} | {good} |")
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args[:1] == ["record"]:
@@ -167,5 +195,7 @@ if __name__ == "__main__":
         rules([Path(a) for a in args[1:]])
     elif args[:1] == ["why"]:
         why([Path(a) for a in args[1:]])
+    elif args[:1] == ["stages"]:
+        stages([Path(a) for a in args[1:]])
     else:
         sys.exit(__doc__)
