@@ -357,6 +357,29 @@ def test_a_skill_is_done_when_its_stop_rule_says_so(
     assert done.index(True) == done_at if done_at is not None else not any(done)
 
 
+@pytest.mark.parametrize(("frames", "moved_at"), [(1, 1), (3, 6)])
+def test_a_skill_moves_on_when_its_stage_classifier_has_fired_long_enough(
+    monkeypatch: pytest.MonkeyPatch, frames: int, moved_at: int
+) -> None:
+    """Paper: the stage's classifier fires once. Ours (mpc.advance_frames): on n frames running."""
+    stages = ["open-cabinet/reach", "open-cabinet/opened"]
+    model = EmberModel(TINY)
+    for s in stages:
+        model.add_stage(s)
+    first = iter([0.1, 0.9, 0.9, 0.2, 0.9, 0.9, 0.9, 0.1])  # the first stage's classifier, per frame
+    monkeypatch.setattr(
+        model, "success_prob", lambda z, stage: torch.tensor([next(first) if stage == stages[0] else 0.0])
+    )
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"advance_frames": frames})})
+    policy = EmberPolicy(model, stages, cfg, SPACE)
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    ks = []
+    for _ in range(8):
+        policy.observe(obs)
+        ks.append(policy.k)
+    assert ks.index(1) == moved_at and ks[moved_at:] == [1] * (8 - moved_at), "and it never goes back"
+
+
 @pytest.mark.parametrize("method", ["ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward"])
 def test_comparison_methods_train_and_act(tmp_path: Path, method: str) -> None:
     """Each comparison method is a configuration of the same code: it trains and it acts."""

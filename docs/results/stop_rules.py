@@ -2,14 +2,15 @@
 
 Run from the repository root::
 
-    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED]]]]
+    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED [MPC_JSON]]]]]
     python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
     python docs/results/stop_rules.py why OUT.jsonl [OUT.jsonl ...]
     python docs/results/stop_rules.py stages OUT.jsonl [OUT.jsonl ...]
 
 ``record`` runs each Table 1 row's learned skill (``ember``, fast MPC, the shipped skills/) from
-the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given; each
-trial in a world of its own, exactly as ``evaluate_skills`` runs it) for the full 100 steps,
+the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given;
+MPC_JSON, e.g. '{"advance_frames": 3}', sets MPC settings over the skills' own; each trial in
+a world of its own, exactly as ``evaluate_skills`` runs it) for the full 100 steps,
 never stopped by its classifier, and writes one JSON line per trial: per observed frame
 t = 0..100 the stage the skill was in, every stage classifier's probability, which of the
 skill's stages truly held and the simulator's verdict on the row's action (the last two read
@@ -59,7 +60,15 @@ RULES: tuple[tuple[str, bool, int], ...] = (
 )
 
 
-def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str], seed: int = 0) -> None:
+def record(
+    weights: Path,
+    out: Path,
+    split: str,
+    trials: int,
+    rows: Iterable[str],
+    seed: int = 0,
+    mpc: dict[str, Any] | None = None,
+) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
     skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
@@ -68,7 +77,7 @@ def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str
         for row in rows:
             for i in range(trials):
                 if (row, i) not in done:
-                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split, seed)
+                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split, seed, mpc)
                     line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
                     sink.write(json.dumps(line) + "\n")
                     sink.flush()
@@ -76,7 +85,7 @@ def record(weights: Path, out: Path, split: str, trials: int, rows: Iterable[str
 
 
 def record_trial(
-    model: Any, spec: Any, domain: Any, row: str, i: int, split: str, seed: int = 0
+    model: Any, spec: Any, domain: Any, row: str, i: int, split: str, seed: int = 0, mpc: dict[str, Any] | None = None
 ) -> list[dict[str, Any]]:
     """Trial ``i`` of ``row``, as ``evaluate_skills`` runs it but never stopped: per frame, what it believed."""
     frames: list[dict[str, Any]] = []
@@ -92,7 +101,7 @@ def record_trial(
             truth = judge_skill(domain, action, start.targets, scene)
             frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "held": held, "truth": truth})
 
-        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look)
+        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, mpc, False, look)
     return frames
 
 
@@ -190,6 +199,7 @@ if __name__ == "__main__":
             int(args[4]) if len(args) > 4 else 20,
             tuple(args[5].split(",")) if len(args) > 5 else samplers.SKILL_ROWS,
             int(args[6]) if len(args) > 6 else 0,
+            json.loads(args[7]) if len(args) > 7 else None,
         )
     elif args[:1] == ["rules"]:
         rules([Path(a) for a in args[1:]])

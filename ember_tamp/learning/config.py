@@ -52,6 +52,12 @@ class MPCConfig(BaseModel):
         description="a skill is done when its last stage's classifier has fired on this many consecutive frames "
         "(paper: 1, Algorithm 2's f_R^k > 0.5 on one frame; ours; docs/learning.md)",
     )
+    advance_frames: int = Field(
+        1,
+        ge=1,
+        description="a skill moves on from a stage when that stage's classifier has fired on this many consecutive "
+        "frames (1: on the first, as the paper's stages; ours; docs/learning.md)",
+    )
     stop_in_order: bool = Field(
         False,
         description="count those frames only once the stages' classifiers have led the skill to its last stage "

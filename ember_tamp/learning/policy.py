@@ -65,6 +65,7 @@ class EmberPolicy:
         self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
         self.fired = 0  # consecutive frames on which the stop rule's classifier fired
+        self.advancing = 0  # consecutive frames on which the current stage's classifier fired
         self.succeeded = False
 
     @property
@@ -78,7 +79,12 @@ class EmberPolicy:
             self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
         while self.k < last and self.probs[self.k] > 0.5:
-            self.k += 1
+            self.advancing += 1
+            if self.advancing < self.cfg.mpc.advance_frames:
+                break
+            self.k, self.advancing = self.k + 1, 0
+        else:
+            self.advancing = 0
         fired = self.probs[-1] > 0.5 and (self.k == last or not self.cfg.mpc.stop_in_order)
         self.fired = self.fired + 1 if fired else 0
         self.succeeded = self.fired >= self.cfg.mpc.stop_frames
