@@ -323,6 +323,23 @@ def test_a_learned_skill_sees_pixels_only() -> None:
             scene.step(action)
 
 
+def _scripted_policy(monkeypatch: pytest.MonkeyPatch, script: list[tuple[float, float]], **mpc: object) -> EmberPolicy:
+    """A two-stage skill whose classifiers say, frame by frame, what ``script`` says (first, last)."""
+    stages = ["open-cabinet/reach", "open-cabinet/opened"]
+    model = EmberModel(TINY)
+    for s in stages:
+        model.add_stage(s)
+    frames, frame = iter(script), [(0.0, 0.0)]
+
+    def prob(z: torch.Tensor, stage: str) -> torch.Tensor:
+        if stage == stages[0]:  # the policy reads its stages in order, once per frame
+            frame[0] = next(frames)
+        return torch.tensor([frame[0][stages.index(stage)]])
+
+    monkeypatch.setattr(model, "success_prob", prob)
+    return EmberPolicy(model, stages, TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)}), SPACE)
+
+
 @pytest.mark.parametrize(
     ("frames", "in_order", "done_at"),
     [(1, False, 1), (2, False, 2), (1, True, 3), (2, True, 4), (5, False, None)],
@@ -331,27 +348,13 @@ def test_a_skill_is_done_when_its_stop_rule_says_so(
     monkeypatch: pytest.MonkeyPatch, frames: int, in_order: bool, done_at: int | None
 ) -> None:
     """Paper: the last stage's classifier fires once. Ours: on n frames running, and/or after its stages."""
-    stages = ["open-cabinet/reach", "open-cabinet/opened"]
-    model = EmberModel(TINY)
-    for s in stages:
-        model.add_stage(s)
-    # Per frame (first stage, last stage): the last fires at frame 1 before the first ever has,
-    # the first fires at frame 3, the last at 3 and 4, then a frame without.
-    script = iter([(0.1, 0.2), (0.1, 0.9), (0.2, 0.8), (0.9, 0.9), (0.1, 0.7), (0.1, 0.2)])
-    frame: list[tuple[float, float]] = []
-
-    def prob(z: torch.Tensor, stage: str) -> torch.Tensor:
-        if stage == stages[0]:
-            frame[:] = [next(script)]
-        return torch.tensor([frame[0][stages.index(stage)]])
-
-    monkeypatch.setattr(model, "success_prob", prob)
-    rule = {"stop_frames": frames, "stop_in_order": in_order}
-    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=rule)})
-    policy = EmberPolicy(model, stages, cfg, SPACE)
+    # The last fires at frame 1 before the first ever has, the first at frame 3, the last at 3 and
+    # 4, then a frame without.
+    script = [(0.1, 0.2), (0.1, 0.9), (0.2, 0.8), (0.9, 0.9), (0.1, 0.7), (0.1, 0.2)]
+    policy = _scripted_policy(monkeypatch, script, stop_frames=frames, stop_in_order=in_order)
     obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
     done = []
-    for _ in range(6):
+    for _ in script:
         policy.observe(obs)
         done.append(policy.succeeded)
     assert done.index(True) == done_at if done_at is not None else not any(done)
@@ -362,19 +365,11 @@ def test_a_skill_moves_on_when_its_stage_classifier_has_fired_long_enough(
     monkeypatch: pytest.MonkeyPatch, frames: int, moved_at: int
 ) -> None:
     """Paper: the stage's classifier fires once. Ours (mpc.advance_frames): on n frames running."""
-    stages = ["open-cabinet/reach", "open-cabinet/opened"]
-    model = EmberModel(TINY)
-    for s in stages:
-        model.add_stage(s)
-    first = iter([0.1, 0.9, 0.9, 0.2, 0.9, 0.9, 0.9, 0.1])  # the first stage's classifier, per frame
-    monkeypatch.setattr(
-        model, "success_prob", lambda z, stage: torch.tensor([next(first) if stage == stages[0] else 0.0])
-    )
-    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"advance_frames": frames})})
-    policy = EmberPolicy(model, stages, cfg, SPACE)
+    script = [(p, 0.0) for p in (0.1, 0.9, 0.9, 0.2, 0.9, 0.9, 0.9, 0.1)]  # the first stage's classifier
+    policy = _scripted_policy(monkeypatch, script, advance_frames=frames)
     obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
     ks = []
-    for _ in range(8):
+    for _ in script:
         policy.observe(obs)
         ks.append(policy.k)
     assert ks.index(1) == moved_at and ks[moved_at:] == [1] * (8 - moved_at), "and it never goes back"
