@@ -14,7 +14,8 @@ stages:
   - shut right-drawer
 # Done when the last stage's classifier fires on 5 frames running, not on one (ours; the paper
 # stops at the first): it fired a few frames before the door or drawer was shut and fell back.
-# Chosen on validation trials (docs/results.md, "A twenty-fifth session"); in training it also
-# decides the trajectory's believed success, and so the target success rate.
+# Suggested by the test trials, then checked on validation trials nothing had seen (docs/results.md,
+# "A twenty-fifth session"); in training it also decides the trajectory's believed success, and so
+# the target success rate.
 mpc:
   stop_frames: 5
