@@ -709,31 +709,12 @@ def _check_methods(model: Any, methods: list[str]) -> None:
 
 
 def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
+    from ember_tamp.learning.config import stop_rule
+
     if mode is not None and mode not in ("paper", "fast"):
         raise BadInput(Problem(f"unknown MPC mode {mode!r}; modes are paper, fast"))
-    update = ({"fast": mode == "fast"} if mode is not None else {}) | (_stop_rule(stop) if stop is not None else {})
+    update = ({"fast": mode == "fast"} if mode is not None else {}) | (stop_rule(stop) if stop is not None else {})
     return update or None
-
-
-def _stop_rule(text: str) -> dict[str, Any]:
-    """``--stop``: paper, n=K, in-order or in-order,n=K as ``mpc`` settings."""
-    rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False}
-    if text.strip() == "paper":
-        return rule
-    for part in (p.strip() for p in text.split(",")):
-        if part == "in-order":
-            rule["stop_in_order"] = True
-        elif part.startswith("n=") and part[2:].isdigit() and int(part[2:]) >= 1:
-            rule["stop_frames"] = int(part[2:])
-        else:
-            raise BadInput(
-                Problem(
-                    f"unknown stop rule {part!r} in --stop {text!r}; expected paper, n=K (K >= 1), in-order "
-                    "or in-order,n=K",
-                    hint="in-order" if part.startswith("in") else "n=3" if part.startswith("n") else "paper",
-                )
-            )
-    return rule
 
 
 def _merge_results(path: Path, results: dict[str, Any]) -> None:

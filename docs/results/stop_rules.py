@@ -42,6 +42,8 @@ import torch
 
 from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
 from ember_tamp.learning import checkpoint
+from ember_tamp.learning.config import stop_rule_name
+from ember_tamp.learning.policy import believed_frames
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 from sim import samplers
@@ -49,15 +51,8 @@ from sim.scene import DeskScene
 from sim.stages import stage_holds
 from sim.truth import ground_truth
 
-RULES: tuple[tuple[str, bool, int], ...] = (
-    ("paper", False, 1),
-    ("in-order", True, 1),
-    ("n=2", False, 2),
-    ("n=3", False, 3),
-    ("n=5", False, 5),
-    ("in-order,n=2", True, 2),
-    ("in-order,n=3", True, 3),
-)
+#: The replayed rules as (in_order, n): paper, in-order, n=2, n=3, n=5, in-order,n=2, in-order,n=3.
+RULES: tuple[tuple[bool, int], ...] = ((False, 1), (True, 1), (False, 2), (False, 3), (False, 5), (True, 2), (True, 3))
 
 
 def record(
@@ -116,13 +111,11 @@ def stop_frame(frames: list[dict[str, Any]], in_order: bool, n: int) -> int:
 
 
 def believed_at(frames: list[dict[str, Any]], in_order: bool, n: int) -> int | None:
-    """The frame at which a rule first says the skill is done, or None."""
-    run = 0
+    """The frame at which a rule first says the skill is done (as ``EmberPolicy`` counts it), or None."""
+    running = 0
     for t, f in enumerate(frames):
-        last = len(f["p"]) - 1
-        fired = f["p"][-1] > 0.5 and (not in_order or f["k"] == last)
-        run = run + 1 if fired else 0
-        if run >= n:
+        running = believed_frames(running, f["p"][-1], f["k"] == len(f["p"]) - 1, in_order)
+        if running >= n:
             return t
     return None
 
@@ -130,11 +123,11 @@ def believed_at(frames: list[dict[str, Any]], in_order: bool, n: int) -> int | N
 def rules(paths: list[Path]) -> None:
     trials = read(paths)
     rows = list(dict.fromkeys(t["row"] for t in trials))
-    names = [r[0] for r in RULES] + ["at-100", "any"]
+    names = [stop_rule_name(n, o) for o, n in RULES] + ["at-100", "any"]
     table: dict[str, list[int]] = {}
     for row in rows:
         mine = [t["frames"] for t in trials if t["row"] == row]
-        counts = [sum(f[stop_frame(f, o, n)]["truth"] for f in mine) for _, o, n in RULES]
+        counts = [sum(f[stop_frame(f, o, n)]["truth"] for f in mine) for o, n in RULES]
         counts += [sum(f[-1]["truth"] for f in mine), sum(any(x["truth"] for x in f) for f in mine)]
         table[row] = counts
         print(f"{row:32s} of {len(mine):3d}: " + "  ".join(f"{n} {c}" for n, c in zip(names, counts, strict=True)))
@@ -155,15 +148,15 @@ def why(paths: list[Path]) -> None:
         n, in_order = int(mpc.get("stop_frames", 1)), bool(mpc.get("stop_in_order", False))
         counts = [0] * len(heads)
         for t in (t["frames"] for t in trials if t["row"] == row):
-            at = believed_at(t, in_order, n)
-            done_ever = any(f["truth"] for f in t)
-            if t[len(t) - 1 if at is None else at]["truth"]:
+            stopped = believed_at(t, in_order, n) is not None
+            if t[stop_frame(t, in_order, n)]["truth"]:
                 counts[0] += 1
+            elif any(f["truth"] for f in t):  # done at some frame, lost
+                counts[1 if stopped else 2] += 1
             else:
-                counts[(1 if at is not None else 2) if done_ever else (3 if at is not None else 4)] += 1
+                counts[3 if stopped else 4] += 1
         totals = [a + b for a, b in zip(totals, counts, strict=True)]
-        rule = ("in-order," if in_order else "") + (f"n={n}" if n > 1 else "paper" if not in_order else "")
-        print(f"| {row} | {rule.rstrip(',')} | " + " | ".join(map(str, counts)) + " |")
+        print(f"| {row} | {stop_rule_name(n, in_order)} | " + " | ".join(map(str, counts)) + " |")
     print("| all rows | | " + " | ".join(map(str, totals)) + " |")
 
 

@@ -9,9 +9,11 @@ given in the paper and are ours; each says so.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal, NamedTuple
+from typing import Any, Literal, NamedTuple
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from ember_tamp.errors import BadInput, Problem
 
 METHODS = ("ember", "ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward")
 
@@ -52,17 +54,43 @@ class MPCConfig(BaseModel):
         description="a skill is done when its last stage's classifier has fired on this many consecutive frames "
         "(paper: 1, Algorithm 2's f_R^k > 0.5 on one frame; ours; docs/learning.md)",
     )
+    stop_in_order: bool = Field(
+        False,
+        description="count those frames only once the stages' classifiers have led the skill to its last stage "
+        "(ours; paper: the last stage's classifier whatever stage the skill is in; docs/learning.md)",
+    )
     advance_frames: int = Field(
         1,
         ge=1,
         description="a skill moves on from a stage when that stage's classifier has fired on this many consecutive "
         "frames (1: on the first, as the paper's stages; ours; docs/learning.md)",
     )
-    stop_in_order: bool = Field(
-        False,
-        description="count those frames only once the stages' classifiers have led the skill to its last stage "
-        "(ours; paper: the last stage's classifier whatever stage the skill is in; docs/learning.md)",
-    )
+
+
+def stop_rule(text: str) -> dict[str, Any]:
+    """A stop rule's ``MPCConfig`` settings from its name: paper, n=K, in-order or in-order,n=K."""
+    rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False}
+    if text.strip() == "paper":
+        return rule
+    for part in (p.strip() for p in text.split(",")):
+        if part == "in-order":
+            rule["stop_in_order"] = True
+        elif part.startswith("n=") and part[2:].isdigit() and int(part[2:]) >= 1:
+            rule["stop_frames"] = int(part[2:])
+        else:
+            raise BadInput(
+                Problem(
+                    f"unknown stop rule {part!r} in {text!r}; expected paper, n=K (K >= 1), in-order or in-order,n=K",
+                    hint="in-order" if part.startswith("in") else "n=3" if part.startswith("n") else "paper",
+                )
+            )
+    return rule
+
+
+def stop_rule_name(stop_frames: int, stop_in_order: bool) -> str:
+    """``stop_rule``'s inverse: paper, n=K, in-order or in-order,n=K."""
+    parts = (["in-order"] if stop_in_order else []) + ([f"n={stop_frames}"] if stop_frames > 1 else [])
+    return ",".join(parts) or "paper"
 
 
 class Start(NamedTuple):

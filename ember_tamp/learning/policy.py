@@ -32,6 +32,14 @@ def check_method(model: EmberModel, method: str) -> None:
         )
 
 
+def believed_frames(running: int, p_last: float, at_last_stage: bool, in_order: bool) -> int:
+    """The stop rule's count after one more frame: the frames running its last stage's classifier fired.
+
+    With ``in_order`` a frame counts only where the skill had reached its last stage.
+    """
+    return running + 1 if p_last > 0.5 and (at_last_stage or not in_order) else 0
+
+
 class EmberPolicy:
     """One skill's stages, run in order on a shared model."""
 
@@ -64,7 +72,7 @@ class EmberPolicy:
         self.k = 0
         self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
-        self.fired = 0  # consecutive frames on which the stop rule's classifier fired
+        self.believed = 0  # the stop rule's frames running (believed_frames)
         self.advancing = 0  # consecutive frames on which the current stage's classifier fired
         self.succeeded = False
 
@@ -85,9 +93,8 @@ class EmberPolicy:
             self.k, self.advancing = self.k + 1, 0
         else:
             self.advancing = 0
-        fired = self.probs[-1] > 0.5 and (self.k == last or not self.cfg.mpc.stop_in_order)
-        self.fired = self.fired + 1 if fired else 0
-        self.succeeded = self.fired >= self.cfg.mpc.stop_frames
+        self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
+        self.succeeded = self.believed >= self.cfg.mpc.stop_frames
         return z
 
     def random_action(self) -> np.ndarray:
