@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
+from ember_tamp.triallog import skill_settings
 
 if TYPE_CHECKING:
     from ember_tamp.triallog import TrialLog
@@ -176,9 +177,10 @@ def evaluate_skills(
     for row in rows:
         index = samplers.SKILL_ROWS.index(row)
         key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
+        settings = skill_settings([skills[skill or start_action(row)]]) if skills is not None else None
         wins = 0
         for i in range(trials):
-            recorded = log.get(key, i) if log is not None else None
+            recorded = log.get(key, i, settings) if log is not None else None
             if recorded is not None:
                 wins += bool(recorded["success"])
                 if progress is not None:
@@ -200,7 +202,7 @@ def evaluate_skills(
                 success = judge_skill(domain, judged or start.action, start.targets, scene)
             wins += success
             if log is not None:
-                log.put(key, i, {"success": success})
+                log.put(key, i, {"success": success}, settings)
             if progress is not None:
                 progress(key, i + 1, wins)
         results[key] = {"successes": wins, "trials": trials}
@@ -217,6 +219,7 @@ def run_learned(
     mpc: dict[str, Any] | None,
     stop_when_believed: bool = True,
     on_step: Callable[[int, Any], None] | None = None,
+    told: bool = False,
 ) -> int | None:
     """One learned skill from pixels, for up to ``max_steps``; the step of its first believed success.
 
@@ -224,18 +227,20 @@ def run_learned(
     ``stop_when_believed`` is False (docs/results/no_early_stop.py). ``on_step(t, policy)`` is
     called after the skill has observed frame ``t`` and before it acts (docs/results/stop_rules.py
     reads the stages' beliefs there), and once more after the last step. Returns that step, or
-    None if the classifier never fired.
+    None if the classifier never fired. With ``told`` the skill's stages are read from the
+    simulator's truth instead of its classifiers (``reward: truth``'s diagnostic; privileged).
     """
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
-    from ember_tamp.learning.trainer import skill_config, skill_stages
+    from ember_tamp.learning.trainer import skill_config, skill_stages, stages_told
 
     cfg = skill_config(spec, model.cfg.model_copy(update={"method": method}), mpc)
     stages = skill_stages(spec, cfg)
     missing = [s for s in stages if s not in model.stages]
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
-    policy = EmberPolicy(model, stages, cfg, ActionSpace(), seed=executor_seed(seed), grip=scene.gripper)
+    told_by = stages_told(scene, spec, stages) if told else None
+    policy = EmberPolicy(model, stages, cfg, ActionSpace(), executor_seed(seed), grip=scene.gripper, told=told_by)
     first: int | None = None
     for t in range(max_steps + 1):
         z = policy.observe(scene.render())

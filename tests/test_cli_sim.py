@@ -208,9 +208,9 @@ def test_eval_skills_bad_input() -> None:
     code, _, stderr = invoke("eval", "skills", "--weights", "nowhere.safetensors", "--rows", "open-cabinet")
     assert code == 2 and "ember-tamp train --all" in stderr
     code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--mpc", "slow", "--rows", "open-cabinet")
-    assert code == 2 and "unknown MPC mode" in stderr
+    assert code == 2 and "--mpc: unknown MPC mode" in stderr
     code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--stop", "n=0", "--rows", "open-cabinet")
-    assert code == 2 and "unknown stop rule 'n=0'" in stderr and "did you mean 'n=3'" in stderr
+    assert code == 2 and "--stop: unknown stop rule 'n=0'" in stderr and "did you mean 'n=3'" in stderr
     code, _, stderr = invoke("eval", "skills", "--rows", "grasp-from-desk")
     assert code == 2 and "did you mean 'grasp-from-desk/" in stderr
 

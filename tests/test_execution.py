@@ -238,15 +238,18 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
 
 def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp_path: Path) -> None:
     """``--log``: trials recorded for the same context are read back, never rerun; others run and append."""
-    from ember_tamp.triallog import file_sha256
+    from ember_tamp.skillspec import find_skill
+    from ember_tamp.triallog import file_sha256, skill_settings
 
     log = tmp_path / "trials.jsonl"
     context = {"table": "skills", "method": "oracle", "objects": "test", "seed": 0, "mpc": None, "weights": None}
+    settings = skill_settings([find_skill("close-right-drawer")])
     # Trial 0 as a stopped run left it: a failure, which the oracle would not repeat (it closes the drawer).
+    row = {"row": "close-right-drawer", "settings": settings}
     log.write_text(
-        json.dumps({"context": context, "row": "close-right-drawer", "trial": 0, "result": {"success": False}})
+        json.dumps({"context": context, **row, "trial": 0, "result": {"success": False}})
         + "\n"
-        + json.dumps({"context": {**context, "seed": 1}, "row": "close-right-drawer", "trial": 1, "result": {}})
+        + json.dumps({"context": {**context, "seed": 1}, **row, "trial": 1, "result": {}})
         + '\n{"context": {"table": "ski'  # a line cut off mid-write
     )
     args = ["eval", "skills", "--methods", "oracle", "--rows", "close-right-drawer", "--log", str(log), "--json"]
@@ -259,6 +262,19 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp
     r = runner.invoke(app, [*args, "--trials", "2"])
     assert json.loads(r.stdout)["oracle"]["close-right-drawer"]["successes"] == 1
     assert len(log.read_text().splitlines()) == 4, "a finished evaluation reruns nothing"
+    # A skill's YAML edited in place between two runs on one log: the second runs its trials again.
+    folder = tmp_path / "skills"
+    folder.mkdir()
+    yaml_file = folder / "close-right-drawer.yaml"
+    yaml_file.write_text(find_skill("close-right-drawer").path.read_text())  # type: ignore[union-attr]
+    edited = [*args, "--trials", "1", "--skills", str(folder)]
+    assert runner.invoke(app, edited).exit_code == 0
+    lines = len(log.read_text().splitlines())
+    assert runner.invoke(app, edited).exit_code == 0 and len(log.read_text().splitlines()) == lines
+    yaml_file.write_text(yaml_file.read_text() + "  stop_in_order: true\n")
+    r = runner.invoke(app, edited)
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert len(log.read_text().splitlines()) == lines + 1, "the edited skill's trial ran again"
 
     goal = tmp_path / "shut.pddl"
     goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)

@@ -571,6 +571,23 @@ def test_frames_a_person_labels_join_their_stages_positives_and_survive_a_resume
     z = trainer._latent(0)[0]
     assert torch.cdist(z[[2, 5]], positives[examples:]).amin(dim=1).max() < 1e-6
     assert torch.cdist(z[[0, 1, 3, 4, 6]], positives).amin(dim=1).min() > 1e-6, "unasked and said-not frames stay out"
+    # ... and out of the stage's negatives: the frames said to hold it are dropped there, no others.
+    said_holds = trainer._said_holds(key, [(0, t) for t in range(T + 1)])
+    assert said_holds.tolist() == [t in (2, 5) for t in range(T + 1)]
+    seen: list[torch.Tensor] = []
+    real_loss = losses.classifier_loss
+
+    def spy(model, stage, pos, neg, prior):  # type: ignore[no-untyped-def]
+        seen.append(neg)
+        return real_loss(model, stage, pos, neg, prior)
+
+    window = z[None]  # one window, the whole episode
+    actions = torch.zeros(1, T, 5)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(losses, "classifier_loss", spy)
+        trainer._head_losses([key], window, actions, lambda s: positives[:4], said={key: said_holds})
+        trainer._head_losses([key], window, actions, lambda s: positives[:4])
+    assert torch.equal(seen[0], z[[0, 1, 3, 4, 6]]) and torch.equal(seen[1], z)
     resumed = Trainer(cfg, tmp_path / "run", domain, {spec.name: spec})  # type: ignore[attr-defined, dict-item]
     resumed.train([spec.name])  # type: ignore[attr-defined]  (done: it only reads its pools again)
     resumed._load_examples(spec)  # type: ignore[arg-type]
@@ -579,6 +596,42 @@ def test_frames_a_person_labels_join_their_stages_positives_and_survive_a_resume
     assert torch.allclose(resumed._z_positives[key], positives)
     with pytest.raises(ValueError, match="frozen-latent"):
         LearnerConfig(label_queries=1)
+
+
+def test_a_truth_reward_reads_the_stages_that_truly_held(tmp_path: Path) -> None:
+    """reward: truth (a diagnostic): Eq. 4's reward and the collecting policy's stages are the simulator's truth."""
+    spec = _examples(tmp_path, "close-right-drawer")
+    key = f"{spec.name}/closed"  # type: ignore[attr-defined]
+    cfg = FROZEN.model_copy(
+        update={"reward": "truth", "head_data": "skill", "max_trajectories": 1, "min_trajectories": 1}
+    )
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    given: list[torch.Tensor | None] = []
+    real_target = losses.q_target
+
+    def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
+        given.append(args[7] if len(args) > 7 else kwargs.get("r"))
+        return real_target(*args, **kwargs)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(losses, "q_target", spy)
+        trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()
+    assert given and all(r is not None and set(r.tolist()) <= {0.0, 1.0} for r in given)
+    (last,) = [e.index for e in trainer.D.entries][-1:]
+    held = [("closed" in frame) for frame in trainer.D.record(last)["info"]["stages"]]
+    L = cfg.mpc.L
+    assert trainer._truly_holds(key, [(last, 0), (last, 1)], L).tolist() == held[1 : L + 1] + held[2 : L + 2]
+    # The target takes the reward it is given: 1 at success, gamma times the bootstrap elsewhere.
+    z = torch.zeros(3, cfg.z_dim)
+    ones = losses.q_target(trainer.model, key, z, trainer.space, 4, 0.9, r=torch.ones(3))
+    assert torch.equal(ones, torch.ones(3))
+    # The policy told its stages reads them and not its classifiers.
+    told = EmberPolicy(trainer.model, [key], cfg, trainer.space, told=lambda: [True])
+    told.observe(np.zeros((2, 64, 64, 3), np.uint8))
+    assert told.probs == [1.0] and told.succeeded
+    with pytest.raises(ValueError, match="head_data: skill"):
+        LearnerConfig(schedule="frozen-latent", reward="truth")
 
 
 def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:

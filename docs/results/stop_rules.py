@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED [MPC_JSON]]]]]
+    python docs/results/stop_rules.py record WEIGHTS OUT.jsonl [SPLIT [TRIALS [ROW,ROW... [SEED [MPC_JSON [told]]]]]]
     python docs/results/stop_rules.py rules OUT.jsonl [OUT.jsonl ...]
     python docs/results/stop_rules.py why OUT.jsonl [OUT.jsonl ...]
     python docs/results/stop_rules.py stages OUT.jsonl [OUT.jsonl ...]
@@ -11,7 +11,8 @@ Run from the repository root::
 the seeded starts of ``eval skills --seed SEED --objects SPLIT`` (SEED 0 unless given;
 MPC_JSON, e.g. '{"advance_frames": 3}', sets MPC settings over the skills' own; each trial in
 a world of its own, exactly as ``evaluate_skills`` runs it) for the full 100 steps,
-never stopped by its classifier, and writes one JSON line per trial: per observed frame
+never stopped by its classifier (with ``told``, its stages read from the simulator's truth
+instead of its classifiers: ``reward: truth``'s diagnostic), and writes one JSON line per trial: per observed frame
 t = 0..100 the stage the skill was in, every stage classifier's probability, which of the
 skill's stages truly held and the simulator's verdict on the row's action (the last two read
 for this report only). A rerun skips the trials its file already holds.
@@ -63,6 +64,7 @@ def record(
     rows: Iterable[str],
     seed: int = 0,
     mpc: dict[str, Any] | None = None,
+    told: bool = False,
 ) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
@@ -72,7 +74,7 @@ def record(
         for row in rows:
             for i in range(trials):
                 if (row, i) not in done:
-                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split, seed, mpc)
+                    frames = record_trial(model, skills[start_action(row)], domain, row, i, split, seed, mpc, told)
                     line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
                     sink.write(json.dumps(line) + "\n")
                     sink.flush()
@@ -80,7 +82,15 @@ def record(
 
 
 def record_trial(
-    model: Any, spec: Any, domain: Any, row: str, i: int, split: str, seed: int = 0, mpc: dict[str, Any] | None = None
+    model: Any,
+    spec: Any,
+    domain: Any,
+    row: str,
+    i: int,
+    split: str,
+    seed: int = 0,
+    mpc: dict[str, Any] | None = None,
+    told: bool = False,
 ) -> list[dict[str, Any]]:
     """Trial ``i`` of ``row``, as ``evaluate_skills`` runs it but never stopped: per frame, what it believed."""
     frames: list[dict[str, Any]] = []
@@ -96,7 +106,7 @@ def record_trial(
             truth = judge_skill(domain, action, start.targets, scene)
             frames.append({"k": policy.k, "p": [round(p, 4) for p in policy.probs], "held": held, "truth": truth})
 
-        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, mpc, False, look)
+        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, mpc, False, look, told)
     return frames
 
 
@@ -192,7 +202,8 @@ if __name__ == "__main__":
             int(args[4]) if len(args) > 4 else 20,
             tuple(args[5].split(",")) if len(args) > 5 else samplers.SKILL_ROWS,
             int(args[6]) if len(args) > 6 else 0,
-            json.loads(args[7]) if len(args) > 7 else None,
+            json.loads(args[7]) if len(args) > 7 and args[7] != "-" else None,
+            args[8:9] == ["told"],
         )
     elif args[:1] == ["rules"]:
         rules([Path(a) for a in args[1:]])

@@ -18,6 +18,7 @@ import numpy as np
 
 from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
 from ember_tamp.skillspec import SkillSpec
+from ember_tamp.triallog import skill_settings
 
 if TYPE_CHECKING:
     from ember_tamp.triallog import TrialLog
@@ -54,6 +55,7 @@ def evaluate_tasks(
     learned = executor in LEARNED_METHODS
     results: dict[str, dict[str, Any]] = {}
     cameras = grounder.cameras if learned else None
+    settings = skill_settings(skills.values())  # a goal's trials may run any skill
     for goal in goals:
         g = zlib.crc32(goal.stem.encode())
         service = PlanningService(domain, goal)
@@ -61,7 +63,7 @@ def evaluate_tasks(
         row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
         key = f"{goal.stem}@{hashlib.sha256(goal.read_bytes()).hexdigest()[:16]}"
         for i in range(trials):
-            trial = log.get(key, i) if log is not None else None
+            trial = log.get(key, i, settings) if log is not None else None
             if trial is None:
                 # Every trial in a world of its own (0.1 s to build): its outcome depends on its
                 # seed alone, not on the goals or trials run before it in this process.
@@ -85,7 +87,7 @@ def evaluate_tasks(
                     "events": result.events,  # why it ended early: the planner's last word, a drawer left ajar
                 }
                 if log is not None:
-                    log.put(key, i, trial)
+                    log.put(key, i, trial, settings)
             row["successes"] += int(trial["success"])
             row["believed"] += int(trial["believed"])
             row["steps"].append(trial["steps"])

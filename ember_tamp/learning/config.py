@@ -234,6 +234,13 @@ class LearnerConfig(BaseModel):
         "frozen-latent only; docs/learning.md)",
     )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
+    reward: Literal["classifier", "truth"] = Field(
+        "classifier",
+        description="Eq. 4's reward and the stages a trajectory is in while collecting: the stages' classifiers "
+        "(the paper), or 'truth', the simulator's check of each stage's conditions, a perfect success classifier "
+        "(privileged: a diagnostic of what the classifiers cost, never shipped; frozen-latent with head_data: "
+        "skill only; docs/learning.md)",
+    )
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories
     # for every skill, trains the VAE and f_T on them, then freezes the encoder, caches every
@@ -298,6 +305,8 @@ class LearnerConfig(BaseModel):
             raise ValueError("label_queries needs schedule: frozen-latent (the labelled frames' latents are cached)")
         if self.head_data != "all" and self.schedule != "frozen-latent":
             raise ValueError("head_data: skill needs schedule: frozen-latent (the joint schedule draws all of D)")
+        if self.reward == "truth" and self.head_data != "skill":
+            raise ValueError("reward: truth needs head_data: skill (D records the truth of a skill's own stages only)")
         afters = [level.after for level in self.reset_schedule]
         if afters != sorted(set(afters)):
             raise ValueError(f"reset_schedule: each level's `after` must exceed the one before it, got {afters}")

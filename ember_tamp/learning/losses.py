@@ -117,9 +117,11 @@ def q_target(
     m1: int,
     gamma: float,
     generator: torch.Generator | None = None,
+    r: torch.Tensor | None = None,
 ) -> torch.Tensor:
-    """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5}."""
-    r = (model.success_prob(z_next, stage) > 0.5).float()
+    """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given."""
+    if r is None:
+        r = (model.success_prob(z_next, stage) > 0.5).float()
     b = len(z_next)
     a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
     q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)

@@ -10,6 +10,8 @@ once the skill has reached its last stage.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import torch
 
@@ -52,11 +54,17 @@ class EmberPolicy:
         seed: int = 0,
         explore: bool = False,
         grip: float | None = None,
+        told: Callable[[], list[bool]] | None = None,
     ) -> None:
+        """``told``, where given, says per stage whether it holds now, in place of the classifiers.
+
+        It is privileged (the simulator's truth, ``reward: truth``): a diagnostic, never a skill's.
+        """
         if not stages:
             raise ValueError("a skill needs at least one stage")
         check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
+        self.told = told
         self.skill = skill_of(stages[0])  # whose latent it reads (its own cue, where it has one)
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
@@ -83,8 +91,11 @@ class EmberPolicy:
     def observe(self, obs: np.ndarray) -> torch.Tensor:
         """Encode an observation and move through the stages its classifiers say are done."""
         z = self.model.encode(obs[None], self.skill)  # (1, latent), or (1, C, H, W) for ember-no-vae
-        with torch.no_grad():
-            self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
+        if self.told is not None:
+            self.probs = [float(held) for held in self.told()]
+        else:
+            with torch.no_grad():
+                self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
         while self.k < last and self.probs[self.k] > 0.5:
             self.advancing += 1

@@ -247,6 +247,20 @@ def _adopt_weights(
     return 0
 
 
+def stages_told(scene: Any, spec: SkillSpec, stages: list[str]) -> Callable[[], list[bool]]:
+    """``reward: truth``'s perfect classifier: per stage key, whether its conditions hold now (privileged)."""
+    from sim import stages as stages_sim
+    from sim import truth
+
+    when = {f"{spec.name}/{s.name}": s.when for s in spec.stages}
+
+    def told() -> list[bool]:
+        now = truth.ground_truth(scene)
+        return [stages_sim.stage_holds(scene, when[s], now) for s in stages]
+
+    return told
+
+
 def query_frames(frames: int, k: int) -> list[int]:
     """The frames of a ``frames``-frame episode a person is asked about: ``k``, evenly spaced, the last among them."""
     k = min(k, frames)
@@ -327,6 +341,8 @@ class Trainer:
         self._z_positives: dict[str, torch.Tensor] = {}  # frozen-latent: the examples' latents, and labelled frames'
         self._labels_read: set[int] = set()  # episodes of D whose labelled frames are in _z_positives
         self._labelled: dict[str, int] = {}  # how many labelled frames each stage's positives hold
+        self._said: dict[str, dict[int, np.ndarray]] = {}  # per stage: episode -> frames said to hold it (bool)
+        self._held: dict[str, dict[int, np.ndarray]] = {}  # reward: truth; per stage: episode -> frames it holds
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
 
@@ -544,6 +560,10 @@ class Trainer:
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
+        told = None
+        if cfg.reward == "truth" and not random_actions:  # privileged: the diagnostic's perfect classifier
+            told = stages_told(scene, spec, stages)
+
         policy = EmberPolicy(
             self.model,
             stages or ["-"],
@@ -552,6 +572,7 @@ class Trainer:
             seed=cfg.seed + len(self.D) + DRAW_STRIDE * cfg.draw,
             explore=True,
             grip=scene.gripper,
+            told=told,
         )
         # The true atoms and the skill's stages that truly hold, per frame: stored apart, for
         # evaluation only (what the robot reached, beside what its classifiers said it reached).
@@ -624,7 +645,8 @@ class Trainer:
         """Add the frames of this skill's trajectories that a person said hold a stage to its positives.
 
         Only the answers (the episode's ``labels``) are read, never its privileged record. Each
-        episode is read once; a resumed run reads them all again from D.
+        episode is read once; a resumed run reads them all again from D. Such frames are then
+        left out of that stage's negatives (``_said_holds``).
         """
         if not self.frozen:
             return
@@ -642,6 +664,7 @@ class Trainer:
                 if len(said) and key in self._z_positives:
                     self._z_positives[key] = torch.cat([self._z_positives[key], z[said]])
                     self._labelled[key] += len(said)
+                    self._said.setdefault(key, {})[entry.index] = labels[:, column] == 1
 
     def _update_latent(self, steps: int, stages: list[str], skill: str) -> dict[str, float]:
         """J steps of Eq. 2 and of Eqs. 3-4 for this skill's stages, on cached latents of D.
@@ -663,17 +686,42 @@ class Trainer:
         n_own = round(cfg.skill_negatives / (1 - cfg.skill_negatives) * B * (L + 1)) if own else 0
         totals: dict[str, float] = {}
         for _ in range(steps):
-            z, a = self._windows(usable, B, L)  # (B, L + 1, z_dim), (B, L, 5)
+            z, a, at = self._windows_at(usable, B, L)  # (B, L + 1, z_dim), (B, L, 5)
             dyn = losses.dynamics_loss(model.f_T, z, a)
             if own_windows:
-                z, a = self._windows(own_windows, B, L)
+                z, a, at = self._windows_at(own_windows, B, L)
+            frames = [(i, t + j) for i, t in at for j in range(L + 1)]
             extra = None
             if n_own:
-                frames = [self._latent(int(i))[0] for i in self.rng.choice(own, size=n_own)]
-                extra = torch.stack([f[int(self.rng.integers(len(f)))] for f in frames])
-            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_positives[s]), extra)
+                picked = [int(i) for i in self.rng.choice(own, size=n_own)]
+                at_own = [(i, int(self.rng.integers(len(self._latent(i)[0])))) for i in picked]
+                extra = torch.stack([self._latent(i)[0][t] for i, t in at_own])
+                frames += at_own
+            said = {s: self._said_holds(s, frames) for s in stages if s in self._said}
+            rewards = {s: self._truly_holds(s, at, L) for s in stages} if cfg.reward == "truth" else None
+            heads = self._head_losses(stages, z, a, lambda s: self._pick(self._z_positives[s]), extra, said, rewards)
             self._step({"dynamics": dyn, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
+
+    def _truly_holds(self, stage: str, windows: list[tuple[int, int]], L: int) -> torch.Tensor:
+        """``reward: truth``: 1 where ``stage`` truly holds at frames t + 1 .. t + L of each (episode, t) window.
+
+        Read from D's privileged record of the skill's own trajectories (the diagnostic's perfect
+        classifier), in the order of ``z[:, 1:]`` flattened.
+        """
+        held = self._held.setdefault(stage, {})
+        name = stage.split("/", 1)[1]
+        out = []
+        for i, t in windows:
+            if i not in held:
+                held[i] = np.array([name in frame for frame in self.D.record(i)["info"]["stages"]])
+            out.append(held[i][t + 1 : t + L + 1])
+        return torch.as_tensor(np.concatenate(out), dtype=torch.float32)
+
+    def _said_holds(self, stage: str, frames: list[tuple[int, int]]) -> torch.Tensor:
+        """Which of these (episode, frame) a person said hold ``stage``: its positives, so not its negatives."""
+        said = self._said[stage]
+        return torch.tensor([bool(said[i][t]) if i in said else False for i, t in frames])
 
     def _windows(self, episodes: list[int], B: int, L: int) -> tuple[torch.Tensor, torch.Tensor]:
         """B random L-step windows of cached latents (B, L + 1, z_dim) and actions (B, L, 5) from ``episodes``."""
@@ -704,10 +752,14 @@ class Trainer:
         a: torch.Tensor,
         positives: Callable[[str], torch.Tensor],
         extra_negatives: torch.Tensor | None = None,
+        said: dict[str, torch.Tensor] | None = None,
+        rewards: dict[str, torch.Tensor] | None = None,
     ) -> dict[str, torch.Tensor]:
         """Eqs. 3-4 and the value head for ``stages`` on windows z (B, L + 1, ...) and actions (B, L, 5).
 
-        Negatives are every frame of the windows (and ``extra_negatives``, if given);
+        Negatives are every frame of the windows (and ``extra_negatives``, if given), less, per
+        stage, those ``said[stage]`` marks (frames a person said hold it, in the same order);
+        ``rewards[stage]``, where given, is Eq. 4's reward at z[:, 1:] in place of the classifier's;
         ``positives(stage)`` gives a minibatch of that stage's examples, in the heads' input
         space. Pixel heads (ember-no-vae) have no value head.
         """
@@ -720,8 +772,10 @@ class Trainer:
         cls = q = v = torch.zeros(())
         for s in stages:
             prior = cfg.classifier_priors.get(s, 0.0)
-            cls = cls + losses.classifier_loss(model, s, self._noisy(positives(s)), self._noisy(z_neg), prior)
-            y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator)
+            neg = z_neg if said is None or s not in said else z_neg[~said[s]]
+            cls = cls + losses.classifier_loss(model, s, self._noisy(positives(s)), self._noisy(neg), prior)
+            r = rewards[s] if rewards is not None else None
+            y = losses.q_target(model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r)
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
                 target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
