@@ -563,7 +563,6 @@ class Trainer:
         told = None
         if cfg.reward == "truth" and not random_actions:  # privileged: the diagnostic's perfect classifier
             told = stages_told(scene, spec, stages)
-
         policy = EmberPolicy(
             self.model,
             stages or ["-"],
