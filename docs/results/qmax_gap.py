@@ -21,8 +21,10 @@ import numpy as np
 import torch
 
 from ember_tamp.learning import checkpoint
-from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.learning.models import ActionSpace
+
+sys.path.insert(0, str(Path(__file__).parent))
+from value_landscape import own_episodes
 
 COUNTS = (8, 64, 512)
 
@@ -40,10 +42,7 @@ def best_of(q: torch.nn.Module, z: torch.Tensor, space: ActionSpace, n: int, g: 
 def main(weights: Path, run: Path, skill: str, every: int) -> None:
     torch.set_num_threads(1)
     model, _ = checkpoint.load(weights)
-    _, meta = checkpoint.load(run / "model.safetensors")
-    D = EpisodeStore(run / "data", readonly=True)
-    random_ones = meta.get("config", {}).get("pretrain_trajectories", 0)
-    own = [e.index for e in D.entries if e.skill == skill][random_ones:][::every]
+    D, own = own_episodes(run, skill, every)
     obs = np.concatenate([np.array(D.obs(i)[:-1]) for i in own])
     acts = np.concatenate([D.steps(i)["actions"] for i in own])
     space, g = ActionSpace(), torch.Generator().manual_seed(0)

@@ -5,7 +5,9 @@ Run from the repository root, on a frozen-latent run that has finished its pretr
     python docs/results/true_stages.py SOURCE_RUN OUT_RUN SKILL CONFIG [SKILLS_DIR]
 
 ``true_reward.py`` (the fourth training's diagnosis) rewards a skill's final stage alone by the
-truth; this one keeps every stage. It runs the per-skill phase exactly as ``ember-tamp train
+truth; this one keeps every stage. (The learner option ``reward: truth``, of the twenty-sixth
+session, does the same inside ``ember-tamp train``, but tells the policy its stages from the
+truth directly instead of fitting the classifiers to it.) It runs the per-skill phase exactly as ``ember-tamp train
 --pretrained-from SOURCE_RUN --config CONFIG`` does, with one change, a privileged one: each
 stage's classifier is fitted to, and Eq. 4's target rewarded by, whether that stage truly
 held at each frame, as D records it (``info["stages"]``, from ``sim/stages.py``'s conditions;
@@ -54,11 +56,7 @@ def true_head_losses(
     # Eq. 4 with r = the truth in the next frame.
     z_t, z_next, a_t = z[:, :-1].reshape(-1, feat), z[:, 1:].reshape(-1, feat), a.reshape(-1, 5)
     r_next = r[:, 1:].reshape(-1)
-    with torch.no_grad():
-        m1 = cfg.q_actions
-        a_next = space.normalize(space.sample(len(z_next) * m1, trainer.generator)).view(-1, m1, 5)
-        q_next = model.Q(stage, target=True)(z_next.unsqueeze(1).expand(-1, m1, -1), a_next).amax(dim=1)
-        y = r_next + cfg.gamma * (1 - r_next) * q_next
+    y = losses.q_target(model, stage, z_next, space, cfg.q_actions, cfg.gamma, trainer.generator, r_next)
     q = losses.q_loss(model, stage, z_t, a_t, y)
     target_v = losses.value_target(model, stage, z_t, space, cfg.q_actions, trainer.generator)
     v = F.mse_loss(model.V(stage)(z_t), target_v)

@@ -38,13 +38,18 @@ def steps_to_hold(held: np.ndarray) -> np.ndarray:
     return out
 
 
-def main(weights: Path, run: Path, skill: str, every: int) -> None:
-    torch.set_num_threads(1)
-    model, _ = checkpoint.load(weights)
+def own_episodes(run: Path, skill: str, every: int) -> tuple[EpisodeStore, list[int]]:
+    """RUN's D, read-only, and every ``every``-th of the skill's own trajectories after its random-action ones."""
     _, meta = checkpoint.load(run / "model.safetensors")
     D = EpisodeStore(run / "data", readonly=True)
     random_ones = meta.get("config", {}).get("pretrain_trajectories", 0)
-    own = [e.index for e in D.entries if e.skill == skill][random_ones:][::every]
+    return D, [e.index for e in D.entries if e.skill == skill][random_ones:][::every]
+
+
+def main(weights: Path, run: Path, skill: str, every: int) -> None:
+    torch.set_num_threads(1)
+    model, _ = checkpoint.load(weights)
+    D, own = own_episodes(run, skill, every)
     print(f"{weights} on {run}: {len(own)} {skill} trajectories")
     latents = {}
     for i in own:
