@@ -683,7 +683,8 @@ def _trial_log(path: Path | None, context: dict[str, Any], weights: Path | None)
     for problem in log.problems:
         err.print(f"[yellow]log:[/] {problem}")
     if len(log):
-        err.print(f"{path}: {len(log)} trials of {context['method']} recorded there are not rerun")
+        held = f"{path}: {len(log)} trials of {context['method']} recorded there"
+        err.print(f"{held}; those run with the same skills' settings are not rerun")
     return log
 
 
