@@ -1,0 +1,65 @@
+"""When a place-in-cabinet skill lets the item go (docs/results.md, "A twenty-sixth session").
+
+Run from the repository root::
+
+    python docs/results/release_trace.py WEIGHTS [TRIALS [told]]
+
+Runs the learned place-in-cabinet from `eval skills`' validation starts (seed 0), each trial in a
+world of its own, for its full 100 steps, never stopped (with ``told``, its stages read from the
+simulator's truth, as ``reward: truth`` trains them), and prints per trial the frames at which
+its first stage truly held (the item held over the cabinet), the first frame the item was no
+longer held, and the simulator's verdict at step 100 (the truth is read for this report only).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ember_tamp.evaluation import judge_skill, run_learned, trial_seed
+from ember_tamp.learning import checkpoint
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import load_skills
+from sim import samplers
+from sim.scene import DeskScene
+from sim.stages import stage_holds
+from sim.truth import ground_truth
+
+ROW = "place-in-cabinet"
+
+
+def trace(model: Any, spec: Any, domain: Any, i: int, told: bool) -> str:
+    over: list[int] = []
+    released: list[int] = []
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        trial = trial_seed(0, samplers.SKILL_ROWS.index(ROW), i, "val")
+        start = samplers.sample_skill(scene, ROW, np.random.default_rng(trial), "val")
+
+        def look(t: int, policy: Any) -> None:
+            atoms = ground_truth(scene)
+            if stage_holds(scene, spec.stages[0].when, atoms):
+                over.append(t)
+            if "(grasped robot)" not in atoms:
+                released.append(t)
+
+        run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look, told)
+        placed = judge_skill(domain, ROW, start.targets, scene)
+    let_go = released[0] if released else "never"
+    return f"#{i}: over the cabinet at frames {over or '-'}; the item let go at {let_go}; placed {placed}"
+
+
+def main(weights: Path, trials: int, told: bool) -> None:
+    torch.set_num_threads(1)
+    model = checkpoint.load(weights)[0]
+    spec, domain = load_skills()[ROW], load_domain(Path("domain/ember.pddl"))
+    for i in range(trials):
+        print(trace(model, spec, domain, i, told), flush=True)
+
+
+if __name__ == "__main__":
+    a = sys.argv[1:]
+    main(Path(a[0]), int(a[1]) if len(a) > 1 else 10, a[2:3] == ["told"])
