@@ -2,13 +2,15 @@
 
 Run from the repository root::
 
-    python docs/results/release_trace.py WEIGHTS [TRIALS [told]]
+    python docs/results/release_trace.py WEIGHTS [TRIALS [told [SKILL_YAML]]]
 
 Runs the learned place-in-cabinet from `eval skills`' validation starts (seed 0), each trial in a
 world of its own, for its full 100 steps, never stopped (with ``told``, its stages read from the
 simulator's truth, as ``reward: truth`` trains them), and prints per trial the frames at which
 its first stage truly held (the item held over the cabinet), the first frame the item was no
 longer held, and the simulator's verdict at step 100 (the truth is read for this report only).
+SKILL_YAML, where given, is the skill's file in place of skills/place-in-cabinet.yaml (its
+``mpc:`` settings, say).
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import torch
 from ember_tamp.evaluation import judge_skill, run_learned, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.planning.domain import load_domain
-from ember_tamp.skillspec import load_skills
+from ember_tamp.skillspec import load_skill, load_skills
 from sim import samplers
 from sim.scene import DeskScene
 from sim.stages import stage_holds
@@ -52,14 +54,15 @@ def trace(model: Any, spec: Any, domain: Any, i: int, told: bool) -> str:
     return f"#{i}: over the cabinet at frames {over or '-'}; the item let go at {let_go}; placed {placed}"
 
 
-def main(weights: Path, trials: int, told: bool) -> None:
+def main(weights: Path, trials: int, told: bool, skill_yaml: Path | None) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
-    spec, domain = load_skills()[ROW], load_domain(Path("domain/ember.pddl"))
+    spec = load_skill(skill_yaml) if skill_yaml is not None else load_skills()[ROW]
+    domain = load_domain(Path("domain/ember.pddl"))
     for i in range(trials):
         print(trace(model, spec, domain, i, told), flush=True)
 
 
 if __name__ == "__main__":
     a = sys.argv[1:]
-    main(Path(a[0]), int(a[1]) if len(a) > 1 else 10, a[2:3] == ["told"])
+    main(Path(a[0]), int(a[1]) if len(a) > 1 else 10, a[2:3] == ["told"], Path(a[3]) if len(a) > 3 else None)

@@ -1,0 +1,18 @@
+# place-in-cabinet: stages, examples (see docs/sim.md) and its MPC setting
+name: place-in-cabinet
+action: place-in-cabinet
+description: Put the object in the gripper into the open cabinet.
+rows:
+- place-in-cabinet
+stages:
+- name: over-cabinet
+  description: the held object above the cabinet
+  when:
+  - over cabinet
+- name: placed
+  description: the object resting at the cabinet, the gripper open
+  when:
+  - holds (at ? cabinet)
+  - not (grasped robot)
+mpc:
+  gripper_keep: 0.0
