@@ -1382,6 +1382,7 @@ def export(
     else:
         model, meta = checkpoint.load(_run_weights(run_dir), sha)
         training = _training_record(run_dir)
+    _warn_if_told(meta, run_dir)
     skills = dict(meta.get("skills", {}))
     for spec in skills_from or []:
         donor_dir, _, names = spec.rpartition(":")
@@ -1389,6 +1390,7 @@ def export(
         if not donor_dir or not wanted:
             raise BadInput(Problem(f"expected --skills-from RUN:SKILL[,SKILL...], got {spec!r}"))
         donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
+        _warn_if_told(donor_meta, Path(donor_dir))
         model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
         record = _training_record(Path(donor_dir))
         for name in wanted:
@@ -1406,6 +1408,15 @@ def export(
         print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
         return
     out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
+
+
+def _warn_if_told(meta: dict[str, Any], where: Path) -> None:
+    """Say so when weights were trained with ``reward: truth``: a privileged diagnostic, not a skill to ship."""
+    if meta.get("config", {}).get("reward") == "truth":
+        err.print(
+            f"[yellow]warning:[/] {where} was trained with `reward: truth`, the simulator's truth as its reward "
+            "(a privileged diagnostic); its skills are not learned from examples and must not ship"
+        )
 
 
 def _run_weights(run_dir: Path) -> Path:

@@ -632,6 +632,14 @@ def test_a_truth_reward_reads_the_stages_that_truly_held(tmp_path: Path) -> None
     assert told.probs == [1.0] and told.succeeded
     with pytest.raises(ValueError, match="head_data: skill"):
         LearnerConfig(schedule="frozen-latent", reward="truth")
+    # Exporting such a run says it is a diagnostic, not a skill to ship.
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    r = CliRunner().invoke(app, ["export", "--run", str(tmp_path / "run"), "--out", str(tmp_path / "w.safetensors")])
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert "reward: truth" in " ".join(r.stderr.split()) and "must not ship" in " ".join(r.stderr.split())
 
 
 def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:
