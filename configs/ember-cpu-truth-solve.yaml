@@ -5,7 +5,7 @@
 # configs/ember-cpu-staged.yaml, with a perfect success classifier in the learner's place: Eq. 4's
 # reward, and the stage the collecting policy is in, are the simulator's check of each stage's
 # conditions (`reward: truth`, privileged; never shipped). It asks what the classifiers cost.
-#   ember-tamp train --skill NAME --config configs/ember-cpu-truth.yaml --run runs/s27/T-NAME \
+#   ember-tamp train --skill NAME --config configs/ember-cpu-truth-solve.yaml --run runs/s27/T-NAME-S \
 #       --pretrained-from weights/ember.safetensors
 #   python docs/results/stop_rules.py record GRAFT OUT.jsonl val 20 ROW 0 - told
 schedule: frozen-latent
