@@ -10,7 +10,6 @@ PyBullet and answers in well under the 2.5 s it is allowed.
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import json
 import os
@@ -714,16 +713,10 @@ def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
     from ember_tamp.errors import closest
     from ember_tamp.learning.config import stop_rule
 
-    if mode is not None and mode not in ("paper", "fast"):
-        modes = ("paper", "fast")
+    modes = ("paper", "fast")
+    if mode is not None and mode not in modes:
         raise BadInput(Problem(f"--mpc: unknown MPC mode {mode!r}; modes are paper, fast", hint=closest(mode, modes)))
-    rule: dict[str, Any] = {}
-    if stop is not None:
-        try:
-            rule = stop_rule(stop)
-        except BadInput as e:
-            raise BadInput([dataclasses.replace(p, message=f"--stop: {p.message}") for p in e.problems]) from None
-    update = ({"fast": mode == "fast"} if mode is not None else {}) | rule
+    update = ({"fast": mode == "fast"} if mode is not None else {}) | (stop_rule(stop) if stop is not None else {})
     return update or None
 
 

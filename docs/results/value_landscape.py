@@ -51,15 +51,16 @@ def main(weights: Path, run: Path, skill: str, every: int) -> None:
     model, _ = checkpoint.load(weights)
     D, own = own_episodes(run, skill, every)
     print(f"{weights} on {run}: {len(own)} {skill} trajectories")
-    latents = {}
+    latents, reached = {}, {}
     for i in own:
         with torch.no_grad():
             latents[i] = model.encode(np.array(D.obs(i)), skill)
+        reached[i] = D.record(i)["info"]["stages"]
     for stage in model.stages_of(skill):
         name = stage.split("/", 1)[1]
         values, probs, held, later = [], [], [], []
         for i in own:
-            h = np.array([name in frame for frame in D.record(i)["info"]["stages"]])
+            h = np.array([name in frame for frame in reached[i]])
             with torch.no_grad():
                 values.append(model.V(stage)(latents[i]).numpy())
                 probs.append(model.success_prob(latents[i], stage).numpy())

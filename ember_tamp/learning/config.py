@@ -67,8 +67,11 @@ class MPCConfig(BaseModel):
     )
 
 
-def stop_rule(text: str) -> dict[str, Any]:
-    """A stop rule's ``MPCConfig`` settings from its name: paper, n=K, in-order or in-order,n=K."""
+def stop_rule(text: str, option: str = "--stop") -> dict[str, Any]:
+    """A stop rule's ``MPCConfig`` settings from its name: paper, n=K, in-order or in-order,n=K.
+
+    BadInput, naming ``option`` (where the name was given), for any other name.
+    """
     rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False}
     if text.strip() == "paper":
         return rule
@@ -80,7 +83,8 @@ def stop_rule(text: str) -> dict[str, Any]:
         else:
             raise BadInput(
                 Problem(
-                    f"unknown stop rule {part!r} in {text!r}; expected paper, n=K (K >= 1), in-order or in-order,n=K",
+                    f"{option}: unknown stop rule {part!r} in {text!r}; expected paper, n=K (K >= 1), in-order "
+                    "or in-order,n=K",
                     hint="in-order" if part.startswith("in") else "n=3" if part.startswith("n") else "paper",
                 )
             )

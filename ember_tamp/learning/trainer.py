@@ -342,7 +342,7 @@ class Trainer:
         self._labels_read: set[int] = set()  # episodes of D whose labelled frames are in _z_positives
         self._labelled: dict[str, int] = {}  # how many labelled frames each stage's positives hold
         self._said: dict[str, dict[int, np.ndarray]] = {}  # per stage: episode -> frames said to hold it (bool)
-        self._held: dict[str, dict[int, np.ndarray]] = {}  # reward: truth; per stage: episode -> frames it holds
+        self._reached: dict[int, list[list[str]]] = {}  # reward: truth; per episode, the stages held per frame
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
 
@@ -708,14 +708,12 @@ class Trainer:
         Read from D's privileged record of the skill's own trajectories (the diagnostic's perfect
         classifier), in the order of ``z[:, 1:]`` flattened.
         """
-        held = self._held.setdefault(stage, {})
         name = stage.split("/", 1)[1]
-        out = []
-        for i, t in windows:
-            if i not in held:
-                held[i] = np.array([name in frame for frame in self.D.record(i)["info"]["stages"]])
-            out.append(held[i][t + 1 : t + L + 1])
-        return torch.as_tensor(np.concatenate(out), dtype=torch.float32)
+        for i, _ in windows:
+            if i not in self._reached:  # one read of the episode's record, for all its stages
+                self._reached[i] = self.D.record(i)["info"]["stages"]
+        held = [name in self._reached[i][u] for i, t in windows for u in range(t + 1, t + L + 1)]
+        return torch.tensor(held, dtype=torch.float32)
 
     def _said_holds(self, stage: str, frames: list[tuple[int, int]]) -> torch.Tensor:
         """Which of these (episode, frame) a person said hold ``stage``: its positives, so not its negatives."""
