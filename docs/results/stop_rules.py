@@ -43,7 +43,7 @@ import torch
 
 from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
 from ember_tamp.learning import checkpoint
-from ember_tamp.learning.config import stop_rule_name
+from ember_tamp.learning.config import MPCConfig, stop_rule_name
 from ember_tamp.learning.policy import believed_frames
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
@@ -154,8 +154,8 @@ def why(paths: list[Path]) -> None:
     print("| row | rule | " + " | ".join(heads) + " |\n|---|---|" + "---|" * len(heads))
     totals = [0] * len(heads)
     for row in dict.fromkeys(t["row"] for t in trials):
-        mpc = skills[start_action(row)].mpc
-        n, in_order = int(mpc.get("stop_frames", 1)), bool(mpc.get("stop_in_order", False))
+        mpc = MPCConfig.model_validate(skills[start_action(row)].mpc)  # the YAML's, over MPCConfig's defaults
+        n, in_order = mpc.stop_frames, mpc.stop_in_order
         counts = [0] * len(heads)
         for t in (t["frames"] for t in trials if t["row"] == row):
             stopped = believed_at(t, in_order, n) is not None
