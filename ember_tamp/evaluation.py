@@ -6,8 +6,9 @@ the PDDL action, so a new skill needs no success code of its own.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
@@ -111,6 +112,33 @@ def run_random(scene: Any, max_steps: int, seed: list[int], keep: float = 0.0) -
         scene.step(a)
 
 
+class Trial(NamedTuple):
+    """One seeded trial of a Table 1 row, set up in a world of its own (``trial_world``)."""
+
+    scene: Any  # the DeskScene, its start in place
+    start: Any  # samplers.Start: the row's action and its targets
+    seed: list[int]  # trial_seed: the start's draws, and the executor's
+
+
+@contextmanager
+def trial_world(row: str, trial: int, split: str, seed: int, cameras: tuple[str, ...] | None) -> Iterator[Trial]:
+    """Trial ``trial`` of ``row`` as ``evaluate_skills`` sets it up: a new world, the row's seeded start.
+
+    The world is closed when the ``with`` block ends. Every trial in a world of its own (0.1 s to
+    build), so its outcome depends on its seed alone, not on the rows or trials run before it.
+    """
+    import numpy as np
+
+    from sim import samplers
+    from sim.scene import DeskScene
+
+    with DeskScene(cameras=cameras) as scene:
+        drawn = trial_seed(seed, samplers.SKILL_ROWS.index(row), trial, split)
+        start = samplers.sample_skill(scene, row, np.random.default_rng(drawn), split)
+        assert start.action is not None
+        yield Trial(scene, start, drawn)
+
+
 def start_action(row: str) -> str:
     """The action whose start a Table 1 row sets (``grasp-from-desk/clutter``: ``grasp-from-desk``)."""
     return row.split("/")[0]
@@ -150,11 +178,8 @@ def evaluate_skills(
     rows run, and every method meets the same starts.
     With a ``log`` each trial is recorded as it ends, and trials it already holds are not rerun.
     """
-    import numpy as np
-
     from ember_tamp.execution.registry import LEARNED_METHODS
-    from sim import oracle, samplers
-    from sim.scene import DeskScene
+    from sim import oracle
 
     if executor not in REFERENCES and executor not in LEARNED_METHODS:
         names = (*REFERENCES, *LEARNED_METHODS)
@@ -175,7 +200,6 @@ def evaluate_skills(
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
     for row in rows:
-        index = samplers.SKILL_ROWS.index(row)
         key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
         settings = skill_settings([skills[skill or start_action(row)]]) if skills is not None else None
         wins = 0
@@ -186,12 +210,7 @@ def evaluate_skills(
                 if progress is not None:
                     progress(key, i + 1, wins)
                 continue
-            # Every trial in a world of its own (0.1 s to build), so its outcome depends on its
-            # seed alone, not on the rows or trials run before it in this process.
-            with DeskScene(cameras=cameras) as scene:
-                trial = trial_seed(seed, index, i, split)
-                start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
-                assert start.action is not None
+            with trial_world(row, i, split, seed, cameras) as (scene, start, trial):
                 if executor == "oracle":
                     oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), max_steps)
                 elif executor == "random":

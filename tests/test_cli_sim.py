@@ -185,19 +185,20 @@ def test_eval_skills_random_reference_needs_no_weights_and_is_seeded() -> None:
 def test_a_test_trial_is_not_a_validation_trial_on_rows_without_objects() -> None:
     """An open or close row's start holds no objects: only the seed tells its val and test trials apart."""
     import numpy as np
+    import pybullet
 
-    from ember_tamp.evaluation import run_random, trial_seed
+    from ember_tamp.evaluation import run_random, trial_seed, trial_world
     from sim import samplers
-    from sim.scene import DeskScene
 
     assert trial_seed(0, 14, 3, "val") == [0, 14, 3] == trial_seed(0, 14, 3, "train"), "validation seeds as measured"
     ends = {}
     for split in ("val", "test", "test"):
-        with DeskScene() as scene:
-            seed = trial_seed(0, samplers.SKILL_ROWS.index("close-left-drawer"), 3, split)
-            samplers.sample_skill(scene, "close-left-drawer", np.random.default_rng(seed), split)
+        with trial_world("close-left-drawer", 3, split, 0, None) as (scene, start, seed):
+            assert start.action == "close-left-drawer"
+            assert seed == trial_seed(0, samplers.SKILL_ROWS.index("close-left-drawer"), 3, split)
             run_random(scene, 5, seed)
             ends.setdefault(split, []).append(scene.ee_pose()[0])
+        assert not pybullet.isConnected(scene.client), "the trial's world is closed with its block"
     assert np.allclose(ends["test"][0], ends["test"][1]), "a test trial is seeded"
     assert not np.allclose(ends["val"][0], ends["test"][0]), "and is not the validation trial"
 

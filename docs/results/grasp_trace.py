@@ -22,12 +22,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
+from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_world
 from ember_tamp.learning import checkpoint
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
-from sim import samplers, truth
-from sim.scene import DeskScene
+from sim import truth
 
 
 def longest(flags: list[bool]) -> int:
@@ -43,9 +42,7 @@ def trace(model: Any, spec: Any, domain: Any, row: str, i: int, split: str) -> s
     H = model.cfg.H_test
     believed: list[int] = []
     entered, held, grips = [0], [], []
-    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-        trial = trial_seed(0, samplers.SKILL_ROWS.index(row), i, split)
-        start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
+    with trial_world(row, i, split, 0, tuple(model.cfg.cameras)) as (scene, start, trial):
 
         def look(t: int, policy: Any) -> None:
             while len(entered) <= policy.k:
@@ -57,7 +54,6 @@ def trace(model: Any, spec: Any, domain: Any, row: str, i: int, split: str) -> s
                 held.append("(grasped robot)" in truth.ground_truth(scene))
 
         run_learned(scene, model, spec, "ember", H, trial, None, False, look)
-        assert start.action is not None
         ok = judge_skill(domain, start.action, start.targets, scene)
     flips = float(np.mean(np.diff(grips) != 0))
     steps = [t for t, h in enumerate(held) if h]

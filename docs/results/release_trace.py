@@ -19,15 +19,12 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, run_learned, trial_seed
+from ember_tamp.evaluation import judge_skill, run_learned, trial_world
 from ember_tamp.learning import checkpoint
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skill, load_skills
-from sim import samplers
-from sim.scene import DeskScene
 from sim.stages import stage_holds
 from sim.truth import ground_truth
 
@@ -37,9 +34,7 @@ ROW = "place-in-cabinet"
 def trace(model: Any, spec: Any, domain: Any, i: int, told: bool) -> str:
     over: list[int] = []
     released: list[int] = []
-    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-        trial = trial_seed(0, samplers.SKILL_ROWS.index(ROW), i, "val")
-        start = samplers.sample_skill(scene, ROW, np.random.default_rng(trial), "val")
+    with trial_world(ROW, i, "val", 0, tuple(model.cfg.cameras)) as (scene, start, trial):
 
         def look(t: int, policy: Any) -> None:
             atoms = ground_truth(scene)

@@ -38,17 +38,15 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 
-from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_seed
+from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_world
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import MPCConfig, stop_rule_name
 from ember_tamp.learning.policy import believed_frames
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
 from sim import samplers
-from sim.scene import DeskScene
 from sim.stages import stage_holds
 from sim.truth import ground_truth
 
@@ -94,10 +92,7 @@ def record_trial(
 ) -> list[dict[str, Any]]:
     """Trial ``i`` of ``row``, as ``evaluate_skills`` runs it but never stopped: per frame, what it believed."""
     frames: list[dict[str, Any]] = []
-    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
-        trial = trial_seed(seed, samplers.SKILL_ROWS.index(row), i, split)
-        start = samplers.sample_skill(scene, row, np.random.default_rng(trial), split)
-        assert start.action is not None
+    with trial_world(row, i, split, seed, tuple(model.cfg.cameras)) as (scene, start, trial):
         action = start.action
 
         def look(t: int, policy: Any) -> None:
