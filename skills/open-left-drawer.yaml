@@ -17,3 +17,5 @@ stages:
   description: the left drawer open
   when:
   - holds (opened left-drawer)
+mpc:
+  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A twenty-seventh session")

@@ -16,3 +16,4 @@ stages:
   - not (grasped robot)
 mpc:
   gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
+  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A twenty-seventh session")
