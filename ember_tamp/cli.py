@@ -648,7 +648,12 @@ MethodsOpt = Annotated[
 ]
 MpcOpt = Annotated[
     str | None,
-    typer.Option("--mpc", help="paper (m0 x m1 Q evaluations) or fast (value head); default: the weights' own."),
+    typer.Option(
+        "--mpc",
+        help="Eq. 5's search for every skill: paper (m0 150 x m1 200 Q evaluations, L 5) or fast (value head), "
+        "and/or name=value settings, comma-separated (L=2, m0=300: docs/learning.md); default: the weights' "
+        "own, with each skill's YAML over them.",
+    ),
 ]
 StopOpt = Annotated[
     str | None,
@@ -710,13 +715,9 @@ def _check_methods(model: Any, methods: list[str]) -> None:
 
 
 def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
-    from ember_tamp.errors import closest
-    from ember_tamp.learning.config import stop_rule
+    from ember_tamp.learning.config import mpc_option, stop_rule
 
-    modes = ("paper", "fast")
-    if mode is not None and mode not in modes:
-        raise BadInput(Problem(f"--mpc: unknown MPC mode {mode!r}; modes are paper, fast", hint=closest(mode, modes)))
-    update = ({"fast": mode == "fast"} if mode is not None else {}) | (stop_rule(stop) if stop is not None else {})
+    update = (mpc_option(mode) if mode is not None else {}) | (stop_rule(stop) if stop is not None else {})
     return update or None
 
 

@@ -210,6 +210,8 @@ def test_eval_skills_bad_input() -> None:
     assert code == 2 and "ember-tamp train --all" in stderr
     code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--mpc", "slow", "--rows", "open-cabinet")
     assert code == 2 and "--mpc: unknown MPC mode" in stderr
+    code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--mpc", "fast,L=0", "--rows", "open-cabinet")
+    assert code == 2 and "--mpc: L='0'" in stderr and "Traceback" not in stderr
     code, _, stderr = invoke("eval", "skills", "--methods", "oracle", "--stop", "n=0", "--rows", "open-cabinet")
     assert code == 2 and "--stop: unknown stop rule 'n=0'" in stderr and "did you mean 'n=3'" in stderr
     code, _, stderr = invoke("eval", "skills", "--rows", "grasp-from-desk")

@@ -1337,7 +1337,28 @@ def test_gripper_steps_one_holds_each_candidates_command_and_exploration_keeps_i
     assert len({float(a[0]) for a in actions}) == 12, "and move at random"
 
 
+def test_the_mpc_option_reads_a_mode_and_settings() -> None:
+    """`eval skills --mpc`: paper or fast, and name=value settings, later over earlier, checked by MPCConfig."""
+    from ember_tamp.learning.config import PAPER_SEARCH, mpc_option
+
+    assert mpc_option("paper") == PAPER_SEARCH == {"fast": False, "m0": 150, "m1": 200, "L": 5}
+    assert mpc_option("fast") == {"fast": True}
+    assert mpc_option("paper, L=2,m0=300") == {"fast": False, "m0": 300, "m1": 200, "L": 2}
+    assert mpc_option("gripper_keep=0.5,stop_in_order=true") == {"gripper_keep": 0.5, "stop_in_order": True}
+    for bad, said in [
+        ("slow", "--mpc: unknown MPC mode 'slow'"),
+        ("horizon=2", "--mpc: unknown MPC setting 'horizon'"),
+        ("l=2", "did you mean 'L'"),
+        ("L=0", "--mpc: L='0': Input should be greater than or equal to 1"),
+        ("fast,m0=many", "--mpc: m0='many'"),
+    ]:
+        with pytest.raises(BadInput) as e:
+            mpc_option(bad)
+        assert said in str(e.value), (bad, str(e.value))
+
+
 def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
+    from ember_tamp.learning.config import mpc_option
     from ember_tamp.learning.trainer import skill_config
     from ember_tamp.skillspec import load_skill
 
@@ -1348,6 +1369,9 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     assert (got.mpc.gripper_keep, got.mpc.m0, got.mpc.m1) == (0.7, 9, TINY.mpc.m1)
     over = skill_config(tuned, TINY, {"m0": 4, "fast": True})
     assert (over.mpc.gripper_keep, over.mpc.m0, over.mpc.fast) == (0.7, 4, True), "the command line's come last"
+    short = spec.model_copy(update={"mpc": {"L": 2}})  # as skills/place-in-cabinet.yaml sets it
+    assert skill_config(short, TINY, mpc_option("fast")).mpc.L == 2, "a mode keeps the skill's horizon"
+    assert skill_config(short, TINY, mpc_option("paper")).mpc.L == 5, "the paper's search is the paper's"
     text = spec.path.read_text() if spec.path else ""
     for bad, said in [
         ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),

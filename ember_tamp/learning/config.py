@@ -11,9 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal, NamedTuple
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from ember_tamp.errors import BadInput, Problem
+from ember_tamp.errors import BadInput, Problem, closest
 
 METHODS = ("ember", "ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward")
 
@@ -65,6 +65,53 @@ class MPCConfig(BaseModel):
         description="a skill moves on from a stage when that stage's classifier has fired on this many consecutive "
         "frames (1: on the first, as the paper's stages; ours; docs/learning.md)",
     )
+
+
+#: The paper's search (Eq. 5 with its Table of hyper-parameters): ``mpc_option``'s ``paper``.
+PAPER_SEARCH: dict[str, Any] = {"fast": False, "m0": 150, "m1": 200, "L": 5}
+MPC_MODES = ("paper", "fast")
+
+
+def mpc_option(text: str, option: str = "--mpc") -> dict[str, Any]:
+    """``MPCConfig`` settings from a command line: a mode and ``name=value`` settings, comma-separated.
+
+    ``paper`` is the paper's search (``PAPER_SEARCH``: max over m1 = 200 actions of Q for each of
+    m0 = 150 sequences of L = 5 steps), ``fast`` the value head in its place (the rest as the
+    weights and the skills' YAML set it); ``L=2``, ``m0=300`` and the like set one setting each,
+    later parts over earlier ones (``paper,L=2``). The settings override every skill's own.
+    BadInput, naming ``option``, for an unknown mode or setting or a value ``MPCConfig`` refuses.
+    """
+    update: dict[str, Any] = {}
+    fields = list(MPCConfig.model_fields)
+    for part in (p.strip() for p in text.split(",")):
+        name, is_setting, value = part.partition("=")
+        name = name.strip()
+        if is_setting:
+            if name not in fields:
+                raise BadInput(
+                    Problem(
+                        f"{option}: unknown MPC setting {name!r} in {text!r}; settings are {', '.join(fields)}",
+                        hint=next((f for f in fields if f.lower() == name.lower()), None) or closest(name, fields),
+                    )
+                )
+            update[name] = value.strip()
+        elif part in MPC_MODES:
+            update |= PAPER_SEARCH if part == "paper" else {"fast": True}
+        else:
+            raise BadInput(
+                Problem(
+                    f"{option}: unknown MPC mode {part!r} in {text!r}; modes are paper, fast, and name=value "
+                    "settings (L=2, m0=300)",
+                    hint=closest(part, MPC_MODES),
+                )
+            )
+    try:  # pydantic parses the values ("2" an int, "true" a bool) and checks their bounds
+        parsed = MPCConfig.model_validate(update)
+    except ValidationError as e:
+        first = e.errors()[0]
+        where = ".".join(str(x) for x in first["loc"])
+        raise BadInput(Problem(f"{option}: {where}={update.get(where)!r}: {first['msg']} (in {text!r})")) from None
+    return {name: getattr(parsed, name) for name in update}
 
 
 def stop_rule(text: str, option: str = "--stop") -> dict[str, Any]:
