@@ -107,6 +107,16 @@ def test_adding_a_skill_end_to_end(tmp_path: Path) -> None:
     assert context["skill"] == "nudge-left-drawer" and context["skills"] == str(skills), "not mixed with other logs"
     (key, result), *others = json.loads(r.stdout)["ember"].items()
     assert key == "nudge-left-drawer@close-left-drawer" and result["trials"] == 1 and not others
+    # Another search, nothing retrained (the horizon a YAML's `mpc: {L: 2}` would then keep).
+    r = runner.invoke(
+        app,
+        ["eval", "skills", "--skill", "nudge-left-drawer", "--skills", str(skills), "--domain", str(domain),
+         "--weights", str(weights), "--trials", "1", "--objects", "val", "--log", str(tmp_path / "log.jsonl"),
+         "--mpc", "L=2", "--json"],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.stdout + r.stderr
+    trials = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()]
+    assert [t["context"]["mpc"] for t in trials] == [None, {"L": 2}], "a trial of its own, not the first one's"
     r = runner.invoke(
         app, ["eval", "skills", "--skill", "nudge-left-drawr", "--skills", str(skills), "--weights", str(weights)]
     )
