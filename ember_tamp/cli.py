@@ -348,6 +348,8 @@ def run(
         Path | None, typer.Option("--video", help="Write a video (MP4 with imageio-ffmpeg, else GIF).")
     ] = None,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
+    mpc: MpcOpt = None,
+    stop: StopOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
@@ -372,6 +374,7 @@ def run(
                 hint=closest(perturb, ("drop", "close", "move")),
             )
         )
+    mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
     service = PlanningService(domain_path, paths.resolve(goal))
@@ -386,7 +389,7 @@ def run(
         grounder = _grounder(path, service.domain.sha256, heads, stages)
         cameras = grounder.cameras
         if learned:  # the same weights hold the skills: load them once
-            ex = cls(path, service.domain.sha256, method=executor, seed=seed, model=grounder.model)
+            ex = cls(path, service.domain.sha256, method=executor, seed=seed, model=grounder.model, mpc=mpc_update)
     assert ex is not None  # learned executors were made with the grounder, from the same weights
     with DeskScene(cameras=cameras) as scene:
         types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
@@ -856,6 +859,8 @@ def eval_tasks(
     stages: StagesOpt = False,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
+    mpc: MpcOpt = None,
+    stop: StopOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
@@ -868,6 +873,7 @@ def eval_tasks(
 
     _check_split(objects)
     chosen_methods = _methods(methods, extra=("ember-no-replan",))
+    mpc_update = _mpc(mpc, stop)
     goal_files = (
         [paths.resolve(Path(g.strip())) for g in goals.split(",")]
         if goals
@@ -893,7 +899,7 @@ def eval_tasks(
             results[method] = {}
             context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
             if method != "oracle":
-                context |= _grounding_context(heads, stages)
+                context |= _grounding_context(heads, stages) | ({"mpc": mpc_update} if mpc_update else {})
             log = _trial_log(log_file, context, None if method == "oracle" else _weights(weights))
             for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
                 results[method] |= evaluate_tasks(
@@ -908,6 +914,7 @@ def eval_tasks(
                     grounder=grounder,
                     progress=_advance(bar, job, method),
                     log=log,
+                    mpc=mpc_update,
                 )
                 if out_file is not None:
                     _merge_results(out_file, {method: {goal.stem: results[method][goal.stem]}})

@@ -362,6 +362,12 @@ def test_the_executive_tells_each_skill_the_robots_gripper_command(tiny_weights:
     assert learned._policy.grip == 1.0, "the policy continues from the robot's command"
     learned.begin(step, SKILLS["place-in-left-drawer"], None)
     assert learned._policy.grip is None, "told afresh before each skill, never a stale command"
+    cabinet = SKILLS["place-in-cabinet"].model_copy(update={"mpc": {"L": 2}})  # a horizon of its own
+    learned.begin(Step("place-in-cabinet", ("robot", "o1")), cabinet, None)
+    assert learned._policy.cfg.mpc.L == 2, "a skill's YAML over the weights' search"
+    searched = LearnedExecutor(tiny_weights, SPEC.sha256, mpc={"L": 3, "m0": 7})  # run/eval tasks --mpc
+    searched.begin(Step("place-in-cabinet", ("robot", "o1")), cabinet, None)
+    assert (searched._policy.cfg.mpc.L, searched._policy.cfg.mpc.m0) == (3, 7), "the command line's over both"
 
 
 def test_run_learned_shows_on_step_every_frame_it_observes(tiny_weights: Path) -> None:

@@ -79,9 +79,18 @@ class LearnedExecutor(Executor):
     name = "ember"
 
     def __init__(
-        self, weights: Path, domain_sha256: str, method: str | None = None, seed: int = 0, model: Any = None
+        self,
+        weights: Path,
+        domain_sha256: str,
+        method: str | None = None,
+        seed: int = 0,
+        model: Any = None,
+        mpc: dict[str, Any] | None = None,
     ) -> None:
-        """Load the skills from ``weights``, or use an already loaded ``model`` (read from them)."""
+        """Load the skills from ``weights``, or use an already loaded ``model`` (read from them).
+
+        ``mpc`` (a command line's ``--mpc``) overrides every skill's MPC settings, over its YAML's.
+        """
         from ember_tamp.learning import checkpoint
         from ember_tamp.learning.models import ActionSpace
 
@@ -89,6 +98,7 @@ class LearnedExecutor(Executor):
         self.cfg = self.model.cfg if method is None else self.model.cfg.model_copy(update={"method": method})
         self.space = ActionSpace()
         self.seed = seed
+        self.mpc = mpc
         self._policy: Any = None
         self._grip: float | None = None
 
@@ -111,7 +121,7 @@ class LearnedExecutor(Executor):
         self._policy = EmberPolicy(
             self.model,
             stages,
-            skill_config(spec, self.cfg),
+            skill_config(spec, self.cfg, self.mpc),
             self.space,
             seed=self.seed,
             grip=self._grip,

@@ -36,6 +36,7 @@ def evaluate_tasks(
     grounder: Any = None,
     progress: Callable[[str, int, int], None] | None = None,
     log: TrialLog | None = None,
+    mpc: dict[str, Any] | None = None,
 ) -> dict[str, dict[str, Any]]:
     """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
 
@@ -43,7 +44,8 @@ def evaluate_tasks(
     caller); the oracle acts with privileged controllers and grounds with the truth. A goal's
     starts are seeded by its name, so it meets the same starts whichever goals run beside it.
     With a ``log`` each trial is recorded as it ends (keyed by the goal's name and the SHA-256 of
-    its file), and trials it already holds are not rerun.
+    its file), and trials it already holds are not rerun. ``mpc`` overrides the learned skills' MPC
+    settings (``eval tasks --mpc``).
     """
     from ember_tamp.execution.executive import Executive
     from ember_tamp.planning.service import PlanningService
@@ -73,7 +75,7 @@ def evaluate_tasks(
                         scene,
                         service,
                         skills,
-                        _executor(executor, service.domain.sha256, seed + i, model),
+                        _executor(executor, service.domain.sha256, seed + i, model, mpc),
                         grounding="classifiers" if learned else "truth",
                         grounder=grounder if learned else None,
                         replan=replan,
@@ -97,7 +99,9 @@ def evaluate_tasks(
     return results
 
 
-def _executor(name: str, domain_sha256: str, seed: int, model: Any) -> Any:
+def _executor(name: str, domain_sha256: str, seed: int, model: Any, mpc: dict[str, Any] | None = None) -> Any:
     """A fresh executor for one trial: a learned one on the loaded ``model``, or the oracle."""
     cls = executor_class(name)
-    return cls(None, domain_sha256, method=name, seed=seed, model=model) if name in LEARNED_METHODS else cls()
+    if name in LEARNED_METHODS:
+        return cls(None, domain_sha256, method=name, seed=seed, model=model, mpc=mpc)
+    return cls()
