@@ -15,6 +15,7 @@ from ember_tamp.planning.domain import ActionSchema, DomainSpec, Literal
 from ember_tamp.triallog import skill_settings
 
 if TYPE_CHECKING:
+    from ember_tamp.skillspec import SkillSpec
     from ember_tamp.triallog import TrialLog
 
 ROBOT = "robot"
@@ -228,6 +229,24 @@ def evaluate_skills(
     return results
 
 
+def stages_told(scene: Any, spec: SkillSpec, stages: list[str]) -> Callable[[], list[bool]]:
+    """``run_learned(told=True)``: per stage key, whether its conditions hold now (privileged).
+
+    The perfect classifier of the ``reward: truth`` diagnostic at test time; in training the
+    collecting policy reads the same check from the episode's record (``Trainer._collect``).
+    """
+    from sim import stages as stages_sim
+    from sim import truth
+
+    when = {f"{spec.name}/{s.name}": s.when for s in spec.stages}
+
+    def told() -> list[bool]:
+        now = truth.ground_truth(scene)
+        return [stages_sim.stage_holds(scene, when[s], now) for s in stages]
+
+    return told
+
+
 def run_learned(
     scene: Any,
     model: Any,
@@ -251,7 +270,7 @@ def run_learned(
     """
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
-    from ember_tamp.learning.trainer import skill_config, skill_stages, stages_told
+    from ember_tamp.learning.trainer import skill_config, skill_stages
 
     cfg = skill_config(spec, model.cfg.model_copy(update={"method": method}), mpc)
     stages = skill_stages(spec, cfg)

@@ -21,7 +21,7 @@ from ember_tamp.learning.dataset import Episode, EpisodeStore
 from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
 from ember_tamp.learning.mpc import select_action
 from ember_tamp.learning.policy import EmberPolicy
-from ember_tamp.learning.trainer import Trainer
+from ember_tamp.learning.trainer import Trainer, skill_config
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import find_skill
 
@@ -619,7 +619,10 @@ def test_a_truth_reward_reads_the_stages_that_truly_held(tmp_path: Path) -> None
     trainer.close()
     assert given and all(r is not None and set(r.tolist()) <= {0.0, 1.0} for r in given)
     (last,) = [e.index for e in trainer.D.entries][-1:]
-    held = [("closed" in frame) for frame in trainer.D.record(last)["info"]["stages"]]
+    record = trainer.D.record(last)["info"]
+    held = [("closed" in frame) for frame in record["stages"]]
+    frames = skill_config(spec, cfg).mpc.stop_frames  # type: ignore[arg-type]
+    assert record["believed"] == all(held[-frames:]), "the collecting policy believed what truly held"
     L = cfg.mpc.L
     assert trainer._truly_holds(key, [(last, 0), (last, 1)], L).tolist() == held[1 : L + 1] + held[2 : L + 2]
     # The target takes the reward it is given: 1 at success, gamma times the bootstrap elsewhere.

@@ -67,8 +67,8 @@ class MPCConfig(BaseModel):
     )
 
 
-#: The paper's search (Eq. 5 with its Table of hyper-parameters): ``mpc_option``'s ``paper``.
-PAPER_SEARCH: dict[str, Any] = {"fast": False, "m0": 150, "m1": 200, "L": 5}
+#: The paper's search (Eq. 5 with its Table of hyper-parameters, MPCConfig's defaults): ``mpc_option``'s ``paper``.
+PAPER_SEARCH: dict[str, Any] = {name: MPCConfig.model_fields[name].default for name in ("fast", "m0", "m1", "L")}
 MPC_MODES = ("paper", "fast")
 
 

@@ -247,20 +247,6 @@ def _adopt_weights(
     return 0
 
 
-def stages_told(scene: Any, spec: SkillSpec, stages: list[str]) -> Callable[[], list[bool]]:
-    """``reward: truth``'s perfect classifier: per stage key, whether its conditions hold now (privileged)."""
-    from sim import stages as stages_sim
-    from sim import truth
-
-    when = {f"{spec.name}/{s.name}": s.when for s in spec.stages}
-
-    def told() -> list[bool]:
-        now = truth.ground_truth(scene)
-        return [stages_sim.stage_holds(scene, when[s], now) for s in stages]
-
-    return told
-
-
 def query_frames(frames: int, k: int) -> list[int]:
     """The frames of a ``frames``-frame episode a person is asked about: ``k``, evenly spaced, the last among them."""
     k = min(k, frames)
@@ -560,9 +546,16 @@ class Trainer:
         cfg = skill_config(spec, self.cfg)
         if random_actions:  # the pretraining's data: no held command (a skill's gripper_keep still applies)
             cfg = cfg.model_copy(update={"epsilon": 1.0, "mpc": cfg.mpc.model_copy(update={"gripper_steps": "each"})})
+        # The true atoms and the skill's stages that truly hold, per frame: stored apart, for
+        # evaluation only (what the robot reached, beside what its classifiers said it reached).
+        obs, acts, stage_ids, atoms = [scene.render()], [], [], []
+        reached: list[list[str]] = []
         told = None
         if cfg.reward == "truth" and not random_actions:  # privileged: the diagnostic's perfect classifier
-            told = stages_told(scene, spec, stages)
+
+            def told() -> list[bool]:  # the frame just recorded (record_truth runs after each render)
+                return [s.split("/", 1)[1] in reached[-1] for s in stages]
+
         policy = EmberPolicy(
             self.model,
             stages or ["-"],
@@ -573,9 +566,6 @@ class Trainer:
             grip=scene.gripper,
             told=told,
         )
-        # The true atoms and the skill's stages that truly hold, per frame: stored apart, for
-        # evaluation only (what the robot reached, beside what its classifiers said it reached).
-        obs, acts, stage_ids, atoms, reached = [scene.render()], [], [], [], []
 
         def record_truth() -> None:
             now = truth.ground_truth(scene)
