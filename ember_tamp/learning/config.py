@@ -48,6 +48,15 @@ class MPCConfig(BaseModel):
         "a sequence's first) with this probability, else is drawn uniformly from {open, close}; also the "
         "exploration's random actions (ours; 0: the paper's uniform samples; docs/learning.md)",
     )
+    motion_hold: float = Field(
+        0.0,
+        ge=0.0,
+        le=1.0,
+        description="the share of the m0 candidate sequences whose motion (translation, wrist rotation) repeats "
+        "their first step's over all L steps, straight lines, the rest drawn step by step; the gripper commands "
+        "as sampled (ours, after iCEM's temporally correlated samples; 0: the paper's uniform sequences; "
+        "docs/learning.md)",
+    )
     stop_frames: int = Field(
         1,
         ge=1,

@@ -47,14 +47,21 @@ class ActionSpace:
         previous: float | None,
         generator: torch.Generator | None = None,
         hold: bool = False,
+        motion_hold: float = 0.0,
     ) -> torch.Tensor:
         """``n`` sequences (n, length, 5) of ``sample``'s actions whose gripper commands persist.
 
         Each step's gripper command is the step before's (``previous`` for the first, when given)
         with probability ``keep``, else drawn uniformly; ``keep = 0`` is ``sample`` itself. With
         ``hold`` every step then takes its sequence's first command (the motions as before).
+        With ``motion_hold`` the first round(n · motion_hold) sequences repeat their first motion
+        (translation and wrist rotation) over all their steps, straight lines; the draws are the
+        same whatever it is, so 0 is the uniform sampling draw for draw.
         """
         seqs = self.sample(n * length, generator).view(n, length, 5)
+        held = round(n * motion_hold)
+        if held:
+            seqs[:held, 1:, :4] = seqs[:held, :1, :4]
         if keep > 0.0:
             kept = torch.rand(n, length, generator=generator) < keep
             for t in range(length):

@@ -28,7 +28,8 @@ def select_action(
 
     ``previous_grip`` is the gripper command last executed; with ``cfg.gripper_keep`` > 0 the
     sampled candidates tend to keep it (``ActionSpace.sample_sequences``); with
-    ``cfg.gripper_steps == "one"`` each candidate holds one gripper command for its L steps.
+    ``cfg.gripper_steps == "one"`` each candidate holds one gripper command for its L steps; with
+    ``cfg.motion_hold`` that share of the candidates holds its first motion for its L steps.
 
     ``method``: ``ember`` (Eq. 5; with ``cfg.fast`` the distilled value head scores the
     sequences instead of the max over m1 of Q), ``ember-no-dynamics`` (argmax over m1 sampled
@@ -46,7 +47,9 @@ def select_action(
             q = model.Q(stage)(z.expand(m1, -1), space.normalize(a))
         return a[int(q.argmax())]
     # 1. m0 candidate sequences of L actions.
-    seqs = space.sample_sequences(m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one")
+    seqs = space.sample_sequences(
+        m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold
+    )
     # 2. Roll the latent dynamics L steps from z_t through each.
     z_L = model.dynamics(stage).rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
     # 3. Score each predicted z_{t+L}.
