@@ -1340,6 +1340,34 @@ def test_gripper_steps_one_holds_each_candidates_command_and_exploration_keeps_i
     assert len({float(a[0]) for a in actions}) == 12, "and move at random"
 
 
+def test_motion_hold_makes_a_share_of_the_candidates_straight_lines() -> None:
+    """motion_hold = 0 is the paper's sampling draw for draw; the held share repeats its first motion."""
+    from ember_tamp.learning.config import mpc_option
+
+    g = lambda: torch.Generator().manual_seed(4)  # noqa: E731
+    free = SPACE.sample_sequences(100, 5, 0.8, 1.0, g())
+    assert torch.equal(SPACE.sample_sequences(100, 5, 0.8, 1.0, g(), motion_hold=0.0), free)
+    half = SPACE.sample_sequences(100, 5, 0.8, 1.0, g(), motion_hold=0.5)
+    assert torch.all(half[:50, :, :4] == half[:50, :1, :4]), "the first half move in straight lines"
+    assert torch.equal(half[:, 0], free[:, 0]) and torch.equal(half[50:], free[50:]), "from the same draws"
+    assert torch.equal(half[..., 4], free[..., 4]), "the gripper commands as sampled"
+    assert not torch.any(torch.all(free[:, :, :4] == free[:, :1, :4], dim=(1, 2))), "today's are not"
+    # Eq. 5 rolls f_T through the held candidates: the one it executes comes first among them.
+    rolled: list[torch.Tensor] = []
+
+    class Spy(ActionSpace):
+        def sample_sequences(self, *args: Any, **kwargs: Any) -> torch.Tensor:
+            rolled.append(seqs := super().sample_sequences(*args, **kwargs))
+            return seqs
+
+    cfg = TINY.mpc.model_copy(update={"motion_hold": 1.0, "fast": True})
+    model = EmberModel(TINY)
+    model.add_stage("open-cabinet/opened")
+    chosen = select_action(model, torch.zeros(1, TINY.z_dim), "open-cabinet/opened", cfg, Spy(), generator=g())
+    assert torch.all(rolled[0][..., :4] == rolled[0][:, :1, :4]) and any(torch.equal(chosen, c[0]) for c in rolled[0])
+    assert mpc_option("fast,motion_hold=0.5") == {"fast": True, "motion_hold": 0.5}
+
+
 def test_the_mpc_option_reads_a_mode_and_settings() -> None:
     """`eval skills --mpc`: paper or fast, and name=value settings, later over earlier, checked by MPCConfig."""
     from ember_tamp.learning.config import PAPER_SEARCH, mpc_option
