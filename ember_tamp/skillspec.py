@@ -43,9 +43,9 @@ class SkillSpec(BaseModel):
     prelude: str | None = Field(default=None, description="a scripted controller run first (e.g. reorient-marker)")
     mpc: dict[str, Any] = Field(
         default_factory=dict,
-        description="this skill's MPC settings over the run's, in training and at test (MPCConfig's fields: "
-        "m0, m1, L, fast, gripper, gripper_steps, gripper_keep, motion_hold, advance_frames, stop_frames, stop_in_order); a "
-        "command line's --mpc and --stop settings still come last",
+        description="this skill's MPC settings over the run's, in training and at test (MPCConfig's fields: m0, "
+        "m1, L, fast, gripper, gripper_steps, gripper_keep, motion_hold, wrist, advance_frames, stop_frames, "
+        "stop_in_order); a command line's --mpc and --stop settings still come last",
     )
     path: Path | None = Field(default=None, exclude=True)
 

@@ -57,6 +57,12 @@ class MPCConfig(BaseModel):
         "as sampled (ours, after iCEM's temporally correlated samples; 0: the paper's uniform sequences; "
         "docs/learning.md)",
     )
+    wrist: Literal["free", "fixed"] = Field(
+        "free",
+        description="'fixed': no sampled action (Eq. 5's candidates, Q's maximisation, exploration) turns the wrist, "
+        "so the hand keeps the yaw it starts with, a skill's own action space smaller than the robot's (ours; "
+        "'free': the paper's five-dimensional action; docs/learning.md)",
+    )
     stop_frames: int = Field(
         1,
         ge=1,

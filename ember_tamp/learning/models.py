@@ -48,6 +48,7 @@ class ActionSpace:
         generator: torch.Generator | None = None,
         hold: bool = False,
         motion_hold: float = 0.0,
+        fixed_wrist: bool = False,
     ) -> torch.Tensor:
         """``n`` sequences (n, length, 5) of ``sample``'s actions whose gripper commands persist.
 
@@ -56,12 +57,15 @@ class ActionSpace:
         ``hold`` every step then takes its sequence's first command (the motions as before).
         With ``motion_hold`` the first round(n · motion_hold) sequences repeat their first motion
         (translation and wrist rotation) over all their steps, straight lines; the draws are the
-        same whatever it is, so 0 is the uniform sampling draw for draw.
+        same whatever it is, so 0 is the uniform sampling draw for draw. With ``fixed_wrist`` every
+        wrist rotation is 0 (the hand keeps its yaw), the other draws unchanged.
         """
         seqs = self.sample(n * length, generator).view(n, length, 5)
         held = round(n * motion_hold)
         if held:
             seqs[:held, 1:, :4] = seqs[:held, :1, :4]
+        if fixed_wrist:
+            seqs[..., 3] = 0.0
         if keep > 0.0:
             kept = torch.rand(n, length, generator=generator) < keep
             for t in range(length):

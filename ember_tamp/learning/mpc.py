@@ -29,7 +29,8 @@ def select_action(
     ``previous_grip`` is the gripper command last executed; with ``cfg.gripper_keep`` > 0 the
     sampled candidates tend to keep it (``ActionSpace.sample_sequences``); with
     ``cfg.gripper_steps == "one"`` each candidate holds one gripper command for its L steps; with
-    ``cfg.motion_hold`` that share of the candidates holds its first motion for its L steps.
+    ``cfg.motion_hold`` that share of the candidates holds its first motion for its L steps; with
+    ``cfg.wrist == "fixed"`` no sampled action turns the wrist.
 
     ``method``: ``ember`` (Eq. 5; with ``cfg.fast`` the distilled value head scores the
     sequences instead of the max over m1 of Q), ``ember-no-dynamics`` (argmax over m1 sampled
@@ -39,8 +40,9 @@ def select_action(
     stages, not here.
     """
     m0, m1, L = cfg.m0, cfg.m1, cfg.L
+    fixed = cfg.wrist == "fixed"
     if method in ("ember-no-dynamics", "ember-no-vae"):
-        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator)[:, 0]
+        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed)[:, 0]
         if model.pixels:  # z is the image (1, C, H, W): one CNN pass, m1 actions scored against it
             q = model.Q(stage)(z, space.normalize(a)[None])[0]
         else:
@@ -48,7 +50,7 @@ def select_action(
         return a[int(q.argmax())]
     # 1. m0 candidate sequences of L actions.
     seqs = space.sample_sequences(
-        m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold
+        m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold, fixed
     )
     # 2. Roll the latent dynamics L steps from z_t through each.
     z_L = model.dynamics(stage).rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
@@ -58,7 +60,10 @@ def select_action(
     elif cfg.fast:
         score = model.V(stage)(z_L)
     else:
-        a = space.normalize(space.sample(m0 * m1, generator)).view(m0, m1, 5)
+        inner = space.sample(m0 * m1, generator)
+        if fixed:
+            inner[:, 3] = 0.0
+        a = space.normalize(inner).view(m0, m1, 5)
         score = model.Q(stage)(z_L.unsqueeze(1).expand(m0, m1, -1), a).amax(dim=1)
     # 4. Execute the first action of the best sequence (its gripper command from Q at z_t, if asked).
     first = seqs[int(score.argmax()), 0]

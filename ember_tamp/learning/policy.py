@@ -112,11 +112,13 @@ class EmberPolicy:
         """A uniformly random action (exploration, and the random-action data of frozen-latent).
 
         With ``mpc.gripper_keep`` > 0 its gripper command tends to keep the last one; with
-        ``mpc.gripper_steps == "one"`` it keeps it (once there is one), so only MPC changes it.
+        ``mpc.gripper_steps == "one"`` it keeps it (once there is one), so only MPC changes it; with
+        ``mpc.wrist: fixed`` it does not turn the wrist.
         """
-        random: np.ndarray = self.space.sample_sequences(1, 1, self.cfg.mpc.gripper_keep, self.grip, self.generator)[
-            0, 0
-        ].numpy()
+        mpc = self.cfg.mpc
+        random: np.ndarray = self.space.sample_sequences(
+            1, 1, mpc.gripper_keep, self.grip, self.generator, fixed_wrist=mpc.wrist == "fixed"
+        )[0, 0].numpy()
         if self.cfg.mpc.gripper_steps == "one" and self.grip is not None:
             random[4] = self.grip
         self.grip = float(random[4])
