@@ -1368,6 +1368,28 @@ def test_motion_hold_makes_a_share_of_the_candidates_straight_lines() -> None:
     assert mpc_option("fast,motion_hold=0.5") == {"fast": True, "motion_hold": 0.5}
 
 
+def test_a_fixed_wrist_samples_no_rotation_anywhere() -> None:
+    """wrist: fixed zeroes every sampled rotation (candidates, Q's maximisation, exploration), nothing else."""
+    g = lambda: torch.Generator().manual_seed(6)  # noqa: E731
+    free, fixed = (
+        SPACE.sample_sequences(50, 5, 0.5, 1.0, g()),
+        SPACE.sample_sequences(50, 5, 0.5, 1.0, g(), fixed_wrist=True),
+    )
+    assert torch.all(fixed[..., 3] == 0) and torch.all(free[..., 3] != 0)
+    assert torch.equal(fixed[..., [0, 1, 2, 4]], free[..., [0, 1, 2, 4]]), "the other draws as before"
+    model = EmberModel(TINY)
+    model.add_stage("open-cabinet/opened")
+    z = torch.zeros(1, TINY.z_dim)
+    for method, fast in (("ember", True), ("ember", False), ("ember-no-dynamics", False), ("bee", False)):
+        cfg = TINY.mpc.model_copy(update={"wrist": "fixed", "fast": fast})
+        for i in range(3):
+            assert float(select_action(model, z, "open-cabinet/opened", cfg, SPACE, method, g())[3]) == 0.0, method
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"wrist": "fixed"}), "epsilon": 0.5})
+    policy = EmberPolicy(model, ["open-cabinet/opened"], cfg, SPACE, seed=2, explore=True)
+    obs = np.zeros((2, 64, 64, 3), np.uint8)
+    assert {float(policy.act(obs)[3]) for _ in range(12)} == {0.0}
+
+
 def test_the_mpc_option_reads_a_mode_and_settings() -> None:
     """`eval skills --mpc`: paper or fast, and name=value settings, later over earlier, checked by MPCConfig."""
     from ember_tamp.learning.config import PAPER_SEARCH, mpc_option
