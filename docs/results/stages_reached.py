@@ -6,8 +6,10 @@ Run from the repository root::
 
 For every skill's episodes in RUN's D (from episode ``FIRST`` on; 0 by default), how many
 ended with the executor working on each stage (the highest stage index it reached, i.e. how
-many of the stage classifiers fired in turn), and how many succeeded by the simulator's truth
-(the record written beside each episode; evaluation only).
+many of the stage classifiers fired in turn), how many succeeded by the simulator's truth
+(the record written beside each episode; evaluation only), and, by the same record, in how
+many each of the skill's stages truly held on some frame (``held``; episodes recorded before the
+frames' stages were, show none).
 """
 
 from __future__ import annotations
@@ -25,12 +27,18 @@ def main(run: Path, first: int) -> None:
     D = EpisodeStore(run / "data", readonly=True)
     reached: dict[str, Counter[int]] = {}
     true: Counter[str] = Counter()
+    held: dict[str, Counter[str]] = {}
     for e in D.entries[first:]:
         reached.setdefault(e.skill, Counter())[int(np.max(D.steps(e.index)["stages"]))] += 1
-        true[e.skill] += bool(D.record(e.index)["info"].get("true"))
+        info = D.record(e.index)["info"]
+        true[e.skill] += bool(info.get("true"))
+        held.setdefault(e.skill, Counter()).update({s for frame in info.get("stages", []) for s in frame})
     for skill, counts in reached.items():
         last = dict(sorted(counts.items()))
-        print(f"{skill}: {sum(counts.values())} episodes, by last stage {last}, true {true[skill]}")
+        print(
+            f"{skill}: {sum(counts.values())} episodes, by last stage {last}, "
+            f"true {true[skill]}, held {dict(held[skill])}"
+        )
 
 
 if __name__ == "__main__":
