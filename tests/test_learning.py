@@ -1382,12 +1382,36 @@ def test_a_fixed_wrist_samples_no_rotation_anywhere() -> None:
     z = torch.zeros(1, TINY.z_dim)
     for method, fast in (("ember", True), ("ember", False), ("ember-no-dynamics", False), ("bee", False)):
         cfg = TINY.mpc.model_copy(update={"wrist": "fixed", "fast": fast})
-        for i in range(3):
-            assert float(select_action(model, z, "open-cabinet/opened", cfg, SPACE, method, g())[3]) == 0.0, method
+        gen = g()
+        for _ in range(3):
+            assert float(select_action(model, z, "open-cabinet/opened", cfg, SPACE, method, gen)[3]) == 0.0, method
+    # The inner maximisation over m1 (not fast): every action Q scores has the wrist still.
+    scored: list[torch.Tensor] = []
+    q = model.Q("open-cabinet/opened")
+    model.f_Q[next(iter(model.f_Q.keys()))] = Recorder(q, scored)  # type: ignore[index]
+    inner = {}
+    for wrist in ("fixed", "free"):
+        cfg_q = TINY.mpc.model_copy(update={"wrist": wrist, "fast": False})
+        select_action(model, z, "open-cabinet/opened", cfg_q, SPACE, "ember", g())
+        inner[wrist] = next(a for a in scored if a.shape[:2] == (cfg_q.m0, cfg_q.m1))
+        scored.clear()
+    assert torch.all(inner["fixed"][..., 3] == 0) and torch.any(inner["free"][..., 3] != 0)
     cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update={"wrist": "fixed"}), "epsilon": 0.5})
     policy = EmberPolicy(model, ["open-cabinet/opened"], cfg, SPACE, seed=2, explore=True)
     obs = np.zeros((2, 64, 64, 3), np.uint8)
     assert {float(policy.act(obs)[3]) for _ in range(12)} == {0.0}
+
+
+class Recorder(torch.nn.Module):
+    """A Q head that keeps the (normalised) actions it was asked to score."""
+
+    def __init__(self, head: torch.nn.Module, into: list[torch.Tensor]) -> None:
+        super().__init__()
+        self.head, self.into = head, into
+
+    def forward(self, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+        self.into.append(a)
+        return self.head(z, a)
 
 
 def test_the_mpc_option_reads_a_mode_and_settings() -> None:
