@@ -202,7 +202,8 @@ def panda_urdf(low_poly: bool) -> Path:
 def _raw_vertices(model: int) -> np.ndarray:
     obj = DATA / "random_urdfs" / f"{model:03d}" / f"{model:03d}.obj"
     vertices = [line.split()[1:4] for line in obj.read_text().splitlines() if line.startswith("v ")]
-    return np.asarray(vertices, dtype=float) * 0.015  # the URDF's mesh scale
+    scaled: np.ndarray = np.asarray(vertices, dtype=float) * 0.015  # the URDF's mesh scale
+    return scaled
 
 
 def object_scale(model: int, max_extent: float) -> float:
@@ -213,7 +214,8 @@ def object_scale(model: int, max_extent: float) -> float:
 
 def object_vertices(model: int, max_extent: float) -> np.ndarray:
     """The model's mesh vertices in its body frame, at scene scale (for oracles and truth)."""
-    return _raw_vertices(model) * object_scale(model, max_extent)
+    scaled: np.ndarray = _raw_vertices(model) * object_scale(model, max_extent)
+    return scaled
 
 
 def object_urdf(model: int) -> Path:
