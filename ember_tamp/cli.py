@@ -266,6 +266,7 @@ def ground(
     as_json: JsonOpt = False,
 ) -> None:
     """Every grounded atom of an observation, with its probability and truth value."""
+    from ember_tamp.grounding.belief import visible
     from ember_tamp.grounding.calibration import calibration_path
     from ember_tamp.learning.checkpoint import read_metadata
     from ember_tamp.observation import read_frame
@@ -282,6 +283,8 @@ def ground(
         err.print(f"note: {image}: {note}")
     grounder = _grounder(path, load_domain(domain_path).sha256, heads, stages, unknown=band)
     readings = grounder.ground(obs)
+    read_true = frozenset(r.atom for r in readings if r.holds)
+    seen = [visible(r.atom, read_true) for r in readings]  # by this frame's own readings of the doors
     calibrated = str(calibration_path(path)) if grounder.calibration else None
     if as_json:
         print(
@@ -292,7 +295,10 @@ def ground(
                     "calibration": calibrated,
                     "heads": None if grounder.heads is None else str(heads),
                     "notes": notes,
-                    "atoms": [{**r.to_json(), "by": by} for r, by in zip(readings, grounder.sources, strict=True)],
+                    "atoms": [
+                        {**r.to_json(), "by": by, "seen": v}
+                        for r, by, v in zip(readings, grounder.sources, seen, strict=True)
+                    ],
                 }
             )
         )
@@ -301,11 +307,18 @@ def ground(
 
     title = f"{image} ({', '.join(meta['cameras'])}; {'calibrated by ' + calibrated if calibrated else 'uncalibrated'})"
     table = Table(title=title, title_justify="left")
-    for col in ("atom", "p", "holds", "read by"):
+    for col in ("atom", "p", "holds", "read by", "seen"):
         table.add_column(col)
-    for r, by in zip(readings, grounder.sources, strict=True):
-        table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower(), by)
+    for r, by, v in zip(readings, grounder.sources, seen, strict=True):
+        where = "yes" if v else f"no: {_hidden_in(r.atom)} read shut"
+        table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower(), by, where)
     out.print(table)
+
+
+def _hidden_in(atom: str) -> str:
+    """The drawer or cabinet whose opening decides whether the cameras see ``atom``."""
+    words = atom.strip("()").split()
+    return "left-drawer" if words[0] == "inserted" else words[-1]
 
 
 def _band(text: str | None) -> tuple[float, float] | None:

@@ -134,6 +134,17 @@ def test_belief_revision_when_an_item_moved_and_unknowns_change_nothing() -> Non
     assert same == frozenset(belief) and none == []
 
 
+def test_a_marker_believed_inserted_is_unseen_while_the_left_drawer_is_shut() -> None:
+    """Rule 5 reads the holder only where the cameras see it: in the left drawer, open."""
+    shut = {"(inserted marker1)", "(at marker2 desk)"}
+    readings = {"(inserted ?)": False, "(at ? desk)": True, "(opened left-drawer)": False}
+    kept, notes = revise(shut, readings)
+    assert kept == frozenset(shut) and notes == []
+    fell, notes = revise(shut | {"(opened left-drawer)"}, {**readings, "(opened left-drawer)": True})
+    assert "(inserted marker1)" not in fell and "(at marker1 left-drawer)" in fell
+    assert any("holder" in n for n in notes)
+
+
 def _frame(tmp_path: Path) -> Path:
     path = tmp_path / "frame.png"
     code, _, stderr = invoke("render", "--task", "organize-desk", "--out", str(path), "--json")
@@ -152,8 +163,13 @@ def test_ground_json(weights: Path, tmp_path: Path) -> None:
     assert names == [b.atom for b in load_registry()]
     assert json.loads(stdout)["calibration"] is None  # none beside these weights
     assert set(truth["location_level"]) <= set(names)
+    read_true = {a["atom"] for a in atoms if a["holds"]}
     for a in atoms:
         assert 0 <= a["p"] <= 1 and a["holds"] == (a["p"] > 0.5)
+        # seen by the frame's own readings of the doors: what lies behind a shut one is not
+        door = "left-drawer" if a["atom"] == "(inserted ?)" else a["atom"].strip("()").split()[-1]
+        hidden = a["atom"].startswith(("(at ?", "(inserted")) and door != "desk"
+        assert a["seen"] == (not hidden or f"(opened {door})" in read_true), a
     code, stdout, _ = invoke(
         "ground", "--image", str(frame), "--weights", str(weights), "--unknown", "0.0,1.0", "--json"
     )

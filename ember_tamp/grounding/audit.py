@@ -17,19 +17,10 @@ from typing import Any
 import numpy as np
 
 from ember_tamp.grounding import calibration
+from ember_tamp.grounding.belief import visible
 from ember_tamp.grounding.calibration import Platt
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.observation import tile, write_image
-
-
-def visible(atom: str, truth: frozenset[str]) -> bool:
-    """Whether the cameras can see what decides ``atom`` in a state."""
-    words = atom.strip("()").split()
-    if words[0] == "at" and words[-1] in ("left-drawer", "right-drawer", "cabinet"):
-        return f"(opened {words[-1]})" in truth
-    if words[0] == "inserted":
-        return "(opened left-drawer)" in truth
-    return True
 
 
 def collect(

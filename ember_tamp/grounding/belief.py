@@ -15,7 +15,8 @@ state the plan predicted. :func:`revise` then holds that belief against the read
    loses the items the belief put there: to the gripper if rule 3 applies, else to a location
    with an unexplained item, else the desk (where an item missing from the desk itself stays).
 5. **A marker believed inserted, with no marker seen in the holder,** fell beside it: it is
-   believed in the left drawer.
+   believed in the left drawer. The holder stands in that drawer, so this needs it open
+   (:func:`visible`, the audit's rule too).
 
 Closed drawers and a closed cabinet are not observable: what the belief puts there stays. An
 unknown reading (inside the unknown band) changes nothing; the executive looks again.
@@ -27,6 +28,20 @@ from collections.abc import Iterable
 
 LOCATIONS = ("desk", "left-drawer", "right-drawer", "cabinet")
 CONTAINERS = ("left-drawer", "right-drawer", "cabinet")
+
+
+def visible(atom: str, state: Iterable[str]) -> bool:
+    """Whether the cameras see what decides a location-level ``atom`` in a state (its true atoms).
+
+    ``(at ? X)`` for a drawer or the cabinet only while it is open, ``(inserted ?)`` only while the
+    left drawer, where the holder stands, is open; every other atom always.
+    """
+    words = atom.strip("()").split()
+    if words[0] == "at" and words[-1] in CONTAINERS:
+        return f"(opened {words[-1]})" in state
+    if words[0] == "inserted":
+        return "(opened left-drawer)" in state
+    return True
 
 
 def _held(atoms: set[str]) -> list[str]:
@@ -93,7 +108,7 @@ def revise(belief: Iterable[str], readings: dict[str, bool | None]) -> tuple[fro
                     notes.append(f"{item} is no longer at the {loc}: believed at the {to}")
     if held_seen is True and not _held(atoms) and seen("(grasped robot)") is not False:
         notes.append("the gripper holds something the belief cannot name; the belief is left as it is")
-    if seen("(inserted ?)") is False:  # rule 5
+    if visible("(inserted ?)", atoms) and seen("(inserted ?)") is False:  # rule 5
         for a in [a for a in atoms if a.startswith("(inserted ")]:
             marker = a.split()[1].rstrip(")")
             atoms.discard(a)

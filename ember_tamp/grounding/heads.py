@@ -248,7 +248,7 @@ def count_frames(folder: Path, split: str) -> int:
 
 def targets(labels: list[frozenset[str]], bindings: list[Binding]) -> tuple[torch.Tensor, torch.Tensor]:
     """(holds, judged) as float (n_frames, n_atoms): the truth, and where the cameras can see it."""
-    from ember_tamp.grounding.audit import visible
+    from ember_tamp.grounding.belief import visible
 
     y = [[any(b.matches(a) for a in t) for b in bindings] for t in labels]
     m = [[visible(b.atom, t) for b in bindings] for t in labels]
