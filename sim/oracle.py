@@ -353,7 +353,9 @@ def open_cabinet(scene: DeskScene) -> Controller:
             break
     yield from _turn(scene, scene.location_q("cabinet"), 1.70, 12)
     yield from wait(scene, 3, OPEN)
-    yield from go(scene, scene.target_pos + np.array([0, -0.08, 0.02]), 0.0, OPEN, tol=0.03)
+    # Up off the bar before anything else: drawn back towards the robot, the open fingers hook
+    # the bar and pull the door shut again.
+    yield from go(scene, _above(scene.target_pos, scene.target_pos[2] + 0.08), 0.0, OPEN, tol=0.03)
 
 
 def close_cabinet(scene: DeskScene) -> Controller:

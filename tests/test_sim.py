@@ -38,7 +38,11 @@ def _preconditions_hold(action: str, targets: tuple[str, ...], atoms: frozenset[
 
 @pytest.mark.parametrize("row", samplers.SKILL_ROWS)
 def test_oracle_skill_flips_ground_truth(scene: DeskScene, row: str) -> None:
-    """From seeded test-object starts the preconditions hold; after the oracle the effects do."""
+    """From seeded test-object starts the preconditions hold; after the oracle the effects do.
+
+    And they still do once the arm is home, as the executive returns it after every skill (an
+    oracle run to its end, under the classifiers' grounding, must not undo its own effect).
+    """
     for trial in range(3):
         start = samplers.sample_skill(scene, row, np.random.default_rng([7, trial]), "test")
         assert start.action is not None
@@ -48,6 +52,9 @@ def test_oracle_skill_flips_ground_truth(scene: DeskScene, row: str) -> None:
         steps = oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100)
         after = truth.ground_truth(scene)
         assert skill_success(SPEC, start.action, start.targets, after), (row, trial, steps, sorted(after))
+        oracle.run(scene, oracle.go_home(scene), 100)
+        home = truth.ground_truth(scene)
+        assert skill_success(SPEC, start.action, start.targets, home), (row, trial, "at home", sorted(home))
 
 
 @pytest.mark.parametrize("task", samplers.TASKS)
