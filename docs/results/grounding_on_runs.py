@@ -4,16 +4,17 @@ Run from the repository root::
 
     python docs/results/grounding_on_runs.py TRACE.jsonl [TRACE.jsonl ...]
 
-A trace records, for every control step, the classifiers' probability of each registry atom on
-that step's frame (``p``; runs with ``--grounding classifiers``) and the simulator's truth
-(``truth``). The executive grounds once the arm is home after each skill: this takes the last
-frame of every arm reset, judges each atom there where the cameras can see it
-(``belief.visible``, the audit's rule), and prints per atom the positives, precision, recall
-and F1 of "holds" (p > 0.5) against the truth.
+A trace records, for every control step, the executive's latest grounding (``p``, each registry
+atom's probability; runs with ``--grounding classifiers``) and the simulator's truth after the
+step (``truth``). The executive grounds once the arm is home after each skill: this pairs each
+such grounding with the truth of the world it read (the arm reset's last step), judges each atom
+where the cameras can see it (``belief.visible``, the audit's rule), and prints per atom the
+positives, precision, recall and F1 of "holds" (p > 0.5) against the truth.
 """
 
 from __future__ import annotations
 
+import itertools
 import json
 import sys
 from pathlib import Path
@@ -25,12 +26,17 @@ from ember_tamp.grounding.belief import visible
 
 
 def grounded_frames(trace: Path) -> list[tuple[dict[str, float], frozenset[str]]]:
-    """(readings, true location-level atoms) at the last step of each arm reset."""
+    """(readings, true location-level atoms) of each grounding after a skill that acted.
+
+    A step's ``p`` is the executive's latest grounding, made before that step, and its ``truth``
+    is read after it: the grounding after a skill is the ``p`` of the next skill's first step, of
+    the world as the arm reset's last step left it.
+    """
     steps = [r for r in map(json.loads, trace.read_text().splitlines()) if r.get("kind") == "step"]
     out = []
-    for here, after in zip(steps, [*steps[1:], None], strict=True):
-        if here["skill"] == "arm-reset" and (after is None or after["skill"] != "arm-reset") and here["p"]:
-            out.append((here["p"], location_level(here["truth"])))
+    for here, after in itertools.pairwise(steps):
+        if here["skill"] == "arm-reset" and after["skill"] != "arm-reset" and after["p"]:
+            out.append((after["p"], location_level(here["truth"])))
     return out
 
 
