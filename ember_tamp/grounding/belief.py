@@ -24,13 +24,13 @@ unknown reading (inside the unknown band) changes nothing; the executive looks a
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Collection, Iterable
 
 LOCATIONS = ("desk", "left-drawer", "right-drawer", "cabinet")
 CONTAINERS = ("left-drawer", "right-drawer", "cabinet")
 
 
-def visible(atom: str, state: Iterable[str]) -> bool:
+def visible(atom: str, state: Collection[str]) -> bool:
     """Whether the cameras see what decides a location-level ``atom`` in a state (its true atoms).
 
     ``(at ? X)`` for a drawer or the cabinet only while it is open, ``(inserted ?)`` only while the
