@@ -266,7 +266,7 @@ def ground(
     as_json: JsonOpt = False,
 ) -> None:
     """Every grounded atom of an observation, with its probability and truth value."""
-    from ember_tamp.grounding.belief import visible
+    from ember_tamp.grounding.belief import hidden_by, visible
     from ember_tamp.grounding.calibration import calibration_path
     from ember_tamp.learning.checkpoint import read_metadata
     from ember_tamp.observation import read_frame
@@ -310,15 +310,9 @@ def ground(
     for col in ("atom", "p", "holds", "read by", "seen"):
         table.add_column(col)
     for r, by, v in zip(readings, grounder.sources, seen, strict=True):
-        where = "yes" if v else f"no: {_hidden_in(r.atom)} read shut"
+        where = "yes" if v else f"no: {hidden_by(r.atom)} read shut"
         table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower(), by, where)
     out.print(table)
-
-
-def _hidden_in(atom: str) -> str:
-    """The drawer or cabinet whose opening decides whether the cameras see ``atom``."""
-    words = atom.strip("()").split()
-    return "left-drawer" if words[0] == "inserted" else words[-1]
 
 
 def _band(text: str | None) -> tuple[float, float] | None:

@@ -452,6 +452,13 @@ def go_home(scene: DeskScene) -> Controller:
     yield from go(scene, scene.cfg.robot.home_ee, 0.0, grip, tol=0.01)
 
 
+def arm_reset(scene: DeskScene) -> Controller:
+    """What the executive does after every skill: let go of a handle, if held, then ``go_home``."""
+    if scene.grasp is not None and scene.grasp.handle is not None:
+        yield np.zeros(5)
+    yield from go_home(scene)
+
+
 # -- registry ---------------------------------------------------------------------------------
 
 ORACLES: dict[str, Callable[[DeskScene, tuple[str, ...]], Controller]] = {

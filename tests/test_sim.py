@@ -52,7 +52,7 @@ def test_oracle_skill_flips_ground_truth(scene: DeskScene, row: str) -> None:
         steps = oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100)
         after = truth.ground_truth(scene)
         assert skill_success(SPEC, start.action, start.targets, after), (row, trial, steps, sorted(after))
-        oracle.run(scene, oracle.go_home(scene), 100)
+        oracle.run(scene, oracle.arm_reset(scene), 100)
         home = truth.ground_truth(scene)
         assert skill_success(SPEC, start.action, start.targets, home), (row, trial, "at home", sorted(home))
 

@@ -6,7 +6,7 @@ Run from the repository root::
 
 For every Table 1 row, ``TRIALS`` of its ``eval skills`` starts: the oracle's controller run to
 its end (as ``eval skills --methods oracle`` runs it, which judges there), then the arm reset the
-executive does after every skill (release a handle, ``oracle.go_home``), judged again. Under truth
+executive does after every skill (``oracle.arm_reset``), judged again. Under truth
 grounding the executive stops a skill as soon as its effect holds; under the classifiers'
 grounding (and wherever nothing stops it early) the controller runs to its end, so an effect it
 undoes on the way out is lost.
@@ -15,8 +15,6 @@ undoes on the way out is lost.
 from __future__ import annotations
 
 import sys
-
-import numpy as np
 
 from ember_tamp import paths
 from ember_tamp.evaluation import judge_skill, trial_world
@@ -34,9 +32,7 @@ def main(trials: int, split: str, seed: int) -> None:
             with trial_world(row, i, split, seed, None) as (scene, start, _):
                 oracle.run(scene, oracle.ORACLES[start.action](scene, start.targets), 100)
                 end += judge_skill(domain, start.action, start.targets, scene)
-                if scene.grasp is not None and scene.grasp.handle is not None:
-                    scene.step(np.zeros(5))
-                oracle.run(scene, oracle.go_home(scene), 100)
+                oracle.run(scene, oracle.arm_reset(scene), 100)
                 home += judge_skill(domain, start.action, start.targets, scene)
         print(f"| {row} | {end} | {home} | |")
 

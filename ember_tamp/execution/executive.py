@@ -217,9 +217,7 @@ class Executive:
         """The arm back home after a skill (a scripted motion, as on the paper's robot)."""
         from sim import oracle
 
-        if self.scene.grasp is not None and self.scene.grasp.handle is not None:  # let go of a handle
-            self._act(np.zeros(5), "arm-reset", None)
-        for a in oracle.go_home(self.scene):
+        for a in oracle.arm_reset(self.scene):
             self._act(a, "arm-reset", None)
 
     def _maybe_perturb(self, step: Step) -> None:

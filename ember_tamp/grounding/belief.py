@@ -30,18 +30,22 @@ LOCATIONS = ("desk", "left-drawer", "right-drawer", "cabinet")
 CONTAINERS = ("left-drawer", "right-drawer", "cabinet")
 
 
-def visible(atom: str, state: Collection[str]) -> bool:
-    """Whether the cameras see what decides a location-level ``atom`` in a state (its true atoms).
+def hidden_by(atom: str) -> str | None:
+    """The drawer or the cabinet that, shut, hides what decides a location-level ``atom``.
 
-    ``(at ? X)`` for a drawer or the cabinet only while it is open, ``(inserted ?)`` only while the
-    left drawer, where the holder stands, is open; every other atom always.
+    ``(at ? X)`` for a drawer or the cabinet: X; ``(inserted ?)``: the left drawer, where the holder
+    stands; every other atom: none, the cameras always see it.
     """
     words = atom.strip("()").split()
     if words[0] == "at" and words[-1] in CONTAINERS:
-        return f"(opened {words[-1]})" in state
-    if words[0] == "inserted":
-        return "(opened left-drawer)" in state
-    return True
+        return words[-1]
+    return "left-drawer" if words[0] == "inserted" else None
+
+
+def visible(atom: str, state: Collection[str]) -> bool:
+    """Whether the cameras see what decides ``atom`` in a state (its true atoms): ``hidden_by`` open."""
+    door = hidden_by(atom)
+    return door is None or f"(opened {door})" in state
 
 
 def _held(atoms: set[str]) -> list[str]:

@@ -33,9 +33,14 @@ class ActionSpace:
     def __init__(self, max_translation_cm: float = 4.0, max_rotation: float = 0.3) -> None:
         self.scale = torch.tensor([max_translation_cm] * 3 + [max_rotation])
 
-    def sample(self, n: int, generator: torch.Generator | None = None) -> torch.Tensor:
-        """``n`` actions drawn uniformly from the box (the gripper uniformly from {0, 1})."""
+    def sample(self, n: int, generator: torch.Generator | None = None, fixed_wrist: bool = False) -> torch.Tensor:
+        """``n`` actions drawn uniformly from the box (the gripper uniformly from {0, 1}).
+
+        With ``fixed_wrist`` every wrist rotation is 0 (the hand keeps its yaw), the draws unchanged.
+        """
         cont = (torch.rand(n, 4, generator=generator) * 2 - 1) * self.scale
+        if fixed_wrist:
+            cont[:, 3] = 0.0
         grip = torch.randint(0, 2, (n, 1), generator=generator).float()
         return torch.cat([cont, grip], dim=1)
 
@@ -57,15 +62,13 @@ class ActionSpace:
         ``hold`` every step then takes its sequence's first command (the motions as before).
         With ``motion_hold`` the first round(n · motion_hold) sequences repeat their first motion
         (translation and wrist rotation) over all their steps, straight lines; the draws are the
-        same whatever it is, so 0 is the uniform sampling draw for draw. With ``fixed_wrist`` every
-        wrist rotation is 0 (the hand keeps its yaw), the other draws unchanged.
+        same whatever it is, so 0 is the uniform sampling draw for draw. ``fixed_wrist`` as for
+        ``sample``.
         """
-        seqs = self.sample(n * length, generator).view(n, length, 5)
+        seqs = self.sample(n * length, generator, fixed_wrist).view(n, length, 5)
         held = round(n * motion_hold)
         if held:
             seqs[:held, 1:, :4] = seqs[:held, :1, :4]
-        if fixed_wrist:
-            seqs[..., 3] = 0.0
         if keep > 0.0:
             kept = torch.rand(n, length, generator=generator) < keep
             for t in range(length):

@@ -60,10 +60,7 @@ def select_action(
     elif cfg.fast:
         score = model.V(stage)(z_L)
     else:
-        inner = space.sample(m0 * m1, generator)
-        if fixed:
-            inner[:, 3] = 0.0
-        a = space.normalize(inner).view(m0, m1, 5)
+        a = space.normalize(space.sample(m0 * m1, generator, fixed)).view(m0, m1, 5)
         score = model.Q(stage)(z_L.unsqueeze(1).expand(m0, m1, -1), a).amax(dim=1)
     # 4. Execute the first action of the best sequence (its gripper command from Q at z_t, if asked).
     first = seqs[int(score.argmax()), 0]

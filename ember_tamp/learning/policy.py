@@ -119,7 +119,7 @@ class EmberPolicy:
         random: np.ndarray = self.space.sample_sequences(
             1, 1, mpc.gripper_keep, self.grip, self.generator, fixed_wrist=mpc.wrist == "fixed"
         )[0, 0].numpy()
-        if self.cfg.mpc.gripper_steps == "one" and self.grip is not None:
+        if mpc.gripper_steps == "one" and self.grip is not None:
             random[4] = self.grip
         self.grip = float(random[4])
         return random
