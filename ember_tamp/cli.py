@@ -1109,7 +1109,8 @@ def train_grounding(
     stored = run / "heads-config.json"
     old = json.loads(stored.read_text()) if stored.exists() else None
     now = cfg.model_dump(mode="json")
-    changed = [k for k in hd.FRAME_FIELDS if old is not None and old.get(k) != now[k]]
+    default = hd.HeadsConfig()  # a run recorded before a field existed recorded its default
+    changed = [k for k in hd.FRAME_FIELDS if old is not None and old.get(k, getattr(default, k)) != now[k]]
     if changed:
         raise BadInput(
             Problem(f"this run's frames were recorded with another {', '.join(changed)}; pass --fresh", stored)
@@ -1118,15 +1119,15 @@ def train_grounding(
     bindings = [b for b in load_registry() if not b.entry_point]  # every atom; `head: true` picks who reads
     cameras = tuple(load_config().cameras.default)
     t0 = time.time()
-    for split, n in (("train", cfg.episodes), ("val", cfg.val_episodes)):
-        for name, frames, new in hd.collect(run, split, n, cfg, cameras, workers):
+    for split in ("train", "val"):
+        for name, frames, new in hd.collect(run, split, cfg, cameras, workers):
             if new:
                 err.print(f"{split}: {name}: {frames} frames")
     net = hd.fit(
         run, bindings, cameras, cfg, progress=lambda k, loss: err.print(f"step {k}/{cfg.steps}: loss {loss:.4f}")
     )
-    vobs, vlabels = hd.load_frames(run, "val")
-    train_frames = hd.count_frames(run, "train")
+    vobs, vlabels = hd.load_frames(run, "val", cfg)
+    train_frames = hd.count_frames(run, "train", cfg)
     provenance: dict[str, Any] = {"train_frames": train_frames, "val_frames": len(vlabels)}
     if cfg.calibration == "states":
         err.print(f"calibrating on the validation objects' held-out states (seed {cfg.calibration_seed})")

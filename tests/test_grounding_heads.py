@@ -102,7 +102,7 @@ def test_heads_file_round_trip_and_refusals(tmp_path: Path) -> None:
 def _synthetic_frames(folder: Path, n: int = 3) -> None:
     rng = np.random.default_rng(1)
     labels = ["(opened left-drawer)", "(at object1 desk)|(opened cabinet)", ""]
-    for _, _, name in hd.jobs():
+    for name in (job.name for job in hd.jobs("train", TINY)):
         obs = rng.integers(0, 255, (n, len(CAMERAS), 64, 64, 3), dtype=np.uint8)
         hd._save_npz(hd.chunk_path(folder, "train", name), obs, np.array(labels[:n]))
 

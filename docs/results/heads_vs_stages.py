@@ -92,7 +92,8 @@ def main(argv: list[str]) -> dict[str, dict[str, Any]]:
         _, seed, trials = str(run).split(":")
         obs, labels = own_frames(weights, int(seed), int(trials))
     else:
-        obs, labels = hd.load_frames(run, "val")
+        stored = json.loads((run / "heads-config.json").read_text())
+        obs, labels = hd.load_frames(run, "val", hd.HeadsConfig(**stored))
     y, m = hd.targets(labels, bindings)
     table: dict[str, dict[str, Any]] = {}
     p: dict[str, list[np.ndarray]] = {name: [] for name in sources}

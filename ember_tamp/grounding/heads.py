@@ -20,6 +20,7 @@ from __future__ import annotations
 import functools
 import json
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -56,6 +57,14 @@ class HeadsConfig(BaseModel):
     val_episodes: int = 8  # per skill row and task, validation objects (their F1 is reported)
     every: int = 4  # a frame every this many scripted steps
     random_steps: int = 8  # random actions after each scripted run, a frame every second one
+    # Chains: per task, episodes that run the task through, skill after skill, as the executive
+    # does with the oracle's skills and the truth's grounding (the planner from the true state,
+    # the arm home after every skill); a frame every ``chain_every`` steps and one at home after
+    # every skill, the states a task's groundings are made in. 0 records none (the ninth session's
+    # frames).
+    chains: int = 0
+    val_chains: int = 0
+    chain_every: int = 8
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
     steps: int = 12000
@@ -80,7 +89,18 @@ class HeadsConfig(BaseModel):
         return load_model(cls, path, "no such configuration file", "expected a mapping of HeadsConfig", **overrides)
 
 
-FRAME_FIELDS = ("episodes", "val_episodes", "every", "random_steps", "noisy", "noise", "seed")
+FRAME_FIELDS = (
+    "episodes",
+    "val_episodes",
+    "every",
+    "random_steps",
+    "noisy",
+    "noise",
+    "seed",
+    "chains",
+    "val_chains",
+    "chain_every",
+)
 RESUMING_FIELDS = ("steps", "checkpoint_every")
 CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
 
@@ -112,21 +132,39 @@ def to_float(obs: np.ndarray | torch.Tensor) -> torch.Tensor:
 # --- labelled frames -------------------------------------------------------------------------
 
 
-def jobs() -> list[tuple[str, int, str]]:
-    """(kind, index, name) of every skill row and task, in a fixed order."""
+@dataclass(frozen=True)
+class Job:
+    """One chunk of labelled frames: a skill row's, a task start's, or a part of a task's chains."""
+
+    kind: Literal["row", "task", "chain"]
+    index: int  # the row's or the task's
+    name: str  # the chunk's
+    episodes: range
+
+
+CHAIN_PART = 10  # a task's chains are recorded in chunks of this many episodes, side by side
+
+
+def jobs(split: str, cfg: HeadsConfig) -> list[Job]:
+    """Every chunk of ``split``, in a fixed order: skill rows, task starts, then tasks' chains."""
     from sim import samplers
 
-    rows = [("row", r, row) for r, row in enumerate(samplers.SKILL_ROWS)]
-    return rows + [("task", t, task) for t, task in enumerate(samplers.TASKS)]
+    n = cfg.episodes if split == "train" else cfg.val_episodes
+    out = [Job("row", r, row, range(n)) for r, row in enumerate(samplers.SKILL_ROWS)]
+    out += [Job("task", t, task, range(n)) for t, task in enumerate(samplers.TASKS)]
+    chains = cfg.chains if split == "train" else cfg.val_chains
+    for t, task in enumerate(samplers.TASKS):
+        for first in range(0, chains, CHAIN_PART):
+            part = range(first, min(first + CHAIN_PART, chains))
+            out.append(Job("chain", t, f"chain-{task}-{first // CHAIN_PART}", part))
+    return out
 
 
 def chunk_path(folder: Path, split: str, name: str) -> Path:
     return folder / "frames" / split / f"{name.replace('/', '__')}.npz"
 
 
-def record_job(
-    kind: str, index: int, name: str, split: str, episodes: int, cfg: HeadsConfig, cameras: tuple[str, ...]
-) -> tuple[np.ndarray, list[str]]:
+def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
     """Labelled frames of one row (scripted runs, then random steps) or task (its starts, random steps).
 
     A ``noisy`` share of a row's runs replaces each scripted action with a uniformly random one
@@ -137,6 +175,9 @@ def record_job(
     from sim import oracle, samplers, truth
     from sim.scene import DeskScene
 
+    if job.kind == "chain":
+        return record_chains(job, split, cfg, cameras)
+    kind, index, name, episodes = job.kind, job.index, job.name, len(job.episodes)
     seed = cfg.seed + (0 if split == "train" else 1)
     space = ActionSpace()
     g = torch.Generator().manual_seed(seed * 1000 + index + (100 if kind == "task" else 0))
@@ -177,6 +218,70 @@ def record_job(
     return np.stack(obs), labels
 
 
+def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
+    """Labelled frames of a task run through, as the executive runs it with the oracle's skills.
+
+    From each start the planner plans from the true state, the first step's scripted skill runs
+    (for at most the executive's step budget; in a ``noisy`` share of the episodes its actions
+    are perturbed as in a row's), the arm goes home (``oracle.arm_reset``), and again, until the
+    goal holds, no plan is found or twice the first plan's length of skills have run. A frame
+    every ``chain_every`` steps of a skill, and one at home after every skill: the states the
+    executive grounds in, with items wherever the task has put them so far.
+    """
+    from ember_tamp import paths
+    from ember_tamp.errors import EmberError
+    from ember_tamp.execution.executive import SKILL_BUDGET
+    from ember_tamp.learning.models import ActionSpace
+    from ember_tamp.planning.service import PlanningService
+    from sim import oracle, samplers, truth
+    from sim.scene import DeskScene
+
+    task = samplers.TASKS[job.index]
+    seed = cfg.seed + (0 if split == "train" else 1)
+    total = cfg.chains if split == "train" else cfg.val_chains
+    space = ActionSpace()
+    g = torch.Generator().manual_seed(seed * 100000 + job.index * 1000 + job.episodes.start + 200)
+    service = PlanningService(paths.DOMAIN, paths.GOALS / f"{task}.pddl")
+    obs: list[np.ndarray] = []
+    labels: list[str] = []
+    with DeskScene(cameras=cameras) as scene:
+
+        def record() -> None:
+            obs.append(scene.render())
+            labels.append("|".join(sorted(truth.ground_truth(scene))))
+
+        for i in job.episodes:
+            samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
+            record()
+            noisy = i >= round(total * (1.0 - cfg.noisy))
+            limit: int | None = None
+            ran = 0
+            while limit is None or ran < limit:
+                state = truth.ground_truth(scene)
+                if service.satisfies_goal(state):
+                    break
+                try:
+                    plan = service.plan(state)
+                except EmberError:
+                    break  # an item out of the domain's reach (fallen, wedged): the episode ends
+                limit = 2 * max(plan.length, 1) if limit is None else limit
+                step = plan.steps[0]
+                controller = oracle.ORACLES[step.action](scene, tuple(a for a in step.args if a != "robot"))
+                for k, action in enumerate(controller, start=1):
+                    if k > SKILL_BUDGET:
+                        break
+                    if noisy and float(torch.rand(1, generator=g)) < cfg.noise:
+                        action = space.sample(1, g)[0].numpy()
+                    scene.step(action)
+                    if k % cfg.chain_every == 0:
+                        record()
+                for action in oracle.arm_reset(scene):
+                    scene.step(action)
+                record()
+                ran += 1
+    return np.stack(obs), labels
+
+
 def _save_npz(path: Path, obs: np.ndarray, labels: np.ndarray) -> None:
     def write(tmp: str) -> None:
         with open(tmp, "wb") as fh:
@@ -186,62 +291,56 @@ def _save_npz(path: Path, obs: np.ndarray, labels: np.ndarray) -> None:
 
 
 def collect(
-    folder: Path, split: str, episodes: int, cfg: HeadsConfig, cameras: tuple[str, ...], workers: int = 1
+    folder: Path, split: str, cfg: HeadsConfig, cameras: tuple[str, ...], workers: int = 1
 ) -> Iterator[tuple[str, int, bool]]:
-    """Write every row's and task's chunk not written yet; yield (name, frames, whether it was new).
+    """Write every job's chunk not written yet; yield (name, frames, whether it was new).
 
     With ``workers`` > 1, that many processes record the missing chunks side by side.
     """
     todo = []
-    for kind, index, name in jobs():
-        path = chunk_path(folder, split, name)
+    for job in jobs(split, cfg):
+        path = chunk_path(folder, split, job.name)
         if path.exists():
             with np.load(path) as d:
-                yield name, len(d["labels"]), False
+                yield job.name, len(d["labels"]), False
         else:
-            todo.append((kind, index, name, split, episodes, cfg, cameras, path))
+            todo.append((job, split, cfg, cameras, path))
+    todo.sort(key=lambda t: t[0].kind != "chain")  # the longest chunks first, so the workers end together
     if workers <= 1:
-        for job in todo:
-            yield _record_chunk(*job)
+        for args in todo:
+            yield _record_chunk(*args)
         return
     from concurrent.futures import ProcessPoolExecutor
 
     with ProcessPoolExecutor(workers) as pool:
-        futures = [pool.submit(_record_chunk, *job) for job in todo]
+        futures = [pool.submit(_record_chunk, *args) for args in todo]
         for f in futures:
             yield f.result()
 
 
 def _record_chunk(
-    kind: str,
-    index: int,
-    name: str,
-    split: str,
-    episodes: int,
-    cfg: HeadsConfig,
-    cameras: tuple[str, ...],
-    path: Path,
+    job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...], path: Path
 ) -> tuple[str, int, bool]:
-    obs, labels = record_job(kind, index, name, split, episodes, cfg, cameras)
+    obs, labels = record_job(job, split, cfg, cameras)
     _save_npz(path, obs, np.array(labels))
-    return name, len(labels), True
+    return job.name, len(labels), True
 
 
-def load_frames(folder: Path, split: str) -> tuple[np.ndarray, list[frozenset[str]]]:
+def load_frames(folder: Path, split: str, cfg: HeadsConfig) -> tuple[np.ndarray, list[frozenset[str]]]:
     """Every chunk of a split, in the jobs' order: observations and their true atoms."""
     obs, labels = [], []
-    for _, _, name in jobs():
-        with np.load(chunk_path(folder, split, name)) as d:
+    for job in jobs(split, cfg):
+        with np.load(chunk_path(folder, split, job.name)) as d:
             obs.append(d["obs"])
             labels += [frozenset(s.split("|")) - {""} for s in d["labels"]]
     return np.concatenate(obs), labels
 
 
-def count_frames(folder: Path, split: str) -> int:
+def count_frames(folder: Path, split: str, cfg: HeadsConfig) -> int:
     """How many frames a split's chunks hold (their labels only are read)."""
     total = 0
-    for _, _, name in jobs():
-        with np.load(chunk_path(folder, split, name)) as d:
+    for job in jobs(split, cfg):
+        with np.load(chunk_path(folder, split, job.name)) as d:
             total += len(d["labels"])
     return total
 
@@ -279,7 +378,7 @@ def fit(
     progress: Callable[[int, float], None] | None = None,
 ) -> GroundingNet:
     """Fit the heads on the train frames of ``folder``, resuming from its checkpoint."""
-    obs, labels = load_frames(folder, "train")
+    obs, labels = load_frames(folder, "train", cfg)
     y, m = targets(labels, bindings)
     torch.manual_seed(cfg.seed)
     net = GroundingNet(len(cameras), len(bindings), cfg.channels, cfg.hidden, obs.shape[2])
