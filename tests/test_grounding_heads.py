@@ -196,6 +196,25 @@ def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: 
     assert "Traceback" not in r.stdout + r.stderr
 
 
+def test_chains_run_a_task_through_from_its_start_to_its_goal() -> None:
+    from ember_tamp import paths
+    from ember_tamp.planning.service import PlanningService
+
+    cfg = hd.HeadsConfig(chains=25, val_chains=1, noisy=0.0)
+    assert not [j for j in hd.jobs("train", hd.HeadsConfig()) if j.kind == "chain"]  # the default records none
+    parts = [j for j in hd.jobs("train", cfg) if j.kind == "chain"]
+    assert {len(j.episodes) for j in parts} == {hd.CHAIN_PART, 25 - 2 * hd.CHAIN_PART}
+    for t in range(3):  # each task's episodes, every one in exactly one part
+        assert [i for j in parts if j.index == t for i in j.episodes] == list(range(25))
+    job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-desk"))
+    obs, labels = hd.record_chains(job, "val", cfg, CAMERAS)
+    assert obs.shape == (len(labels), len(CAMERAS), 64, 64, 3)
+    service = PlanningService(paths.DOMAIN, paths.GOALS / "organize-desk.pddl")
+    states = [frozenset(s.split("|")) for s in labels]
+    assert not service.satisfies_goal(states[0]) and service.satisfies_goal(states[-1])
+    assert len(set(states)) >= service.plan(states[0]).length  # a state of its own after every skill
+
+
 def test_bench_ground_reports_both_ways_beside_their_naive_baselines() -> None:
     r = runner.invoke(app, ["bench", "ground", "--json"])
     assert r.exit_code == 0, r.stderr
