@@ -213,6 +213,11 @@ def test_chains_run_a_task_through_from_its_start_to_its_goal() -> None:
     states = [frozenset(s.split("|")) for s in labels]
     assert not service.satisfies_goal(states[0]) and service.satisfies_goal(states[-1])
     assert len(set(states)) >= service.plan(states[0]).length  # a state of its own after every skill
+    # The executive runs each skill's scripted prelude (the marker's re-orientation) before it:
+    # without it the oracle's insert-marker never leaves a marker in the holder.
+    job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-markers"))
+    _, labels = hd.record_chains(job, "val", cfg, CAMERAS)
+    assert any("(inserted " in s for s in labels)
 
 
 def test_bench_ground_reports_both_ways_beside_their_naive_baselines() -> None:

@@ -14,13 +14,18 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.planning.service import Step
 from ember_tamp.skillspec import SkillSpec
+
+if TYPE_CHECKING:
+    import torch
+
+    from ember_tamp.learning.models import ActionSpace
 
 
 class Executor(ABC):
@@ -71,6 +76,27 @@ class OracleExecutor(Executor):
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:
         return next(self._controller, None)
+
+
+class PerturbedOracle(OracleExecutor):
+    """The oracle, each of its actions replaced with chance ``noise`` by a uniformly random one.
+
+    Its controllers read the scene when resumed, so they recover: items are knocked, dropped and
+    grasped again, as in a learning robot's own trajectories (the grounding heads' frames).
+    """
+
+    name = "oracle-perturbed"
+
+    def __init__(self, noise: float, generator: torch.Generator, space: ActionSpace) -> None:
+        self.noise, self.generator, self.space = noise, generator, space
+
+    def act(self, obs: np.ndarray) -> np.ndarray | None:
+        import torch
+
+        action = super().act(obs)
+        if action is not None and self.noise and float(torch.rand(1, generator=self.generator)) < self.noise:
+            return self.space.sample(1, self.generator)[0].numpy()
+        return action
 
 
 class LearnedExecutor(Executor):

@@ -219,29 +219,30 @@ def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...])
 
 
 def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
-    """Labelled frames of a task run through, as the executive runs it with the oracle's skills.
+    """Labelled frames of a task run through by the executive, the oracle's skills, the truth's grounding.
 
-    From each start the planner plans from the true state, the first step's scripted skill runs
-    (for at most the executive's step budget; in a ``noisy`` share of the episodes its actions
-    are perturbed as in a row's), the arm goes home (``oracle.arm_reset``), and again, until the
-    goal holds, no plan is found or twice the first plan's length of skills have run. A frame
-    every ``chain_every`` steps of a skill, and one at home after every skill: the states the
-    executive grounds in, with items wherever the task has put them so far.
+    The executive itself runs each episode (Algorithm 2 with the truth's grounding: skills'
+    scripted preludes, step budgets, the arm home after every skill, replanning), its skills the
+    oracle's, in a ``noisy`` share of the episodes perturbed as a row's. A frame wherever the
+    executive grounds (the start, and at home after every skill: the states a task's groundings
+    are made in, with items wherever its earlier skills left them) and every ``chain_every``
+    control steps between.
     """
     from ember_tamp import paths
-    from ember_tamp.errors import EmberError
-    from ember_tamp.execution.executive import SKILL_BUDGET
+    from ember_tamp.execution.executive import Executive
+    from ember_tamp.execution.executors import PerturbedOracle
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.planning.service import PlanningService
-    from sim import oracle, samplers, truth
+    from ember_tamp.skillspec import load_skills
+    from sim import samplers, truth
     from sim.scene import DeskScene
 
     task = samplers.TASKS[job.index]
     seed = cfg.seed + (0 if split == "train" else 1)
     total = cfg.chains if split == "train" else cfg.val_chains
-    space = ActionSpace()
     g = torch.Generator().manual_seed(seed * 100000 + job.index * 1000 + job.episodes.start + 200)
     service = PlanningService(paths.DOMAIN, paths.GOALS / f"{task}.pddl")
+    skills = load_skills()
     obs: list[np.ndarray] = []
     labels: list[str] = []
     with DeskScene(cameras=cameras) as scene:
@@ -250,35 +251,20 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
             obs.append(scene.render())
             labels.append("|".join(sorted(truth.ground_truth(scene))))
 
+        class Recording(Executive):
+            def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
+                record()
+                return super().ground(predicted)
+
+            def _act(self, action: np.ndarray, skill: str, stage: str | None) -> None:
+                super()._act(action, skill, stage)
+                if self.t % cfg.chain_every == 0:
+                    record()
+
         for i in job.episodes:
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
-            record()
-            noisy = i >= round(total * (1.0 - cfg.noisy))
-            limit: int | None = None
-            ran = 0
-            while limit is None or ran < limit:
-                state = truth.ground_truth(scene)
-                if service.satisfies_goal(state):
-                    break
-                try:
-                    plan = service.plan(state)
-                except EmberError:
-                    break  # an item out of the domain's reach (fallen, wedged): the episode ends
-                limit = 2 * max(plan.length, 1) if limit is None else limit
-                step = plan.steps[0]
-                controller = oracle.ORACLES[step.action](scene, tuple(a for a in step.args if a != "robot"))
-                for k, action in enumerate(controller, start=1):
-                    if k > SKILL_BUDGET:
-                        break
-                    if noisy and float(torch.rand(1, generator=g)) < cfg.noise:
-                        action = space.sample(1, g)[0].numpy()
-                    scene.step(action)
-                    if k % cfg.chain_every == 0:
-                        record()
-                for action in oracle.arm_reset(scene):
-                    scene.step(action)
-                record()
-                ran += 1
+            noise = cfg.noise if i >= round(total * (1.0 - cfg.noisy)) else 0.0
+            Recording(scene, service, skills, PerturbedOracle(noise, g, ActionSpace()), grounding="truth").run()
     return np.stack(obs), labels
 
 
