@@ -357,6 +357,14 @@ def run(
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
     mpc: MpcOpt = None,
     stop: StopOpt = None,
+    ground_at: Annotated[
+        str,
+        typer.Option(
+            "--ground-at",
+            help="Where the state is grounded after a skill: home (the paper's: the arm home first) or end "
+            "(the skill's last frame, then the arm goes home).",
+        ),
+    ] = "home",
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
@@ -365,7 +373,7 @@ def run(
     import numpy as np
 
     from ember_tamp.errors import closest
-    from ember_tamp.execution.executive import Executive
+    from ember_tamp.execution.executive import GROUND_AT, Executive
     from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
@@ -381,6 +389,9 @@ def run(
                 hint=closest(perturb, ("drop", "close", "move")),
             )
         )
+    if ground_at not in GROUND_AT:
+        hint = closest(ground_at, GROUND_AT)
+        raise BadInput(Problem(f"unknown --ground-at {ground_at!r}; it is {' or '.join(GROUND_AT)}", hint=hint))
     mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
@@ -420,6 +431,7 @@ def run(
                         "grounding": grounding,
                         "perturb": perturb,
                         "replan": not no_replan,
+                        "ground_at": ground_at,
                         "cameras": list(cameras),
                     }
                 )
@@ -450,6 +462,7 @@ def run(
             seed=seed,
             on_record=on_record,
             on_event=on_event,
+            ground_at=ground_at,
         )
         try:
             result = executive.run()

@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ember_tamp.errors import BadInput, EmberError, Problem
+from ember_tamp.errors import BadInput, EmberError, Problem, closest
 from ember_tamp.evaluation import judge_goal
 from ember_tamp.execution.executors import Executor, LearnedExecutor, ScriptedPrelude
 from ember_tamp.planning.service import Plan, PlanningService, Step
@@ -33,6 +33,7 @@ if TYPE_CHECKING:
     from sim.scene import Snapshot
 
 SKILL_BUDGET = 100
+GROUND_AT = ("home", "end")  # where the executive grounds after a skill (Executive's ground_at)
 
 
 @dataclass
@@ -92,13 +93,25 @@ class Executive:
         seed: int = 0,
         on_record: Observer | None = None,
         on_event: Callable[[str], None] | None = None,
+        ground_at: str = "home",
     ) -> None:
+        """An executive for one goal in ``scene``.
+
+        ``ground_at`` is where the state is grounded after a skill: ``home`` (the paper's way: the
+        arm goes home, then the cameras are read) or ``end`` (the skill's last frame, the hand
+        still where it acted, then the arm goes home; a perturbation after the skill is seen only
+        at the next skill's end).
+        """
         if grounding not in ("classifiers", "truth"):
             raise BadInput(Problem(f"unknown grounding {grounding!r}; groundings are classifiers, truth"))
+        if ground_at not in GROUND_AT:
+            hint = closest(ground_at, GROUND_AT)
+            raise BadInput(Problem(f"unknown ground_at {ground_at!r}; it is {' or '.join(GROUND_AT)}", hint=hint))
         if grounding == "classifiers" and grounder is None:
             raise BadInput(Problem("grounding by classifiers needs trained weights (--weights)"))
         self.scene, self.service, self.skills, self.executor = scene, service, skills, executor
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
+        self.ground_at = ground_at
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -303,10 +316,13 @@ class Executive:
             result.skills.append(r)
             result.skills_executed += 1
             self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
+            predicted = plan.states[i + 1]
+            if self.ground_at == "end":
+                believed, notes = self.ground(predicted)
             self.arm_reset()
             self._maybe_perturb(step)
-            predicted = plan.states[i + 1]
-            believed, notes = self.ground(predicted)
+            if self.ground_at == "home":
+                believed, notes = self.ground(predicted)
             for note in notes:
                 self.say(f"belief: {note}")
             if believed == predicted and r.success:
