@@ -403,3 +403,38 @@ def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pyt
     alone = ends.pop(row)
     evaluation.evaluate_skills(SPEC, ["open-left-drawer", row], 1, "test", 23, executor="random", skills=SKILLS)
     assert ends[row] == alone, "the same seed ends in the same state, bit for bit, whatever ran before"
+
+
+@pytest.mark.parametrize("ground_at", ["home", "end"])
+def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str, tmp_path: Path) -> None:
+    """home: after the arm's return (the paper's order); end: on the skill's last frame, before it."""
+    goal = tmp_path / "open-cabinet.pddl"
+    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
+    steps: list[tuple[int, str]] = []
+    grounded: list[int] = []
+
+    class Watched(Executive):
+        def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
+            grounded.append(self.t)
+            return super().ground(predicted)
+
+    service = PlanningService(DOMAIN, goal)
+    with DeskScene() as scene:
+        samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
+        executive = Watched(
+            scene,
+            service,
+            SKILLS,
+            OracleExecutor(),
+            grounding="truth",
+            on_record=lambda r: steps.append((r["t"], r["skill"])) if r["kind"] == "step" else None,
+            ground_at=ground_at,
+        )
+        assert executive.run().success
+    skill_end = max(t for t, s in steps if s != "arm-reset")
+    home = max(t for t, s in steps if s == "arm-reset")
+    assert skill_end < home
+    # the start, after the one skill, and the final reading (at home, whatever ground_at says)
+    assert grounded == [0, skill_end if ground_at == "end" else home, home]
+    r = runner.invoke(app, ["run", "--goal", str(goal), "--ground-at", "ned"])
+    assert r.exit_code == 2 and "did you mean 'end'" in r.stderr and "Traceback" not in r.stderr
