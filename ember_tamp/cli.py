@@ -361,8 +361,8 @@ def run(
         str,
         typer.Option(
             "--ground-at",
-            help="Where the state is grounded after a skill: home (the paper's: the arm home first) or end "
-            "(the skill's last frame, then the arm goes home).",
+            help="Where the state is grounded after a skill: home (the paper's: the arm home first), end "
+            "(the skill's last frame, then the arm goes home) or both (each atom from the likelier of the two).",
         ),
     ] = "home",
     domain: DomainOpt = Path("domain/ember.pddl"),
@@ -391,7 +391,7 @@ def run(
         )
     if ground_at not in GROUND_AT:
         hint = closest(ground_at, GROUND_AT)
-        raise BadInput(Problem(f"unknown --ground-at {ground_at!r}; it is {' or '.join(GROUND_AT)}", hint=hint))
+        raise BadInput(Problem(f"unknown --ground-at {ground_at!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
     mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))

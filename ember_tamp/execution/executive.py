@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from sim.scene import Snapshot
 
 SKILL_BUDGET = 100
-GROUND_AT = ("home", "end")  # where the executive grounds after a skill (Executive's ground_at)
+GROUND_AT = ("home", "end", "both")  # where the executive grounds after a skill (Executive's ground_at)
 
 
 @dataclass
@@ -98,20 +98,23 @@ class Executive:
         """An executive for one goal in ``scene``.
 
         ``ground_at`` is where the state is grounded after a skill: ``home`` (the paper's way: the
-        arm goes home, then the cameras are read) or ``end`` (the skill's last frame, the hand
+        arm goes home, then the cameras are read), ``end`` (the skill's last frame, the hand
         still where it acted, then the arm goes home; a perturbation after the skill is seen only
-        at the next skill's end).
+        at the next skill's end) or ``both`` (the skill's last frame and the frame at home, each
+        atom read from the one where it is likelier: a hand at the cabinet sees what is in it, the
+        cameras see the desk once the arm is away).
         """
         if grounding not in ("classifiers", "truth"):
             raise BadInput(Problem(f"unknown grounding {grounding!r}; groundings are classifiers, truth"))
         if ground_at not in GROUND_AT:
             hint = closest(ground_at, GROUND_AT)
-            raise BadInput(Problem(f"unknown ground_at {ground_at!r}; it is {' or '.join(GROUND_AT)}", hint=hint))
+            raise BadInput(Problem(f"unknown ground_at {ground_at!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
         if grounding == "classifiers" and grounder is None:
             raise BadInput(Problem("grounding by classifiers needs trained weights (--weights)"))
         self.scene, self.service, self.skills, self.executor = scene, service, skills, executor
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
         self.ground_at = ground_at
+        self._end_frame: np.ndarray | None = None  # the skill's last frame, for ground_at="both"
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -131,7 +134,11 @@ class Executive:
             return truth.ground_truth(self.scene), []
         from ember_tamp.grounding.belief import revise
 
-        readings = self.grounder.ground(self.scene.render())
+        frames = [self.scene.render()]
+        if self._end_frame is not None:  # ground_at="both": each atom from the frame likelier to show it
+            frames.append(self._end_frame)
+            self._end_frame = None
+        readings = [max(each, key=lambda r: r.p) for each in zip(*self.grounder.read(np.stack(frames)), strict=True)]
         self.readings = {r.atom: r.p for r in readings}
         return revise(predicted, {r.atom: r.holds for r in readings})
 
@@ -319,9 +326,11 @@ class Executive:
             predicted = plan.states[i + 1]
             if self.ground_at == "end":
                 believed, notes = self.ground(predicted)
+            elif self.ground_at == "both" and self.grounding == "classifiers":
+                self._end_frame = self.scene.render()
             self.arm_reset()
             self._maybe_perturb(step)
-            if self.ground_at == "home":
+            if self.ground_at != "end":
                 believed, notes = self.ground(predicted)
             for note in notes:
                 self.say(f"belief: {note}")
