@@ -405,7 +405,7 @@ def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pyt
     assert ends[row] == alone, "the same seed ends in the same state, bit for bit, whatever ran before"
 
 
-@pytest.mark.parametrize("ground_at", ["home", "end"])
+@pytest.mark.parametrize("ground_at", ["home", "end", "both"])
 def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str, tmp_path: Path) -> None:
     """home: after the arm's return (the paper's order); end: on the skill's last frame, before it."""
     goal = tmp_path / "open-cabinet.pddl"
@@ -435,6 +435,27 @@ def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str
     home = max(t for t, s in steps if s == "arm-reset")
     assert skill_end < home
     # the start, after the one skill, and the final reading (at home, whatever ground_at says)
-    assert grounded == [0, skill_end if ground_at == "end" else home, home]
+    assert grounded == [0, skill_end if ground_at == "end" else home, home]  # both: truth reads home alone
     r = runner.invoke(app, ["run", "--goal", str(goal), "--ground-at", "ned"])
     assert r.exit_code == 2 and "did you mean 'end'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_grounding_at_both_reads_each_atom_from_the_likelier_frame() -> None:
+    """ground_at="both": the skill's last frame and the frame at home, each atom's larger p."""
+    from ember_tamp.grounding.grounder import Reading
+
+    class TwoFrames:  # frame 0 is the one at home, frame 1 the skill's last
+        def read(self, obs: np.ndarray) -> list[list[Reading]]:
+            home = [Reading("(opened cabinet)", 0.9, True), Reading("(at ? desk)", 0.1, False)]
+            end = [Reading("(opened cabinet)", 0.2, False), Reading("(at ? desk)", 0.8, True)]
+            return [home, end][: len(obs)]
+
+    service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
+    with DeskScene() as scene:
+        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at="both")  # type: ignore[arg-type]
+        executive.ground(frozenset())
+        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # home alone
+        executive._end_frame = scene.render()
+        executive.ground(frozenset())
+        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.8}
+        assert executive._end_frame is None  # used once
