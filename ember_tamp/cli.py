@@ -223,13 +223,16 @@ StagesOpt = Annotated[
 ]
 
 
-def _grounder(weights: Path, domain_sha256: str, heads: Path, stages: bool, **kwargs: Any) -> Any:
+def _grounder(
+    weights: Path, domain_sha256: str, heads: Path, stages: bool, registry: Path | None = None, **kwargs: Any
+) -> Any:
     """The grounder of the weights' classifiers and, unless ``stages``, the grounding heads."""
     from ember_tamp.grounding.grounder import Grounder
-    from ember_tamp.grounding.registry import load_registry
+    from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
 
+    bindings = load_registry(GROUNDING_YAML if registry is None else paths.resolve(registry))
     return Grounder.from_checkpoint(
-        weights, domain_sha256, load_registry(), heads=None if stages else paths.resolve(heads), **kwargs
+        weights, domain_sha256, bindings, heads=None if stages else paths.resolve(heads), **kwargs
     )
 
 
@@ -365,6 +368,9 @@ def run(
             "(the skill's last frame, then the arm goes home) or both (each atom from the likelier of the two).",
         ),
     ] = "home",
+    registry: Annotated[
+        Path | None, typer.Option("--registry", help="A grounding registry (default: domain/grounding.yaml).")
+    ] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
@@ -404,7 +410,7 @@ def run(
     ex = None if learned else cls()
     if learned or grounding == "classifiers":
         path = _weights(weights)
-        grounder = _grounder(path, service.domain.sha256, heads, stages)
+        grounder = _grounder(path, service.domain.sha256, heads, stages, registry)
         cameras = grounder.cameras
         if learned:  # the same weights hold the skills: load them once
             ex = cls(path, service.domain.sha256, method=executor, seed=seed, model=grounder.model, mpc=mpc_update)

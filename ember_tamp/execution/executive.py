@@ -115,6 +115,7 @@ class Executive:
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
         self.ground_at = ground_at
         self._end_frame: np.ndarray | None = None  # the skill's last frame, for ground_at="both"
+        self._acted: frozenset[str] = frozenset()  # the atoms the skill just run was to change
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -135,12 +136,20 @@ class Executive:
         from ember_tamp.grounding.belief import revise
 
         frames = [self.scene.render()]
+        at_end = self.ground_at == "end" or self._end_frame is not None
         if self._end_frame is not None:  # ground_at="both": each atom from the frame likelier to show it
             frames.append(self._end_frame)
             self._end_frame = None
         readings = [max(each, key=lambda r: r.p) for each in zip(*self.grounder.read(np.stack(frames)), strict=True)]
         self.readings = {r.atom: r.p for r in readings}
-        return revise(predicted, {r.atom: r.holds for r in readings})
+        verdicts = {r.atom: r.holds for r in readings}
+        acted, self._acted = self._acted, frozenset()
+        for b in getattr(self.grounder, "bindings", ()):
+            # An atom the cameras cannot read from home: "it does not hold" counts only on the last
+            # frame of the skill that changed it; anywhere else the belief keeps what it had.
+            if not b.home and verdicts.get(b.atom) is False and not (at_end and any(map(b.matches, acted))):
+                verdicts[b.atom] = None
+        return revise(predicted, verdicts)
 
     def _effects_seen(self, step: Step) -> bool:
         """Whether the grounding sees the step's effects (its post-condition) now."""
@@ -324,6 +333,7 @@ class Executive:
             result.skills_executed += 1
             self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
             predicted = plan.states[i + 1]
+            self._acted = predicted ^ plan.states[i]
             if self.ground_at == "end":
                 believed, notes = self.ground(predicted)
             elif self.ground_at == "both" and self.grounding == "classifiers":

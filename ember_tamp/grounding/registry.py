@@ -37,6 +37,10 @@ class Binding:
     entry_point: str | None = None
     source: str = "domain/grounding.yaml"
     head: bool = False  # read by the grounding heads (``heads.py``) unless the caller asks for the stages
+    # Whether the cameras can read the atom with the arm at home. When not (an item in the cabinet
+    # covers 0-5 pixels of one camera from there), a reading that it does not hold counts only on
+    # the last frame of a skill that changed it (``ground_at`` end or both); elsewhere it is unknown.
+    home: bool = True
 
     @property
     def predicate(self) -> str:
@@ -59,20 +63,21 @@ def _parse(raw: Any, source: str) -> list[Binding]:
     for i, entry in enumerate(raw):
         if not isinstance(entry, dict) or "atom" not in entry or not ({"stages", "entry_point"} & set(entry)):
             raise BadInput(Problem(f"binding {i + 1}: expected 'atom' and 'stages' (or 'entry_point')", Path(source)))
-        unknown = set(entry) - {"atom", "stages", "entry_point", "head"}
+        unknown = set(entry) - {"atom", "stages", "entry_point", "head", "home"}
         if unknown:
             raise BadInput(Problem(f"binding {i + 1}: unknown keys {sorted(unknown)}", Path(source)))
         atom = " ".join(str(entry["atom"]).split())
         if not re.fullmatch(r"\([a-z][a-z0-9-]*( [a-z0-9?-]+)*\)", atom):
             raise BadInput(Problem(f"binding {i + 1}: {atom!r} is not an atom like (opened left-drawer)", Path(source)))
-        head = entry.get("head", False)
-        if not isinstance(head, bool):
-            raise BadInput(Problem(f"binding {i + 1}: 'head' must be true or false, not {head!r}", Path(source)))
+        head, home = entry.get("head", False), entry.get("home", True)
+        for key, value in (("head", head), ("home", home)):
+            if not isinstance(value, bool):
+                raise BadInput(Problem(f"binding {i + 1}: '{key}' must be true or false, not {value!r}", Path(source)))
         if "entry_point" in entry and not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", str(entry["entry_point"])):
             raise BadInput(
                 Problem(f"binding {i + 1}: entry point {entry['entry_point']!r} is not 'module:function'", Path(source))
             )
-        out.append(Binding(atom, tuple(entry.get("stages", ())), entry.get("entry_point"), source, head))
+        out.append(Binding(atom, tuple(entry.get("stages", ())), entry.get("entry_point"), source, head, home))
     return out
 
 
