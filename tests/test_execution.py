@@ -11,7 +11,7 @@ from catalog import DOMAIN, ROOT, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
-from ember_tamp.execution.executive import Executive, RunResult, replay
+from ember_tamp.execution.executive import GROUND_AT, Executive, RunResult, replay
 from ember_tamp.execution.executors import Executor, LearnedExecutor, OracleExecutor
 from ember_tamp.execution.registry import EXECUTORS, executor_class
 from ember_tamp.learning import checkpoint
@@ -459,3 +459,32 @@ def test_grounding_at_both_reads_each_atom_from_the_likelier_frame() -> None:
         executive.ground(frozenset())
         assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.8}
         assert executive._end_frame is None  # used once
+
+
+def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed_it_saw_it_go() -> None:
+    """``home: false``: "does not hold" counts only on the last frame of the skill that was to change it."""
+    from ember_tamp.grounding.grounder import Reading
+    from ember_tamp.grounding.registry import Binding
+
+    class CabinetLooksEmpty:
+        bindings = (Binding("(at ? cabinet)", home=False), Binding("(at ? desk)"))
+
+        def read(self, obs: np.ndarray) -> list[list[Reading]]:
+            frame = [Reading("(at ? cabinet)", 0.1, False), Reading("(at ? desk)", 0.9, True)]
+            return [frame for _ in obs]
+
+    belief = frozenset({"(at object1 cabinet)", "(at object2 desk)", "(opened cabinet)"})
+    service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
+    with DeskScene() as scene:
+        for ground_at in GROUND_AT:
+            executive = Executive(
+                scene, service, SKILLS, OracleExecutor(), grounder=CabinetLooksEmpty(), ground_at=ground_at
+            )  # type: ignore[arg-type]
+            assert executive.ground(belief)[0] == belief, "after no skill, or one that did not touch it"
+            executive._acted = frozenset({"(at object1 cabinet)", "(in object1 robot)", "(grasped robot)"})
+            executive._end_frame = scene.render() if ground_at == "both" else None
+            moved = executive.ground(belief)[0]
+            if ground_at == "home":  # the skill's end was not looked at
+                assert moved == belief
+            else:  # the place's own last frame shows the cabinet empty: the item is elsewhere
+                assert "(at object1 cabinet)" not in moved and "(at object1 desk)" in moved

@@ -165,6 +165,12 @@ def test_registry_refuses_a_bad_head_flag_and_entry_point() -> None:
         _parse([{"atom": "(at ? desk)", "stages": ["place-on-desk/placed"], "head": "yes"}], "t")
     with pytest.raises(BadInput, match="is not 'module:function'"):
         _parse([{"atom": "(at ? desk)", "entry_point": "no colon here"}], "t")
+    with pytest.raises(BadInput, match="'home' must be true or false"):
+        _parse([{"atom": "(at ? cabinet)", "stages": ["place-in-cabinet/placed"], "home": "no"}], "t")
+    (seen, unseen) = _parse(
+        [{"atom": "(at ? desk)", "stages": ["p/q"]}, {"atom": "(at ? cabinet)", "stages": ["p/q"], "home": False}], "t"
+    )
+    assert seen.home and not unseen.home
 
 
 def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: Path) -> None:
