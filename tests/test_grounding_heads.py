@@ -188,8 +188,13 @@ def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: 
     # Calibrated on the audit's kind of states of the validation objects: 17 rows x 3 + 3 tasks.
     assert summary["calibration_states"] == 54 and set(summary["calibration_f1"]) == set(summary["val_f1"])
     assert hd.load(out, CAMERAS, list(summary["val_f1"])).atoms == list(summary["val_f1"])
-    # Again with more steps: no frame is recorded again, fitting continues from step 4.
+    # Again with more steps: no frame is recorded again, fitting continues from step 4; a run
+    # recorded before the chains' fields existed (their defaults) is the same run.
     chunks = {p: p.stat().st_mtime_ns for p in run.glob("frames/*/*.npz")}
+    stored = json.loads((run / "heads-config.json").read_text())
+    for key in ("chains", "val_chains", "chain_every"):
+        del stored[key]
+    (run / "heads-config.json").write_text(json.dumps(stored))
     r = runner.invoke(app, [*args, "--steps", "6", "--json"])
     assert r.exit_code == 0, r.stderr
     assert "frames" not in r.stderr and "step 6/6" in r.stderr and "step 2/" not in r.stderr

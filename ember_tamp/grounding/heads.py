@@ -7,8 +7,10 @@ audit in docs/results.md). A binding with ``head: true`` is read instead by one 
 fitted to labelled frames: four cameras through one shared convolutional trunk, their features
 side by side, one logit per atom, a cross-entropy only where the atom is judged (``visible``).
 
-The frames come from scripted runs of every skill row and task start, on the **train** objects
-(``sim.oracle``; the robot's skills never see them), labelled by the simulator's truth, which
+The frames come from scripted runs of every skill row and task start and, with
+``HeadsConfig.chains``, from tasks run through by the executive with the oracle's skills (the
+states a task is grounded in), on the **train** objects (``sim.oracle``; the robot's skills
+never see them), labelled by the simulator's truth, which
 stands in for the few thousand frames a person would label on a robot. The validation objects
 fit each atom's Platt scaling, stored with the weights; the test objects are left to the audit.
 Collection writes one chunk per row and task, fitting checkpoints every ``checkpoint_every``
