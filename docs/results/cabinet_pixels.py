@@ -14,28 +14,19 @@ the scene, not of a model), at the skill's end (hand beside the item) and at hom
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import numpy as np
-import pybullet as p
 
 from sim import oracle, samplers, truth
 from sim.scene import DeskScene
 
-CAMERAS = ("wrist", "left-shoulder", "right-shoulder", "left-waist", "right-waist")
+sys.path.insert(0, str(Path(__file__).parent))
+from object_pixels import CAMERAS, bodies_seen
 
 
 def pixels(scene: DeskScene, body: int) -> dict[str, int]:
-    cfg = scene.cfg.cameras
-    out = {}
-    for name in CAMERAS:
-        view = scene._wrist_view() if name == "wrist" else scene._views[name]
-        img = p.getCameraImage(
-            cfg.width, cfg.height, view, scene._proj, renderer=p.ER_TINY_RENDERER, shadow=0,
-            physicsClientId=scene.client,
-        )  # fmt: skip
-        seg = np.asarray(img[4]).reshape(cfg.height, cfg.width)
-        out[name] = int(((seg >= 0) & ((seg & ((1 << 24) - 1)) == body)).sum())
-    return out
+    return {name: int((bodies_seen(scene, name) == body).sum()) for name in CAMERAS}
 
 
 def main(starts: int, split: str) -> None:
@@ -57,7 +48,7 @@ def main(starts: int, split: str) -> None:
             for c, n in pixels(scene, scene.items[item].body).items():
                 at["home"][c].append(n)
     print(f"{placed} of {starts} {split} starts placed in the cabinet; median (min-max) pixels of the item")
-    print("| arm | " + " | ".join(f"`{c}`" for c in CAMERAS) + " |")
+    print("| where | " + " | ".join(f"`{c}`" for c in CAMERAS) + " |")
     print("|---" * (1 + len(CAMERAS)) + "|")
     for where, per in at.items():
         cells = [f"{np.median(v):.0f} ({min(v)}-{max(v)})" if v else "—" for v in per.values()]

@@ -29,20 +29,22 @@ ROWS = [
 CAMERAS = ("wrist", "left-shoulder", "right-shoulder", "left-waist", "right-waist")
 
 
+def bodies_seen(scene: DeskScene, name: str) -> np.ndarray:
+    """The body each pixel of camera ``name`` shows (-1 for none), by the segmentation mask."""
+    cfg = scene.cfg.cameras
+    view = scene._wrist_view() if name == "wrist" else scene._views[name]
+    img = p.getCameraImage(
+        cfg.width, cfg.height, view, scene._proj, renderer=p.ER_TINY_RENDERER, shadow=0,
+        physicsClientId=scene.client,
+    )  # fmt: skip
+    seg = np.asarray(img[4]).reshape(cfg.height, cfg.width)
+    return np.where(seg >= 0, seg & ((1 << 24) - 1), -1)
+
+
 def item_pixels(scene: DeskScene) -> dict[str, int]:
     """Pixels per camera showing any item, by the segmentation mask."""
-    cfg, bodies = scene.cfg.cameras, {i.body for i in scene.items.values()}
-    counts = {}
-    for name in CAMERAS:
-        view = scene._wrist_view() if name == "wrist" else scene._views[name]
-        img = p.getCameraImage(
-            cfg.width, cfg.height, view, scene._proj, renderer=p.ER_TINY_RENDERER, shadow=0,
-            physicsClientId=scene.client,
-        )  # fmt: skip
-        seg = np.asarray(img[4]).reshape(cfg.height, cfg.width)
-        body = np.where(seg >= 0, seg & ((1 << 24) - 1), -1)
-        counts[name] = int(np.isin(body, list(bodies)).sum())
-    return counts
+    bodies = [i.body for i in scene.items.values()]
+    return {name: int(np.isin(bodies_seen(scene, name), bodies).sum()) for name in CAMERAS}
 
 
 def main(starts: int) -> None:

@@ -166,6 +166,24 @@ def chunk_path(folder: Path, split: str, name: str) -> Path:
     return folder / "frames" / split / f"{name.replace('/', '__')}.npz"
 
 
+class _Frames:
+    """Rendered observations of a scene and their true atoms, as a chunk stores them."""
+
+    def __init__(self, scene: Any) -> None:
+        self.scene = scene
+        self.obs: list[np.ndarray] = []
+        self.labels: list[str] = []
+
+    def record(self) -> None:
+        from sim import truth
+
+        self.obs.append(self.scene.render())
+        self.labels.append("|".join(sorted(truth.ground_truth(self.scene))))
+
+    def chunk(self) -> tuple[np.ndarray, list[str]]:
+        return np.stack(self.obs), self.labels
+
+
 def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
     """Labelled frames of one row (scripted runs, then random steps) or task (its starts, random steps).
 
@@ -174,7 +192,7 @@ def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...])
     and items are knocked, dropped and regrasped as in a learning robot's own trajectories.
     """
     from ember_tamp.learning.models import ActionSpace
-    from sim import oracle, samplers, truth
+    from sim import oracle, samplers
     from sim.scene import DeskScene
 
     if job.kind == "chain":
@@ -183,14 +201,9 @@ def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...])
     seed = cfg.seed + (0 if split == "train" else 1)
     space = ActionSpace()
     g = torch.Generator().manual_seed(seed * 1000 + index + (100 if kind == "task" else 0))
-    obs: list[np.ndarray] = []
-    labels: list[str] = []
     with DeskScene(cameras=cameras) as scene:
-
-        def record() -> None:
-            obs.append(scene.render())
-            labels.append("|".join(sorted(truth.ground_truth(scene))))
-
+        frames = _Frames(scene)
+        record = frames.record
         for i in range(episodes):
             if kind == "row":
                 rng = np.random.default_rng([seed, 1000 + index, i])
@@ -217,7 +230,7 @@ def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...])
                 scene.step(space.sample(1, g)[0].numpy())
                 if s % 2:
                     record()
-    return np.stack(obs), labels
+    return frames.chunk()
 
 
 def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
@@ -236,7 +249,7 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
-    from sim import samplers, truth
+    from sim import samplers
     from sim.scene import DeskScene
 
     task = samplers.TASKS[job.index]
@@ -245,13 +258,9 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     g = torch.Generator().manual_seed(seed * 100000 + job.index * 1000 + job.episodes.start + 200)
     service = PlanningService(paths.DOMAIN, paths.GOALS / f"{task}.pddl")
     skills = load_skills()
-    obs: list[np.ndarray] = []
-    labels: list[str] = []
     with DeskScene(cameras=cameras) as scene:
-
-        def record() -> None:
-            obs.append(scene.render())
-            labels.append("|".join(sorted(truth.ground_truth(scene))))
+        frames = _Frames(scene)
+        record = frames.record
 
         class Recording(Executive):
             def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
@@ -267,7 +276,7 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
             noise = cfg.noise if i >= round(total * (1.0 - cfg.noisy)) else 0.0
             Recording(scene, service, skills, PerturbedOracle(noise, g, ActionSpace()), grounding="truth").run()
-    return np.stack(obs), labels
+    return frames.chunk()
 
 
 def _save_npz(path: Path, obs: np.ndarray, labels: np.ndarray) -> None:
