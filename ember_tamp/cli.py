@@ -379,7 +379,7 @@ def run(
     import numpy as np
 
     from ember_tamp.errors import closest
-    from ember_tamp.execution.executive import GROUND_AT, Executive
+    from ember_tamp.execution.executive import Executive, check_ground_at
     from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
@@ -395,9 +395,7 @@ def run(
                 hint=closest(perturb, ("drop", "close", "move")),
             )
         )
-    if ground_at not in GROUND_AT:
-        hint = closest(ground_at, GROUND_AT)
-        raise BadInput(Problem(f"unknown --ground-at {ground_at!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
+    check_ground_at(ground_at)  # before the trace file is opened
     mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))

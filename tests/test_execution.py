@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -414,9 +415,9 @@ def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str
     grounded: list[int] = []
 
     class Watched(Executive):
-        def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
+        def ground(self, predicted: frozenset[str], *args: Any) -> tuple[frozenset[str], list[str]]:
             grounded.append(self.t)
-            return super().ground(predicted)
+            return super().ground(predicted, *args)
 
     service = PlanningService(DOMAIN, goal)
     with DeskScene() as scene:
@@ -455,10 +456,10 @@ def test_grounding_at_both_reads_each_atom_from_the_likelier_frame() -> None:
         executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at="both")  # type: ignore[arg-type]
         executive.ground(frozenset())
         assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # home alone
-        executive._end_frame = scene.render()
-        executive.ground(frozenset())
+        executive.ground(frozenset(), frozenset(), scene.render())
         assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.8}
-        assert executive._end_frame is None  # used once
+        executive.ground(frozenset())
+        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # the end frame is not kept
 
 
 def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed_it_saw_it_go() -> None:
@@ -481,9 +482,8 @@ def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed
                 scene, service, SKILLS, OracleExecutor(), grounder=CabinetLooksEmpty(), ground_at=ground_at
             )  # type: ignore[arg-type]
             assert executive.ground(belief)[0] == belief, "after no skill, or one that did not touch it"
-            executive._acted = frozenset({"(at object1 cabinet)", "(in object1 robot)", "(grasped robot)"})
-            executive._end_frame = scene.render() if ground_at == "both" else None
-            moved = executive.ground(belief)[0]
+            acted = frozenset({"(at object1 cabinet)", "(in object1 robot)", "(grasped robot)"})
+            moved = executive.ground(belief, acted, scene.render() if ground_at == "both" else None)[0]
             if ground_at == "home":  # the skill's end was not looked at
                 assert moved == belief
             else:  # the place's own last frame shows the cabinet empty: the item is elsewhere

@@ -36,6 +36,13 @@ SKILL_BUDGET = 100
 GROUND_AT = ("home", "end", "both")  # where the executive grounds after a skill (Executive's ground_at)
 
 
+def check_ground_at(value: str) -> None:
+    """BadInput (exit 2, the closest choice named) unless ``value`` is one of ``GROUND_AT``."""
+    if value not in GROUND_AT:
+        hint = closest(value, GROUND_AT)
+        raise BadInput(Problem(f"unknown --ground-at {value!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
+
+
 @dataclass
 class SkillResult:
     """What one skill attempt did: ordinary failure is a result, not an exception."""
@@ -106,16 +113,12 @@ class Executive:
         """
         if grounding not in ("classifiers", "truth"):
             raise BadInput(Problem(f"unknown grounding {grounding!r}; groundings are classifiers, truth"))
-        if ground_at not in GROUND_AT:
-            hint = closest(ground_at, GROUND_AT)
-            raise BadInput(Problem(f"unknown ground_at {ground_at!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
+        check_ground_at(ground_at)
         if grounding == "classifiers" and grounder is None:
             raise BadInput(Problem("grounding by classifiers needs trained weights (--weights)"))
         self.scene, self.service, self.skills, self.executor = scene, service, skills, executor
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
         self.ground_at = ground_at
-        self._end_frame: np.ndarray | None = None  # the skill's last frame, for ground_at="both"
-        self._acted: frozenset[str] = frozenset()  # the atoms the skill just run was to change
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -127,23 +130,25 @@ class Executive:
 
     # -- grounding ------------------------------------------------------------------------------
 
-    def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
-        """The believed state after a skill, and the sentences explaining any revision."""
+    def ground(
+        self, predicted: frozenset[str], acted: frozenset[str] = frozenset(), end_frame: np.ndarray | None = None
+    ) -> tuple[frozenset[str], list[str]]:
+        """The believed state after a skill, and the sentences explaining any revision.
+
+        ``acted``: the atoms the skill just run was to change; ``end_frame``: its last frame
+        (``ground_at="both"``), read beside the frame now, each atom from the likelier of the two.
+        """
         from sim import truth
 
         if self.grounding == "truth":
             return truth.ground_truth(self.scene), []
         from ember_tamp.grounding.belief import revise
 
-        frames = [self.scene.render()]
-        at_end = self.ground_at == "end" or self._end_frame is not None
-        if self._end_frame is not None:  # ground_at="both": each atom from the frame likelier to show it
-            frames.append(self._end_frame)
-            self._end_frame = None
+        frames = [self.scene.render()] + ([] if end_frame is None else [end_frame])
         readings = [max(each, key=lambda r: r.p) for each in zip(*self.grounder.read(np.stack(frames)), strict=True)]
         self.readings = {r.atom: r.p for r in readings}
         verdicts = {r.atom: r.holds for r in readings}
-        acted, self._acted = self._acted, frozenset()
+        at_end = self.ground_at == "end" or end_frame is not None
         for b in getattr(self.grounder, "bindings", ()):
             # An atom the cameras cannot read from home: "it does not hold" counts only on the last
             # frame of the skill that changed it; anywhere else the belief keeps what it had.
@@ -333,15 +338,16 @@ class Executive:
             result.skills_executed += 1
             self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
             predicted = plan.states[i + 1]
-            self._acted = predicted ^ plan.states[i]
+            acted = predicted ^ plan.states[i]
+            end_frame = None
             if self.ground_at == "end":
-                believed, notes = self.ground(predicted)
+                believed, notes = self.ground(predicted, acted)
             elif self.ground_at == "both" and self.grounding == "classifiers":
-                self._end_frame = self.scene.render()
+                end_frame = self.scene.render()
             self.arm_reset()
             self._maybe_perturb(step)
             if self.ground_at != "end":
-                believed, notes = self.ground(predicted)
+                believed, notes = self.ground(predicted, acted, end_frame)
             for note in notes:
                 self.say(f"belief: {note}")
             if believed == predicted and r.success:

@@ -195,8 +195,6 @@ def record_job(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...])
     from sim import oracle, samplers
     from sim.scene import DeskScene
 
-    if job.kind == "chain":
-        return record_chains(job, split, cfg, cameras)
     kind, index, name, episodes = job.kind, job.index, job.name, len(job.episodes)
     seed = cfg.seed + (0 if split == "train" else 1)
     space = ActionSpace()
@@ -256,26 +254,26 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     seed = cfg.seed + (0 if split == "train" else 1)
     total = cfg.chains if split == "train" else cfg.val_chains
     g = torch.Generator().manual_seed(seed * 100000 + job.index * 1000 + job.episodes.start + 200)
+    space = ActionSpace()
     service = PlanningService(paths.DOMAIN, paths.GOALS / f"{task}.pddl")
     skills = load_skills()
     with DeskScene(cameras=cameras) as scene:
         frames = _Frames(scene)
-        record = frames.record
 
         class Recording(Executive):
-            def ground(self, predicted: frozenset[str]) -> tuple[frozenset[str], list[str]]:
-                record()
-                return super().ground(predicted)
+            def ground(self, predicted: frozenset[str], *args: Any) -> tuple[frozenset[str], list[str]]:
+                frames.record()
+                return super().ground(predicted, *args)
 
             def _act(self, action: np.ndarray, skill: str, stage: str | None) -> None:
                 super()._act(action, skill, stage)
                 if self.t % cfg.chain_every == 0:
-                    record()
+                    frames.record()
 
         for i in job.episodes:
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
             noise = cfg.noise if i >= round(total * (1.0 - cfg.noisy)) else 0.0
-            Recording(scene, service, skills, PerturbedOracle(noise, g, ActionSpace()), grounding="truth").run()
+            Recording(scene, service, skills, PerturbedOracle(noise, g, space), grounding="truth").run()
     return frames.chunk()
 
 
@@ -318,7 +316,7 @@ def collect(
 def _record_chunk(
     job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ...], path: Path
 ) -> tuple[str, int, bool]:
-    obs, labels = record_job(job, split, cfg, cameras)
+    obs, labels = (record_chains if job.kind == "chain" else record_job)(job, split, cfg, cameras)
     _save_npz(path, obs, np.array(labels))
     return job.name, len(labels), True
 
