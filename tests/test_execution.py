@@ -406,7 +406,7 @@ def test_a_trials_outcome_does_not_depend_on_what_ran_before_it(monkeypatch: pyt
     assert ends[row] == alone, "the same seed ends in the same state, bit for bit, whatever ran before"
 
 
-@pytest.mark.parametrize("ground_at", ["home", "end", "both"])
+@pytest.mark.parametrize("ground_at", GROUND_AT)
 def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str, tmp_path: Path) -> None:
     """home: after the arm's return (the paper's order); end: on the skill's last frame, before it."""
     goal = tmp_path / "open-cabinet.pddl"
@@ -436,7 +436,7 @@ def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str
     home = max(t for t, s in steps if s == "arm-reset")
     assert skill_end < home
     # the start, after the one skill, and the final reading (at home, whatever ground_at says)
-    assert grounded == [0, skill_end if ground_at == "end" else home, home]  # both: truth reads home alone
+    assert grounded == [0, skill_end if ground_at == "end" else home, home]  # both, split: truth reads home alone
     r = runner.invoke(app, ["run", "--goal", str(goal), "--ground-at", "ned"])
     assert r.exit_code == 2 and "did you mean 'end'" in r.stderr and "Traceback" not in r.stderr
 
@@ -462,6 +462,29 @@ def test_grounding_at_both_reads_each_atom_from_the_likelier_frame() -> None:
         assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # the end frame is not kept
 
 
+def test_grounding_split_reads_each_atom_from_the_frame_its_binding_names() -> None:
+    """ground_at="split": a ``home: false`` atom from the skill's last frame, the rest at home, whatever p."""
+    from ember_tamp.grounding.grounder import Reading
+    from ember_tamp.grounding.registry import Binding
+
+    class TwoFrames:  # frame 0 is the one at home, frame 1 the skill's last
+        bindings = (Binding("(at ? cabinet)", home=False), Binding("(at ? desk)"))
+
+        def read(self, obs: np.ndarray) -> list[list[Reading]]:
+            home = [Reading("(at ? cabinet)", 0.3, False), Reading("(at ? desk)", 0.1, False)]
+            end = [Reading("(at ? cabinet)", 0.2, False), Reading("(at ? desk)", 0.8, True)]
+            return [home, end][: len(obs)]
+
+    service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
+    with DeskScene() as scene:
+        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at="split")  # type: ignore[arg-type]
+        executive.ground(frozenset(), frozenset(), scene.render())
+        # not the larger p of either atom: the cabinet from the end, the desk from home
+        assert executive.readings == {"(at ? cabinet)": 0.2, "(at ? desk)": 0.1}
+        executive.ground(frozenset())
+        assert executive.readings == {"(at ? cabinet)": 0.3, "(at ? desk)": 0.1}  # no end frame: home alone
+
+
 def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed_it_saw_it_go() -> None:
     """``home: false``: "does not hold" counts only on the last frame of the skill that was to change it."""
     from ember_tamp.grounding.grounder import Reading
@@ -483,7 +506,7 @@ def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed
             )  # type: ignore[arg-type]
             assert executive.ground(belief)[0] == belief, "after no skill, or one that did not touch it"
             acted = frozenset({"(at object1 cabinet)", "(in object1 robot)", "(grasped robot)"})
-            moved = executive.ground(belief, acted, scene.render() if ground_at == "both" else None)[0]
+            moved = executive.ground(belief, acted, scene.render() if ground_at in ("both", "split") else None)[0]
             if ground_at == "home":  # the skill's end was not looked at
                 assert moved == belief
             else:  # the place's own last frame shows the cabinet empty: the item is elsewhere

@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from sim.scene import Snapshot
 
 SKILL_BUDGET = 100
-GROUND_AT = ("home", "end", "both")  # where the executive grounds after a skill (Executive's ground_at)
+GROUND_AT = ("home", "end", "both", "split")  # where the executive grounds after a skill (Executive's ground_at)
 
 
 def check_ground_at(value: str) -> None:
@@ -107,9 +107,11 @@ class Executive:
         ``ground_at`` is where the state is grounded after a skill: ``home`` (the paper's way: the
         arm goes home, then the cameras are read), ``end`` (the skill's last frame, the hand
         still where it acted, then the arm goes home; a perturbation after the skill is seen only
-        at the next skill's end) or ``both`` (the skill's last frame and the frame at home, each
+        at the next skill's end), ``both`` (the skill's last frame and the frame at home, each
         atom read from the one where it is likelier: a hand at the cabinet sees what is in it, the
-        cameras see the desk once the arm is away).
+        cameras see the desk once the arm is away) or ``split`` (each atom from the frame that
+        sees it: a binding with ``home: false`` from the skill's last frame, the rest at home, so a
+        change during the arm's return is not hidden by a reading from before it).
         """
         if grounding not in ("classifiers", "truth"):
             raise BadInput(Problem(f"unknown grounding {grounding!r}; groundings are classifiers, truth"))
@@ -136,7 +138,8 @@ class Executive:
         """The believed state after a skill, and the sentences explaining any revision.
 
         ``acted``: the atoms the skill just run was to change; ``end_frame``: its last frame
-        (``ground_at="both"``), read beside the frame now, each atom from the likelier of the two.
+        (``ground_at`` both or split), read beside the frame now: each atom from the likelier of
+        the two (both), or from the one its binding names (split: ``home: false`` from the end).
         """
         from sim import truth
 
@@ -145,7 +148,12 @@ class Executive:
         from ember_tamp.grounding.belief import revise
 
         frames = [self.scene.render()] + ([] if end_frame is None else [end_frame])
-        readings = [max(each, key=lambda r: r.p) for each in zip(*self.grounder.read(np.stack(frames)), strict=True)]
+        per_frame = zip(*self.grounder.read(np.stack(frames)), strict=True)
+        if self.ground_at == "split" and end_frame is not None:
+            at_home = {b.atom: b.home for b in getattr(self.grounder, "bindings", ())}
+            readings = [home if at_home.get(home.atom, True) else end for home, end in per_frame]
+        else:
+            readings = [max(each, key=lambda r: r.p) for each in per_frame]
         self.readings = {r.atom: r.p for r in readings}
         verdicts = {r.atom: r.holds for r in readings}
         at_end = self.ground_at == "end" or end_frame is not None
@@ -342,7 +350,7 @@ class Executive:
             end_frame = None
             if self.ground_at == "end":
                 believed, notes = self.ground(predicted, acted)
-            elif self.ground_at == "both" and self.grounding == "classifiers":
+            elif self.ground_at in ("both", "split") and self.grounding == "classifiers":
                 end_frame = self.scene.render()
             self.arm_reset()
             self._maybe_perturb(step)
