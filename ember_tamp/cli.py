@@ -221,6 +221,18 @@ StagesOpt = Annotated[
     bool,
     typer.Option("--stages", help="Read every atom by the skills' stage classifiers (the paper's binding), no heads."),
 ]
+GroundAtOpt = Annotated[
+    str,
+    typer.Option(
+        "--ground-at",
+        help="Where the state is grounded after a skill: home (the paper's: the arm home first), end "
+        "(the skill's last frame, then the arm goes home), both (each atom from the likelier of the two) or "
+        "split (an atom whose binding says `home: false` from the skill's last frame, the rest at home).",
+    ),
+]
+RegistryOpt = Annotated[
+    Path | None, typer.Option("--registry", help="A grounding registry (default: domain/grounding.yaml).")
+]
 
 
 def _grounder(
@@ -236,12 +248,23 @@ def _grounder(
     )
 
 
-def _grounding_context(heads: Path, stages: bool) -> dict[str, Any]:
-    """What a trial log records of the grounding, so that trials read another way are not mixed in."""
+def _grounding_context(
+    heads: Path, stages: bool, ground_at: str = "home", registry: Path | None = None
+) -> dict[str, Any]:
+    """What a trial log records of the grounding, so that trials read another way are not mixed in.
+
+    ``ground_at`` and ``registry`` only where they are not the defaults, so that a log written
+    before they existed still resumes.
+    """
     from ember_tamp.triallog import file_sha256
 
     path = paths.resolve(heads)
-    return {"grounding": "stages" if stages else (file_sha256(path) if path.exists() else str(path))}
+    context: dict[str, Any] = {"grounding": "stages" if stages else (file_sha256(path) if path.exists() else str(path))}
+    if ground_at != "home":
+        context["ground_at"] = ground_at
+    if registry is not None:
+        context["registry"] = file_sha256(paths.resolve(registry))
+    return context
 
 
 def _weights(path: Path) -> Path:
@@ -360,17 +383,8 @@ def run(
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
     mpc: MpcOpt = None,
     stop: StopOpt = None,
-    ground_at: Annotated[
-        str,
-        typer.Option(
-            "--ground-at",
-            help="Where the state is grounded after a skill: home (the paper's: the arm home first), end "
-            "(the skill's last frame, then the arm goes home) or both (each atom from the likelier of the two).",
-        ),
-    ] = "home",
-    registry: Annotated[
-        Path | None, typer.Option("--registry", help="A grounding registry (default: domain/grounding.yaml).")
-    ] = None,
+    ground_at: GroundAtOpt = "home",
+    registry: RegistryOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
     as_json: JsonOpt = False,
@@ -881,6 +895,8 @@ def eval_tasks(
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     heads: HeadsOpt = DEFAULT_HEADS,
     stages: StagesOpt = False,
+    ground_at: GroundAtOpt = "home",
+    registry: RegistryOpt = None,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     mpc: MpcOpt = None,
@@ -892,10 +908,12 @@ def eval_tasks(
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
     from rich.progress import Progress
 
+    from ember_tamp.execution.executive import check_ground_at
     from ember_tamp.execution.tasks import evaluate_tasks
     from ember_tamp.skillspec import load_skills
 
     _check_split(objects)
+    check_ground_at(ground_at)
     chosen_methods = _methods(methods, extra=("ember-no-replan",))
     mpc_update = _mpc(mpc, stop)
     goal_files = (
@@ -912,7 +930,7 @@ def eval_tasks(
     if any(m != "oracle" for m in chosen_methods):
         from ember_tamp.planning.domain import load_domain
 
-        grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages)
+        grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages, registry)
         model = grounder.model
         _check_methods(model, chosen_methods)
     skills = load_skills(_skills(skills_dir))
@@ -923,7 +941,8 @@ def eval_tasks(
             results[method] = {}
             context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
             if method != "oracle":
-                context |= _grounding_context(heads, stages) | ({"mpc": mpc_update} if mpc_update else {})
+                context |= _grounding_context(heads, stages, ground_at, registry)
+                context |= {"mpc": mpc_update} if mpc_update else {}
             log = _trial_log(log_file, context, None if method == "oracle" else _weights(weights))
             for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
                 results[method] |= evaluate_tasks(
@@ -939,6 +958,7 @@ def eval_tasks(
                     progress=_advance(bar, job, method),
                     log=log,
                     mpc=mpc_update,
+                    ground_at=ground_at,
                 )
                 if out_file is not None:
                     _merge_results(out_file, {method: {goal.stem: results[method][goal.stem]}})

@@ -237,7 +237,9 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
     assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr
 
 
-def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp_path: Path) -> None:
+def test_a_stopped_evaluation_resumes_from_its_trial_log(
+    tiny_weights: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """``--log``: trials recorded for the same context are read back, never rerun; others run and append."""
     from ember_tamp.skillspec import find_skill
     from ember_tamp.triallog import file_sha256, skill_settings
@@ -290,6 +292,26 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(tiny_weights: Path, tmp
     r = runner.invoke(app, [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--json"])
     assert json.loads(r.stdout)["ember-no-replan"]["shut"] == first
     assert len((tmp_path / "tasks.jsonl").read_text().splitlines()) == 1
+    # Grounded elsewhere: a trial of its own, run by an executive that grounds there, its context recorded.
+    import ember_tamp.execution.executive as executive_module
+
+    made: list[str] = []
+
+    class Spied(Executive):
+        def __init__(self, *args: Any, **kwargs: Any) -> None:
+            super().__init__(*args, **kwargs)
+            made.append(self.ground_at)
+
+    monkeypatch.setattr(executive_module, "Executive", Spied)
+    split = [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--ground-at", "split", "--json"]
+    r = runner.invoke(app, split)
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert made == ["split"]
+    records = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
+    assert len(records) == 2 and records[1]["context"]["ground_at"] == "split"
+    assert "ground_at" not in records[0]["context"], "the default is not written: older logs still resume"
+    r = runner.invoke(app, [*tasks, "--ground-at", "hom"])
+    assert r.exit_code == 2 and "did you mean 'home'" in r.stderr and "Traceback" not in r.stderr
 
 
 class Quitter(Executor):

@@ -37,6 +37,7 @@ def evaluate_tasks(
     progress: Callable[[str, int, int], None] | None = None,
     log: TrialLog | None = None,
     mpc: dict[str, Any] | None = None,
+    ground_at: str = "home",
 ) -> dict[str, dict[str, Any]]:
     """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
 
@@ -45,7 +46,7 @@ def evaluate_tasks(
     starts are seeded by its name, so it meets the same starts whichever goals run beside it.
     With a ``log`` each trial is recorded as it ends (keyed by the goal's name and the SHA-256 of
     its file), and trials it already holds are not rerun. ``mpc`` overrides the learned skills' MPC
-    settings (``eval tasks --mpc``).
+    settings (``eval tasks --mpc``); ``ground_at`` is the executive's (``eval tasks --ground-at``).
     """
     from ember_tamp.execution.executive import Executive
     from ember_tamp.planning.service import PlanningService
@@ -80,6 +81,7 @@ def evaluate_tasks(
                         grounder=grounder if learned else None,
                         replan=replan,
                         seed=seed + i,
+                        ground_at=ground_at,
                     )
                     result = executive.run()
                 trial = {
