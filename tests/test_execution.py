@@ -533,3 +533,25 @@ def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed
                 assert moved == belief
             else:  # the place's own last frame shows the cabinet empty: the item is elsewhere
                 assert "(at object1 cabinet)" not in moved and "(at object1 desk)" in moved
+
+
+@pytest.mark.parametrize("replan", [True, False])
+def test_the_final_grounding_revises_the_belief_the_run_ended_with(replan: bool, tmp_path: Path) -> None:
+    """believed_success: the last reading starts from the run's final belief, not the start's."""
+    from ember_tamp.grounding.grounder import Reading
+    from ember_tamp.grounding.registry import Binding
+
+    class SeesNothing:  # every atom unknown: the belief is what the plan predicted
+        bindings = (Binding("(opened cabinet)"),)
+
+        def read(self, obs: np.ndarray) -> list[list[Reading]]:
+            return [[Reading("(opened cabinet)", 0.5, None)] for _ in obs]
+
+    goal = tmp_path / "open-cabinet.pddl"
+    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
+    service = PlanningService(DOMAIN, goal)
+    with DeskScene() as scene:
+        samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
+        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=SeesNothing(), replan=replan)  # type: ignore[arg-type]
+        result = executive.run()
+    assert result.success and result.believed_success, "the door the plan opened is still believed open"

@@ -292,10 +292,10 @@ class Executive:
         result = RunResult(False, False, 0, 0, 0, 0.0, budget, [str(s) for s in plan.steps])
         self.say("plan: " + " ".join(str(s) for s in plan.steps) if plan.steps else "the goal already holds")
         if not self.replan:
-            self._run_open_loop(plan, result)
+            believed = self._run_open_loop(plan, result)
         else:
-            self._run_closed_loop(plan, believed, budget, result)
-        final, _ = self.ground(believed)
+            believed = self._run_closed_loop(plan, believed, budget, result)
+        final, _ = self.ground(believed)  # from the belief the run ended with, not the one it began with
         result.believed_success = self.service.satisfies_goal(final)
         result.success, left_ajar = judge_goal(self.service.problem.goal, self.scene)
         if left_ajar:
@@ -318,7 +318,8 @@ class Executive:
         """
         return sum(max(s.steps, 1) for s in result.skills)
 
-    def _run_open_loop(self, plan: Plan, result: RunResult) -> None:
+    def _run_open_loop(self, plan: Plan, result: RunResult) -> frozenset[str]:
+        """The plan run through once, no grounding between its skills; the state it predicts at its end."""
         for step in plan.steps:
             r = self.run_skill(step, SKILL_BUDGET, detect=False)
             result.skills.append(r)
@@ -327,8 +328,10 @@ class Executive:
             self.arm_reset()
             self._maybe_perturb(step)
         result.steps = self._skill_steps(result)
+        return plan.states[-1]
 
-    def _run_closed_loop(self, plan: Plan, believed: frozenset[str], budget: int, result: RunResult) -> None:
+    def _run_closed_loop(self, plan: Plan, believed: frozenset[str], budget: int, result: RunResult) -> frozenset[str]:
+        """Algorithm 2's loop until the goal is believed reached, the budget spent or no plan; the belief at its end."""
         i = 0
         while not self.service.satisfies_goal(believed):
             spent = self._charged_steps(result)
@@ -377,6 +380,7 @@ class Executive:
         result.steps = self._skill_steps(result)
         if self.service.satisfies_goal(believed):  # the one exit no other line records
             result.events.append(f"believed the goal reached after {result.steps} steps")
+        return believed
 
     def _replan(self, believed: frozenset[str], result: RunResult, why: str) -> tuple[Any, int]:
         result.replans += 1
