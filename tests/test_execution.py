@@ -12,7 +12,7 @@ from catalog import DOMAIN, ROOT, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
-from ember_tamp.execution.executive import GROUND_AT, Executive, RunResult, replay
+from ember_tamp.execution.executive import GROUND_AT, IDLE_ATTEMPTS, Executive, RunResult, replay
 from ember_tamp.execution.executors import Executor, LearnedExecutor, OracleExecutor
 from ember_tamp.execution.registry import EXECUTORS, executor_class
 from ember_tamp.learning import checkpoint
@@ -327,7 +327,8 @@ class Quitter(Executor):
 
 
 def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Path) -> None:
-    """Every attempt costs at least one step, so replanning a skill that never acts ends within the budget."""
+    """Every attempt costs at least one step, so replanning a skill that never acts ends within the budget;
+    attempts that change nothing, world or belief, end the run as stuck well before it."""
     goal = tmp_path / "open-cabinet.pddl"
     goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
     service = PlanningService(DOMAIN, goal)
@@ -348,8 +349,18 @@ def test_skills_that_end_before_acting_still_spend_the_tasks_budget(tmp_path: Pa
         scene.forget = lambda snap: (forgotten.append(snap), forget(snap))[-1]  # type: ignore[method-assign]
         result = Executive(scene, service, SKILLS, Quitter(), grounding="truth").run()  # type: ignore[arg-type]
     assert not result.success and result.steps == 0
-    assert result.skills_executed == result.budget == 100 and calls == 1 + result.budget
+    assert result.skills_executed == IDLE_ATTEMPTS and calls == IDLE_ATTEMPTS, "the first plan, two replans"
+    assert any(e.startswith("stuck: (open-cabinet robot) ended without acting 3 times") for e in result.events)
     assert len(forgotten) == result.skills_executed, "every skill's saved physics state is freed"
+    # With the rule out of the way, the charge per attempt alone ends the run at its budget.
+    import ember_tamp.execution.executive as executive_module
+
+    calls = 0
+    with DeskScene() as scene, pytest.MonkeyPatch.context() as patch:
+        patch.setattr(executive_module, "IDLE_ATTEMPTS", 10**6)
+        samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
+        result = Executive(scene, service, SKILLS, Quitter(), grounding="truth").run()  # type: ignore[arg-type]
+    assert result.skills_executed == result.budget == 100 and calls == 1 + result.budget
 
 
 class Listener(Quitter):

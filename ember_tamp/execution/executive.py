@@ -33,6 +33,7 @@ if TYPE_CHECKING:
     from sim.scene import Snapshot
 
 SKILL_BUDGET = 100
+IDLE_ATTEMPTS = 3  # attempts that change nothing, in a row, before a run stops as stuck
 GROUND_AT = ("home", "end", "both", "split")  # where the executive grounds after a skill (Executive's ground_at)
 
 
@@ -332,7 +333,7 @@ class Executive:
 
     def _run_closed_loop(self, plan: Plan, believed: frozenset[str], budget: int, result: RunResult) -> frozenset[str]:
         """Algorithm 2's loop until the goal is believed reached, the budget spent or no plan; the belief at its end."""
-        i = 0
+        i, idle = 0, 0
         while not self.service.satisfies_goal(believed):
             spent = self._charged_steps(result)
             if spent >= budget:
@@ -344,7 +345,9 @@ class Executive:
                     break
                 continue
             step = plan.steps[i]
+            t0, before, perturbed = self.t, believed, self._perturbed
             r = self.run_skill(step, min(SKILL_BUDGET, budget - spent))
+            acted_at_all = self.t > t0  # a step of the skill or of its scripted prelude
             result.skills.append(r)
             result.skills_executed += 1
             self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
@@ -361,6 +364,16 @@ class Executive:
                 believed, notes = self.ground(predicted, acted, end_frame)
             for note in notes:
                 self.say(f"belief: {note}")
+            # The skill took no step (the arm's return from home to home moves nothing), no
+            # perturbation came and the belief is the one it had: the world and what is believed of
+            # it are as before, so the same plan would run the same attempt again, without end.
+            unchanged = not acted_at_all and self._perturbed == perturbed and believed == before
+            idle = idle + 1 if unchanged else 0
+            if idle >= IDLE_ATTEMPTS:
+                why = f"stuck: {step} ended without acting {idle} times running, the belief unchanged"
+                self.say(why)
+                result.events.append(why)
+                break
             if believed == predicted and r.success:
                 i += 1
                 continue
