@@ -11,6 +11,11 @@
 # atom holds if any of them fires (the three grasp skills all see "something is held").
 # Negated preconditions, like (not (opened left-drawer)), are derived by negation and need no
 # entry. A third-party binding may name `entry_point: "package.module:function"` instead.
+#
+# `home: false`: the cameras cannot read the atom with the arm at home (an item in the cabinet
+# covers 0-5 pixels of one camera from there; docs/results/cabinet_pixels.py). A reading that it
+# does not hold then counts only on the last frame of a skill that was to change it, and the
+# belief keeps the atom everywhere else (docs/execution.md, "where the state is read").
 
 bindings:
   - atom: (opened left-drawer)
@@ -34,6 +39,7 @@ bindings:
   - atom: (at ? cabinet)
     stages: [place-in-cabinet/placed]
     head: true
+    home: false
   - atom: (at ? left-drawer)
     stages: [place-in-left-drawer/placed]
     head: true
@@ -43,3 +49,4 @@ bindings:
   - atom: (inserted ?)
     stages: [insert-marker/inserted]
     head: true
+    home: false

@@ -222,12 +222,13 @@ StagesOpt = Annotated[
     typer.Option("--stages", help="Read every atom by the skills' stage classifiers (the paper's binding), no heads."),
 ]
 GroundAtOpt = Annotated[
-    str,
+    str | None,
     typer.Option(
         "--ground-at",
         help="Where the state is grounded after a skill: home (the paper's: the arm home first), end "
         "(the skill's last frame, then the arm goes home), both (each atom from the likelier of the two) or "
-        "split (an atom whose binding says `home: false` from the skill's last frame, the rest at home).",
+        "split (an atom whose binding says `home: false` from the skill's last frame, the rest at home); "
+        "default: the executive's, both (docs/execution.md).",
     ),
 ]
 RegistryOpt = Annotated[
@@ -253,8 +254,8 @@ def _grounding_context(
 ) -> dict[str, Any]:
     """What a trial log records of the grounding, so that trials read another way are not mixed in.
 
-    ``ground_at`` and ``registry`` only where they are not the defaults, so that a log written
-    before they existed still resumes.
+    ``ground_at`` only where it is not ``home`` and ``registry`` only where one is given, so that
+    a log written before they existed (every run grounded at home) still resumes.
     """
     from ember_tamp.triallog import file_sha256
 
@@ -383,7 +384,7 @@ def run(
     trace: Annotated[Path | None, typer.Option("--trace", help="Write a JSONL record of every step.")] = None,
     mpc: MpcOpt = None,
     stop: StopOpt = None,
-    ground_at: GroundAtOpt = "home",
+    ground_at: GroundAtOpt = None,
     registry: RegistryOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     skills_dir: SkillsOpt = None,
@@ -393,7 +394,7 @@ def run(
     import numpy as np
 
     from ember_tamp.errors import closest
-    from ember_tamp.execution.executive import Executive, check_ground_at
+    from ember_tamp.execution.executive import DEFAULT_GROUND_AT, Executive, check_ground_at
     from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
@@ -409,6 +410,7 @@ def run(
                 hint=closest(perturb, ("drop", "close", "move")),
             )
         )
+    ground_at = DEFAULT_GROUND_AT if ground_at is None else ground_at
     check_ground_at(ground_at)  # before the trace file is opened
     mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
@@ -895,7 +897,7 @@ def eval_tasks(
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     heads: HeadsOpt = DEFAULT_HEADS,
     stages: StagesOpt = False,
-    ground_at: GroundAtOpt = "home",
+    ground_at: GroundAtOpt = None,
     registry: RegistryOpt = None,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
@@ -908,11 +910,12 @@ def eval_tasks(
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
     from rich.progress import Progress
 
-    from ember_tamp.execution.executive import check_ground_at
+    from ember_tamp.execution.executive import DEFAULT_GROUND_AT, check_ground_at
     from ember_tamp.execution.tasks import evaluate_tasks
     from ember_tamp.skillspec import load_skills
 
     _check_split(objects)
+    ground_at = DEFAULT_GROUND_AT if ground_at is None else ground_at
     check_ground_at(ground_at)
     chosen_methods = _methods(methods, extra=("ember-no-replan",))
     mpc_update = _mpc(mpc, stop)

@@ -12,7 +12,7 @@ from catalog import DOMAIN, ROOT, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
-from ember_tamp.execution.executive import GROUND_AT, IDLE_ATTEMPTS, Executive, RunResult, replay
+from ember_tamp.execution.executive import DEFAULT_GROUND_AT, GROUND_AT, IDLE_ATTEMPTS, Executive, RunResult, replay
 from ember_tamp.execution.executors import Executor, LearnedExecutor, OracleExecutor
 from ember_tamp.execution.registry import EXECUTORS, executor_class
 from ember_tamp.learning import checkpoint
@@ -309,7 +309,11 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(
     assert made == ["split"]
     records = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
     assert len(records) == 2 and records[1]["context"]["ground_at"] == "split"
-    assert "ground_at" not in records[0]["context"], "the default is not written: older logs still resume"
+    assert records[0]["context"]["ground_at"] == DEFAULT_GROUND_AT
+    home = [*split[:-2], "home", "--json"]
+    assert runner.invoke(app, home).exit_code == 0 and made == ["split", "home"]
+    records = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
+    assert len(records) == 3 and "ground_at" not in records[2]["context"], "as logs before the option were"
     r = runner.invoke(app, [*tasks, "--ground-at", "hom"])
     assert r.exit_code == 2 and "did you mean 'home'" in r.stderr and "Traceback" not in r.stderr
 

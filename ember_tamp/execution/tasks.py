@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ember_tamp.execution.executive import DEFAULT_GROUND_AT
 from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
 from ember_tamp.skillspec import SkillSpec
 from ember_tamp.triallog import skill_settings
@@ -37,7 +38,7 @@ def evaluate_tasks(
     progress: Callable[[str, int, int], None] | None = None,
     log: TrialLog | None = None,
     mpc: dict[str, Any] | None = None,
-    ground_at: str = "home",
+    ground_at: str = DEFAULT_GROUND_AT,
 ) -> dict[str, dict[str, Any]]:
     """``{goal name: {"successes": k, "trials": n, "believed": b, "steps": [...]}}`` for one method.
 
