@@ -478,29 +478,17 @@ def test_the_state_after_a_skill_is_grounded_where_ground_at_says(ground_at: str
     assert r.exit_code == 2 and "did you mean 'end'" in r.stderr and "Traceback" not in r.stderr
 
 
-def test_grounding_at_both_reads_each_atom_from_the_likelier_frame() -> None:
-    """ground_at="both": the skill's last frame and the frame at home, each atom's larger p."""
-    from ember_tamp.grounding.grounder import Reading
-
-    class TwoFrames:  # frame 0 is the one at home, frame 1 the skill's last
-        def read(self, obs: np.ndarray) -> list[list[Reading]]:
-            home = [Reading("(opened cabinet)", 0.9, True), Reading("(at ? desk)", 0.1, False)]
-            end = [Reading("(opened cabinet)", 0.2, False), Reading("(at ? desk)", 0.8, True)]
-            return [home, end][: len(obs)]
-
-    service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
-    with DeskScene() as scene:
-        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at="both")  # type: ignore[arg-type]
-        executive.ground(frozenset())
-        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # home alone
-        executive.ground(frozenset(), frozenset(), scene.render())
-        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.8}
-        executive.ground(frozenset())
-        assert executive.readings == {"(opened cabinet)": 0.9, "(at ? desk)": 0.1}  # the end frame is not kept
-
-
-def test_grounding_split_reads_each_atom_from_the_frame_its_binding_names() -> None:
-    """ground_at="split": a ``home: false`` atom from the skill's last frame, the rest at home, whatever p."""
+@pytest.mark.parametrize(
+    ("ground_at", "read"),
+    [
+        ("both", {"(at ? cabinet)": 0.3, "(at ? desk)": 0.8}),  # each atom's larger p
+        ("split", {"(at ? cabinet)": 0.2, "(at ? desk)": 0.1}),  # the cabinet from the end, the desk from home
+    ],
+)
+def test_the_skills_last_frame_and_the_frame_at_home_are_read_as_ground_at_says(
+    ground_at: str, read: dict[str, float]
+) -> None:
+    """both: each atom's likelier reading of the two frames; split: a ``home: false`` atom's from the end."""
     from ember_tamp.grounding.grounder import Reading
     from ember_tamp.grounding.registry import Binding
 
@@ -512,14 +500,16 @@ def test_grounding_split_reads_each_atom_from_the_frame_its_binding_names() -> N
             end = [Reading("(at ? cabinet)", 0.2, False), Reading("(at ? desk)", 0.8, True)]
             return [home, end][: len(obs)]
 
+    at_home = {"(at ? cabinet)": 0.3, "(at ? desk)": 0.1}
     service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
     with DeskScene() as scene:
-        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at="split")  # type: ignore[arg-type]
-        executive.ground(frozenset(), frozenset(), scene.render())
-        # not the larger p of either atom: the cabinet from the end, the desk from home
-        assert executive.readings == {"(at ? cabinet)": 0.2, "(at ? desk)": 0.1}
+        executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=TwoFrames(), ground_at=ground_at)  # type: ignore[arg-type]
         executive.ground(frozenset())
-        assert executive.readings == {"(at ? cabinet)": 0.3, "(at ? desk)": 0.1}  # no end frame: home alone
+        assert executive.readings == at_home  # no skill's end: home alone
+        executive.ground(frozenset(), frozenset(), scene.render())
+        assert executive.readings == read
+        executive.ground(frozenset())
+        assert executive.readings == at_home  # the end frame is not kept
 
 
 def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed_it_saw_it_go() -> None:
