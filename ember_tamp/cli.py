@@ -394,7 +394,7 @@ def run(
     import numpy as np
 
     from ember_tamp.errors import closest
-    from ember_tamp.execution.executive import DEFAULT_GROUND_AT, Executive, check_ground_at
+    from ember_tamp.execution.executive import Executive, check_ground_at
     from ember_tamp.execution.registry import LEARNED_METHODS, executor_class
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
@@ -410,8 +410,7 @@ def run(
                 hint=closest(perturb, ("drop", "close", "move")),
             )
         )
-    ground_at = DEFAULT_GROUND_AT if ground_at is None else ground_at
-    check_ground_at(ground_at)  # before the trace file is opened
+    ground_at = check_ground_at(ground_at)  # before the trace file is opened
     mpc_update = _mpc(mpc, stop)
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
@@ -910,13 +909,12 @@ def eval_tasks(
     """Table 2: the long-horizon goals, 100 x K* steps each, judged by the simulator's ground truth."""
     from rich.progress import Progress
 
-    from ember_tamp.execution.executive import DEFAULT_GROUND_AT, check_ground_at
+    from ember_tamp.execution.executive import check_ground_at
     from ember_tamp.execution.tasks import evaluate_tasks
     from ember_tamp.skillspec import load_skills
 
     _check_split(objects)
-    ground_at = DEFAULT_GROUND_AT if ground_at is None else ground_at
-    check_ground_at(ground_at)
+    ground_at = check_ground_at(ground_at)
     chosen_methods = _methods(methods, extra=("ember-no-replan",))
     mpc_update = _mpc(mpc, stop)
     goal_files = (

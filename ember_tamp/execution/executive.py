@@ -38,11 +38,14 @@ GROUND_AT = ("home", "end", "both", "split")  # where the executive grounds afte
 DEFAULT_GROUND_AT = "both"  # chosen in the thirtieth session (docs/results.md); the paper's order is "home"
 
 
-def check_ground_at(value: str) -> None:
-    """BadInput (exit 2, the closest choice named) unless ``value`` is one of ``GROUND_AT``."""
+def check_ground_at(value: str | None) -> str:
+    """``value`` (``DEFAULT_GROUND_AT`` for None); BadInput (exit 2, the closest named) unless in ``GROUND_AT``."""
+    if value is None:
+        return DEFAULT_GROUND_AT
     if value not in GROUND_AT:
         hint = closest(value, GROUND_AT)
         raise BadInput(Problem(f"unknown --ground-at {value!r}; it is one of {', '.join(GROUND_AT)}", hint=hint))
+    return value
 
 
 @dataclass
@@ -123,6 +126,8 @@ class Executive:
         self.scene, self.service, self.skills, self.executor = scene, service, skills, executor
         self.grounding, self.grounder, self.replan, self.perturb = grounding, grounder, replan, perturb
         self.ground_at = ground_at
+        # The atoms the cameras cannot read with the arm at home (the registry's ``home: false``).
+        self._unseen_from_home = [b for b in getattr(grounder, "bindings", ()) if not b.home]
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -151,18 +156,18 @@ class Executive:
 
         frames = [self.scene.render()] + ([] if end_frame is None else [end_frame])
         per_frame = zip(*self.grounder.read(np.stack(frames)), strict=True)
+        unseen = {b.atom for b in self._unseen_from_home}
         if self.ground_at == "split" and end_frame is not None:
-            at_home = {b.atom: b.home for b in getattr(self.grounder, "bindings", ())}
-            readings = [home if at_home.get(home.atom, True) else end for home, end in per_frame]
+            readings = [end if home.atom in unseen else home for home, end in per_frame]
         else:
             readings = [max(each, key=lambda r: r.p) for each in per_frame]
         self.readings = {r.atom: r.p for r in readings}
         verdicts = {r.atom: r.holds for r in readings}
         at_end = self.ground_at == "end" or end_frame is not None
-        for b in getattr(self.grounder, "bindings", ()):
+        for b in self._unseen_from_home:
             # An atom the cameras cannot read from home: "it does not hold" counts only on the last
             # frame of the skill that changed it; anywhere else the belief keeps what it had.
-            if not b.home and verdicts.get(b.atom) is False and not (at_end and any(map(b.matches, acted))):
+            if verdicts.get(b.atom) is False and not (at_end and any(map(b.matches, acted))):
                 verdicts[b.atom] = None
         return revise(predicted, verdicts)
 

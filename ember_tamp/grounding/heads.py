@@ -273,7 +273,9 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
         for i in job.episodes:
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
             noise = cfg.noise if i >= round(total * (1.0 - cfg.noisy)) else 0.0
-            Recording(scene, service, skills, PerturbedOracle(noise, g, space), grounding="truth").run()
+            # Grounded where the chains' frames say (after the arm's return), whatever the default.
+            executor = PerturbedOracle(noise, g, space)
+            Recording(scene, service, skills, executor, grounding="truth", ground_at="home").run()
     return frames.chunk()
 
 

@@ -39,7 +39,7 @@ class Binding:
     head: bool = False  # read by the grounding heads (``heads.py``) unless the caller asks for the stages
     # Whether the cameras can read the atom with the arm at home. When not (an item in the cabinet
     # covers 0-5 pixels of one camera from there), a reading that it does not hold counts only on
-    # the last frame of a skill that changed it (``ground_at`` end or both); elsewhere it is unknown.
+    # the last frame of a skill that changed it (``ground_at`` end, both or split); elsewhere unknown.
     home: bool = True
 
     @property
