@@ -27,6 +27,7 @@ class Physics(_Model):
     timestep: float = Field(gt=0)
     substeps: int = Field(ge=1)
     gravity: float
+    ramp: int = Field(default=1, ge=1)  # physics steps over which the arm's joint targets move to a command
 
 
 class Box2(_Model):

@@ -453,9 +453,15 @@ def go_home(scene: DeskScene) -> Controller:
 
 
 def arm_reset(scene: DeskScene) -> Controller:
-    """What the executive does after every skill: let go of a handle, if held, then ``go_home``."""
+    """What the executive does after every skill: let go of a handle, if held, then ``go_home``.
+
+    A handle let go of is left straight upwards once the fingers have opened: drawn towards home
+    at once, the opening fingers hook it and drag it back (a cabinet door stopped just past
+    vertical falls shut).
+    """
     if scene.grasp is not None and scene.grasp.handle is not None:
-        yield np.zeros(5)
+        yield from wait(scene, 3, OPEN)
+        yield from go(scene, _above(scene.target_pos, scene.target_pos[2] + 0.15), scene.target_yaw, OPEN, tol=0.01)
     yield from go_home(scene)
 
 

@@ -129,6 +129,7 @@ class DeskScene:
         self.grasp: Grasp | None = None
         self._finger_hold: float | None = None  # finger target while a grasp is loosened
         self._limits = self._joint_limits()
+        self._q = np.zeros(7)  # the arm's commanded joint targets (set by every reset)
         self._proj = p.computeProjectionMatrixFOV(
             self.cfg.cameras.fov, 1.0, self.cfg.cameras.near, self.cfg.cameras.far, physicsClientId=c
         )
@@ -339,22 +340,36 @@ class DeskScene:
             raise ValueError(f"the action has a NaN or infinite entry: {a.tolist()}")
         r = self.cfg.robot
         delta = np.clip(a[:3], -r.max_translation_cm, r.max_translation_cm) / 100.0
-        self.target_pos = np.clip(self.target_pos + delta, r.workspace.low, r.workspace.high)
-        self.target_yaw = float(
+        end_pos = np.clip(self.target_pos + delta, r.workspace.low, r.workspace.high)
+        end_yaw = float(
             np.clip(self.target_yaw + np.clip(a[3], -r.max_rotation, r.max_rotation), -np.pi / 2, np.pi / 2)
         )
         self.gripper = 1.0 if a[4] >= 0.5 else 0.0
         if self.gripper == 0.0:
             self.release()
-        self._command()
-        for _ in range(self.cfg.physics.substeps):
+        # The arm's joint targets move from the last command's to this one's over the first
+        # `physics.ramp` physics steps, as a real arm's controller interpolates between
+        # commands. Set at once (`ramp: 1`, the first sessions' world) the hand reached its
+        # target within a few physics steps and stood still for the rest, so a drawer held by
+        # its knob moved at up to 1.6 m/s and then not at all within each step, and what lay in
+        # it slid 5 cm on average as the drawer opened (docs/sim.md, "Action").
+        self.target_pos, self.target_yaw = end_pos, end_yaw
+        start_q, end_q = self._q, self._ik()
+        ramp = min(self.cfg.physics.ramp, self.cfg.physics.substeps)
+        for k in range(1, self.cfg.physics.substeps + 1):
+            if k <= ramp:
+                self._drive(end_q if k == ramp else start_q + (k / ramp) * (end_q - start_q))
             p.stepSimulation(physicsClientId=self.client)
         if self.gripper == 1.0 and self.grasp is None:
             self._try_grasp()
         self.steps += 1
 
     def _command(self) -> None:
-        c = self.client
+        """Drive the arm to the current target at once (set-up, resets and restores)."""
+        self._drive(self._ik())
+
+    def _ik(self) -> np.ndarray:
+        """The arm's joint angles that put the end-effector at the target pose."""
         orn = p.getQuaternionFromEuler((np.pi, 0.0, self.target_yaw))
         ll, ul, jr, rest = self._limits
         q = p.calculateInverseKinematics(
@@ -368,14 +383,20 @@ class DeskScene:
             restPoses=rest,
             maxNumIterations=30,
             residualThreshold=1e-4,
-            physicsClientId=c,
+            physicsClientId=self.client,
         )
+        return np.array(q[:7])
+
+    def _drive(self, q: np.ndarray) -> None:
+        """Command the arm's joints to ``q`` and the fingers to the gripper's state."""
+        c = self.client
         r = self.cfg.robot
+        self._q = q
         p.setJointMotorControlArray(
             self.robot,
             ARM_JOINTS,
             p.POSITION_CONTROL,
-            targetPositions=q[:7],
+            targetPositions=q.tolist(),
             forces=[r.arm_force] * 7,
             positionGains=[0.3] * 7,
             physicsClientId=c,

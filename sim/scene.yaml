@@ -5,6 +5,7 @@ physics:
   timestep: 0.004166666666666667   # 1/240 s
   substeps: 12                     # physics steps per control step: 20 control steps per second of sim time
   gravity: -9.81
+  ramp: 8                          # physics steps over which the arm's joint targets move to each command (1: at once)
 
 robot:
   urdf: franka_panda/panda.urdf    # from pybullet_data
