@@ -57,6 +57,49 @@ def test_oracle_skill_flips_ground_truth(scene: DeskScene, row: str) -> None:
         assert skill_success(SPEC, start.action, start.targets, home), (row, trial, "at home", sorted(home))
 
 
+def test_a_drawer_the_oracle_opens_carries_what_lies_in_it(scene: DeskScene) -> None:
+    """The arm's joint targets ramp over a step (``physics.ramp``), so a drawer pulled by its knob
+    moves smoothly and an item in it stays where it lay, within reach of the oracle's grasp.
+
+    With the targets set at once (``ramp: 1``) this draw's item slid 9 cm to the back of the
+    drawer, under the chest, and the grasp missed it (docs/results/thirty-first-session/slide.py).
+    """
+    from ember_tamp.planning.lint import load_problem
+
+    problem = load_problem(DOMAIN.parent.parent / "goals" / "rearrange.pddl", SPEC)
+    scene.reset_world()
+    samplers.sample_init(
+        scene,
+        problem.init,
+        {"object1": "item", "object2": "item", "object3": "item"},
+        np.random.default_rng([4, 77]),
+        "val",
+    )
+
+    def depth() -> float:
+        return float(scene.pose(scene.items["object2"].body)[0][0] - scene.drawer_point("left-drawer", (0, 0, 0))[0])
+
+    before = depth()
+    oracle.run(scene, oracle.open_drawer(scene, "left-drawer"), 100)
+    oracle.run(scene, oracle.arm_reset(scene), 100)
+    assert abs(depth() - before) < 0.03, (before, depth())
+    oracle.run(scene, oracle.grasp(scene, "left-drawer", ("object2",)), 100)
+    assert scene.grasp is not None and scene.grasp.item == "object2"
+
+
+def test_the_arm_reset_leaves_a_door_just_past_vertical_open(scene: DeskScene) -> None:
+    """The executive stops a skill the moment its effect holds; the reset after it must not undo it.
+
+    Stopped at 1.62 rad and let go of, the door was dragged shut by the fingers of an arm
+    heading home at once; the reset now rises off the handle first.
+    """
+    scene.reset_world()
+    oracle.run(scene, oracle.open_cabinet(scene), 100, until=lambda: "(opened cabinet)" in truth.ground_truth(scene))
+    assert scene.location_q("cabinet") < 1.7  # stopped just past the threshold, not at the script's end
+    oracle.run(scene, oracle.arm_reset(scene), 100)
+    assert "(opened cabinet)" in truth.ground_truth(scene)
+
+
 @pytest.mark.parametrize("task", samplers.TASKS)
 def test_task_starts_match_the_goal_files(scene: DeskScene, task: str) -> None:
     from ember_tamp.planning.lint import load_problem
