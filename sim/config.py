@@ -10,7 +10,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 SCENE_YAML = Path(__file__).with_name("scene.yaml")
 CAMERAS = ("wrist", "left-shoulder", "right-shoulder", "left-waist", "right-waist")
@@ -28,6 +28,14 @@ class Physics(_Model):
     substeps: int = Field(ge=1)
     gravity: float
     ramp: int = Field(default=1, ge=1)  # physics steps over which the arm's joint targets move to a command
+
+    @model_validator(mode="after")
+    def _ramp_within_step(self) -> Physics:
+        if self.ramp > self.substeps:
+            raise ValueError(
+                f"ramp ({self.ramp}) is physics steps within a control step: at most substeps ({self.substeps})"
+            )
+        return self
 
 
 class Box2(_Model):

@@ -282,8 +282,8 @@ def _handle(scene: DeskScene, drawer: str) -> np.ndarray:
     return np.array(scene.drawer_point(drawer, (-c.wall - h.knob_standoff, 0.0, h.knob_height)))
 
 
-def open_drawer(scene: DeskScene, drawer: str) -> Controller:
-    """Grasp the drawer's knob from above and pull it out."""
+def open_drawer(scene: DeskScene, drawer: str, pull_cm: float = 2.5) -> Controller:
+    """Grasp the drawer's knob from above and pull it out, at most ``pull_cm`` per step."""
     handle = _handle(scene, drawer)
     yaw = 0.0  # the hand's long side along the chest
     yield from go(scene, _above(handle, SAFE_Z), yaw, OPEN)
@@ -294,7 +294,7 @@ def open_drawer(scene: DeskScene, drawer: str) -> Controller:
         if scene.grasp is not None:
             break
     pulled = handle - np.array([scene.cfg.chest.drawer.travel, 0, 0])
-    yield from go(scene, pulled, yaw, CLOSE, tol=0.01, speed_cm=2.5)
+    yield from go(scene, pulled, yaw, CLOSE, tol=0.01, speed_cm=pull_cm)
     yield from wait(scene, 2, OPEN)
     yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, OPEN, tol=0.03)
 

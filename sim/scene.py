@@ -355,7 +355,7 @@ class DeskScene:
         # it slid 5 cm on average as the drawer opened (docs/sim.md, "Action").
         self.target_pos, self.target_yaw = end_pos, end_yaw
         start_q, end_q = self._q, self._ik()
-        ramp = min(self.cfg.physics.ramp, self.cfg.physics.substeps)
+        ramp = self.cfg.physics.ramp  # at most substeps (sim/config.py)
         for k in range(1, self.cfg.physics.substeps + 1):
             if k <= ramp:
                 self._drive(end_q if k == ramp else start_q + (k / ramp) * (end_q - start_q))

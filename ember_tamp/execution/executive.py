@@ -128,6 +128,7 @@ class Executive:
         self.ground_at = ground_at
         # The atoms the cameras cannot read with the arm at home (the registry's ``home: false``).
         self._unseen_from_home = [b for b in getattr(grounder, "bindings", ()) if not b.home]
+        self._unseen_atoms = {b.atom for b in self._unseen_from_home}
         self.rng = np.random.default_rng([seed, 99])
         self.record = on_record or (lambda r: None)
         self._recording = on_record is not None  # the per-step record (ground truth included) costs
@@ -156,9 +157,8 @@ class Executive:
 
         frames = [self.scene.render()] + ([] if end_frame is None else [end_frame])
         per_frame = zip(*self.grounder.read(np.stack(frames)), strict=True)
-        unseen = {b.atom for b in self._unseen_from_home}
         if self.ground_at == "split" and end_frame is not None:
-            readings = [end if home.atom in unseen else home for home, end in per_frame]
+            readings = [end if home.atom in self._unseen_atoms else home for home, end in per_frame]
         else:
             readings = [max(each, key=lambda r: r.p) for each in per_frame]
         self.readings = {r.atom: r.p for r in readings}

@@ -17,6 +17,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from sim import oracle, truth
+from sim.config import load_config
 from sim.scene import DeskScene
 
 
@@ -28,9 +29,10 @@ def old_reset(scene: DeskScene) -> Iterator[np.ndarray]:
 
 
 def main() -> None:
-    with DeskScene() as s:
-        for ramp in (1, 8):
-            object.__setattr__(s.cfg.physics, "ramp", ramp)
+    cfg = load_config()
+    for ramp in (1, 8):
+        physics = cfg.physics.model_copy(update={"ramp": ramp})
+        with DeskScene(cfg.model_copy(update={"physics": physics})) as s:
             for name, reset in (("old reset", old_reset), ("arm_reset", oracle.arm_reset)):
                 s.reset_world()
                 oracle.run(

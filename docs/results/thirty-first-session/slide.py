@@ -4,20 +4,20 @@ Run from the repository root::
 
     python docs/results/thirty-first-session/slide.py [--ramp N] [--friction F] [--pull-cm V] [--draws 20]
 
-Each draw samples rearrange's start on validation objects (object2 lies in the left drawer;
-seed ``[draw, 77]``), the oracle opens the left drawer, the arm goes home, and the oracle grasps
-object2. Prints each draw's position of object2 in the drawer's frame (depth behind the front
-face) before and after the opening, and whether the grasp held it; then the mean and largest
-slide and the grasps that held. ``--ramp`` overrides ``physics.ramp`` of sim/scene.yaml (1: the
-arm's joint targets set at once, the world before this session), ``--friction`` the drawer
-bottom's lateral friction (PyBullet's default 0.5), ``--pull-cm`` the oracle's pull per step
-(2.5).
+First the hand's lag behind its commanded target at the end of each of 12 steps of
+(2, 1, -1) cm from home (the cost of ramping the joint targets). Then each draw samples
+rearrange's start on validation objects (object2 lies in the left drawer; seed ``[draw, 77]``),
+the oracle opens the left drawer, the arm goes home, and the oracle grasps object2. Prints each
+draw's position of object2 in the drawer's frame (depth behind the front face) before and after
+the opening, and whether the grasp held it; then the mean and largest slide and the grasps that
+held. ``--ramp`` overrides ``physics.ramp`` of sim/scene.yaml (1: the arm's joint targets set at
+once, the world before this session), ``--friction`` the drawer bottom's lateral friction
+(PyBullet's default 0.5), ``--pull-cm`` the oracle's pull per step (2.5).
 """
 
 from __future__ import annotations
 
 import argparse
-import inspect
 from pathlib import Path
 
 import numpy as np
@@ -27,26 +27,41 @@ from ember_tamp import paths
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.planning.lint import load_problem
 from sim import oracle, samplers
+from sim.config import SceneConfig, load_config
 from sim.scene import DeskScene
+
+
+def with_ramp(ramp: int | None) -> SceneConfig:
+    """The scene's configuration, with ``physics.ramp`` replaced where given."""
+    cfg = load_config()
+    if ramp is None:
+        return cfg
+    return cfg.model_copy(update={"physics": cfg.physics.model_copy(update={"ramp": ramp})})
+
+
+def lag_cm(scene: DeskScene) -> list[float]:
+    """The hand's distance from its commanded target after each of 12 steps of (2, 1, -1) cm."""
+    scene.reset_world()
+    out = []
+    for _ in range(12):
+        scene.step([2.0, 1.0, -1.0, 0.0, 0.0])
+        out.append(round(100 * float(np.linalg.norm(scene.ee_pose()[0] - scene.target_pos)), 2))
+    return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--ramp", type=int, default=None)
     ap.add_argument("--friction", type=float, default=None)
-    ap.add_argument("--pull-cm", type=float, default=None)
+    ap.add_argument("--pull-cm", type=float, default=2.5)
     ap.add_argument("--draws", type=int, default=20)
     args = ap.parse_args()
-    if args.pull_cm is not None:  # the oracle's open_drawer with a slower pull
-        src = inspect.getsource(oracle.open_drawer).replace("speed_cm=2.5", f"speed_cm={args.pull_cm}, max_steps=80")
-        exec(src, oracle.__dict__)
     domain = load_domain(paths.resolve(Path("domain/ember.pddl")))
     problem = load_problem(paths.resolve(Path("goals/rearrange.pddl")), domain)
     types = {o: t for o, t in problem.objects.items() if t in ("item", "marker")}
     slides, held = [], 0
-    with DeskScene() as scene:
-        if args.ramp is not None:
-            object.__setattr__(scene.cfg.physics, "ramp", args.ramp)
+    with DeskScene(with_ramp(args.ramp)) as scene:
+        print(f"the hand's lag behind its target, cm, steps 1-12: {lag_cm(scene)}")
         for draw in range(args.draws):
             scene.reset_world()
             samplers.sample_init(scene, problem.init, types, np.random.default_rng([draw, 77]), "val")
@@ -59,7 +74,7 @@ def main() -> None:
                 return float(scene.pose(scene.items["object2"].body)[0][0] - front[0])
 
             before = depth()
-            oracle.run(scene, oracle.open_drawer(scene, "left-drawer"), max_steps=100)
+            oracle.run(scene, oracle.open_drawer(scene, "left-drawer", pull_cm=args.pull_cm), max_steps=100)
             oracle.run(scene, oracle.arm_reset(scene), max_steps=100)
             after = depth()
             oracle.run(scene, oracle.grasp(scene, "left-drawer", ("object2",)), max_steps=100)
