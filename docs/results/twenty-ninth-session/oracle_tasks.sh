@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Measure 1 of the protocol: the oracle's skills, grounded by heads H, on OBJECTS, seeds 0-5.
+# Measure 1 of the protocol: the oracle's skills, grounded by heads H, on OBJECTS, seeds 0-5
+# (SEEDS in the environment, e.g. SEEDS="6 7 8 9 10 11", runs others).
 #   bash docs/results/twenty-ninth-session/oracle_tasks.sh ARM HEADS OBJECTS OUT_DIR [GOAL ...]
 # Appends one JSON line per run to OUT_DIR/oracle-tasks-ARM-OBJECTS.jsonl and writes each trace
 # beside it; a run already in the file is skipped, so an interrupted measure resumes. RUN_ARGS
@@ -12,7 +13,7 @@ mkdir -p "$out/traces"
 log="$out/oracle-tasks-$arm-$objects.jsonl"
 touch "$log"
 for goal in ${goals[*]}; do
-  for seed in 0 1 2 3 4 5; do
+  for seed in ${SEEDS:-0 1 2 3 4 5}; do
     grep -q "\"goal\": \"$goal\", \"seed\": $seed," "$log" && continue
     trace="$out/traces/$arm-$objects-$goal-$seed.jsonl"
     ember-tamp run --goal "goals/$goal.pddl" --executor oracle --grounding classifiers \
