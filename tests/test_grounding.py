@@ -134,6 +134,21 @@ def test_belief_revision_when_an_item_moved_and_unknowns_change_nothing() -> Non
     assert same == frozenset(belief) and none == []
 
 
+def test_an_item_no_reading_places_elsewhere_keeps_its_belief() -> None:
+    """Rule 4 moves an item the open cabinet no longer shows to the desk only if the desk shows one.
+
+    The heads miss an item placed in the cabinet on a third of the places (docs/results.md, "A
+    thirty-first session"); moved to a desk that reads empty, it sent the oracle's grasp to a
+    bare desk and the run stopped as stuck.
+    """
+    belief = {"(at object1 left-drawer)", "(opened cabinet)", "(at object2 cabinet)"}
+    kept, notes = revise(belief, {"(at ? cabinet)": False, "(at ? desk)": False, "(in ? robot)": False})
+    assert "(at object2 cabinet)" in kept and "(at object2 desk)" not in kept
+    assert any("still believed there" in n for n in notes)
+    unknown, _ = revise(belief, {"(at ? cabinet)": False, "(at ? desk)": None, "(in ? robot)": False})
+    assert "(at object2 desk)" in unknown  # the desk unread: the old rule's guess stands
+
+
 def test_a_marker_believed_inserted_is_unseen_while_the_left_drawer_is_shut() -> None:
     """Rule 5 reads the holder only where the cameras see it: in the left drawer, open."""
     shut = {"(inserted marker1)", "(at marker2 desk)"}

@@ -13,7 +13,9 @@ state the plan predicted. :func:`revise` then holds that belief against the read
    takes it from a visible location where the classifiers no longer see an item.
 4. **An observable location that looks empty** (the desk; a drawer or the cabinet while open)
    loses the items the belief put there: to the gripper if rule 3 applies, else to a location
-   with an unexplained item, else the desk (where an item missing from the desk itself stays).
+   with an unexplained item, else the desk unless the desk looks empty too; where every reading
+   says the item is nowhere else, the belief keeps it where it was (an item missing from the
+   desk itself stays too).
 5. **A marker believed inserted, with no marker seen in the holder,** fell beside it: it is
    believed in the left drawer. The holder stands in that drawer, so this needs it open
    (:func:`visible`, the audit's rule too).
@@ -104,7 +106,7 @@ def revise(belief: Iterable[str], readings: dict[str, bool | None]) -> tuple[fro
                 atoms |= {f"(in {item} robot)", "(grasped robot)"}
                 notes.append(f"{item} is no longer at the {loc}: believed held")
             else:
-                to = unexplained() or "desk"
+                to = unexplained() or ("desk" if seen("(at ? desk)") is not False else loc)
                 atoms.add(f"(at {item} {to})")
                 if to == loc:  # nowhere else explains it: the belief stands, and says so
                     notes.append(f"{item} is not seen at the {loc}, and nothing else explains it: still believed there")
