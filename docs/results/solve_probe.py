@@ -2,14 +2,15 @@
 
 Run from the repository root::
 
-    python docs/results/solve_probe.py SKILL SHARE N [KEEP]
+    python docs/results/solve_probe.py SKILL SHARE N [KEEP] [RAMP]
 
 N training starts of SKILL (training objects, seed 0): the training reset's approach
 (``sim/resets.py``), then the scripted solution for SHARE of its steps to the skill's last stage
 (``resets.solve_part``, what ``reset_solve`` does in training), then 100 uniformly random actions
 as Table 1's ``random`` column draws them (``evaluation.run_random``), the gripper command repeating
 the one before it with probability KEEP (default 0.97, ``mpc.gripper_keep``; it starts as the
-robot's command). Prints, per start, whether the
+robot's command), in the scene of ``sim/scene.yaml`` or, with RAMP, that scene with
+``physics.ramp`` set to it (1: the scene before the thirty-first session). Prints, per start, whether the
 last stage held at the start and whether the skill succeeded by the simulator's truth at the end;
 this measures the starts, it trains nothing.
 """
@@ -25,15 +26,19 @@ from ember_tamp.evaluation import judge_skill, run_random
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import find_skill
 from sim import oracle, resets, samplers, stages
+from sim.config import load_config
 from sim.scene import DeskScene
 
 
-def main(skill: str, share: float, n: int, keep: float = 0.97) -> tuple[int, int]:
+def main(skill: str, share: float, n: int, keep: float = 0.97, ramp: int | None = None) -> tuple[int, int]:
     """(starts already at the last stage, successes at the end), of ``n``."""
     spec, domain = find_skill(skill), load_domain(paths.DOMAIN)
     rng = np.random.default_rng(0)
     at_goal = ended = 0
-    with DeskScene() as scene:
+    config = load_config()
+    if ramp is not None:
+        config = config.model_copy(update={"physics": config.physics.model_copy(update={"ramp": ramp})})
+    with DeskScene(config) as scene:
         for i in range(n):
             start = samplers.sample_skill(scene, spec.rows[i % len(spec.rows)], rng, "train")
             oracle.run(scene, resets.approach(scene, spec.action, start.targets, rng), 80)
@@ -49,4 +54,11 @@ def main(skill: str, share: float, n: int, keep: float = 0.97) -> tuple[int, int
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]) if len(sys.argv) > 4 else 0.97)
+    args = sys.argv[1:]
+    main(
+        args[0],
+        float(args[1]),
+        int(args[2]),
+        float(args[3]) if len(args) > 3 else 0.97,
+        int(args[4]) if len(args) > 4 else None,
+    )
