@@ -13,6 +13,7 @@ from __future__ import annotations
 import functools
 import json
 import os
+import sys
 import traceback
 from collections.abc import Callable
 from pathlib import Path
@@ -43,6 +44,31 @@ app.add_typer(eval_app, name="eval")
 
 out = Console(highlight=False)
 err = Console(stderr=True, highlight=False)
+
+
+@app.callback()
+def _root(
+    threads: Annotated[
+        int | None,
+        typer.Option(
+            "--threads",
+            envvar="EMBER_TAMP_THREADS",
+            min=1,
+            help="CPU threads torch may use (default: one per core). Give each of several "
+            "evaluations or trainings run side by side its share, e.g. 1 each on 2 cores: "
+            "without it they contend and run several times slower.",
+        ),
+    ] = None,
+) -> None:
+    """EMBER: example-driven model-based RL skills, sequenced by a STRIPS planner."""
+    if threads is None:
+        return
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):  # read when torch loads (commands import it late)
+        os.environ[var] = str(threads)
+    torch = sys.modules.get("torch")
+    if torch is not None:  # already loaded (an embedding program, the tests)
+        torch.set_num_threads(threads)
+
 
 F = TypeVar("F", bound=Callable[..., Any])
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -216,3 +217,20 @@ def test_every_problem_reported_at_once(tmp_path: Path) -> None:
     assert code == 2
     problems = json.loads(stdout)["error"]["problems"]
     assert [(p["line"], p["hint"]) for p in problems] == [(3, "at"), (4, "object1")]
+
+
+def test_threads_option_sets_torchs_threads_for_the_command(monkeypatch: pytest.MonkeyPatch) -> None:
+    import torch
+
+    before = torch.get_num_threads()
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        monkeypatch.setenv(var, "4")  # whatever it was comes back after the test
+    try:
+        result = runner.invoke(app, ["--threads", "1", "plan", "--goal", "goals/rearrange.pddl", "--json"])
+        assert result.exit_code == 0, result.output
+        assert torch.get_num_threads() == 1
+        assert os.environ["OMP_NUM_THREADS"] == "1"  # for torch loaded after the option, by the command
+        bad = runner.invoke(app, ["--threads", "0", "plan", "--goal", "goals/rearrange.pddl"])
+        assert bad.exit_code == 2
+    finally:
+        torch.set_num_threads(before)
