@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
@@ -192,6 +193,15 @@ class SceneConfig(_Model):
     marker: Marker
     items: Items
     cameras: Cameras
+
+    def replace(self, section: str, **fields: Any) -> SceneConfig:
+        """A validated copy with ``fields`` of one section changed: ``cfg.replace("physics", ramp=1)``.
+
+        For probes of another world (the cached configuration itself is never changed).
+        """
+        data = self.model_dump()
+        data[section] = {**data[section], **fields}
+        return SceneConfig.model_validate(data)
 
 
 @lru_cache(maxsize=4)

@@ -10,6 +10,7 @@ from gymnasium.utils.env_checker import check_env
 from ember_tamp.evaluation import effects_hold, skill_success
 from ember_tamp.planning.domain import load_domain
 from sim import oracle, perturb, samplers, truth
+from sim.config import load_config
 from sim.env import EmberDeskEnv
 from sim.scene import DeskScene
 
@@ -446,3 +447,13 @@ def test_a_reset_start_part_of_the_way_lies_on_the_approachs_path(scene: DeskSce
     assert gaps[0][0] < 0.08  # share 0: the hand stays at home
     assert gaps[1][0] > 0.15 and gaps[1][1] > 0.15  # half way: away from both ends
     assert gaps[2][1] < 0.06
+
+
+def test_a_config_replaced_for_a_probe_is_validated_and_leaves_the_cached_one() -> None:
+    """Probes of another world copy the scene's configuration (``SceneConfig.replace``)."""
+    cfg = load_config()
+    old = cfg.replace("physics", ramp=1)
+    assert old.physics.ramp == 1 and old.physics.substeps == cfg.physics.substeps
+    assert load_config().physics.ramp == cfg.physics.ramp != 1  # the cached one as the file says
+    with pytest.raises(ValueError, match="at most substeps"):
+        cfg.replace("physics", ramp=cfg.physics.substeps + 1)

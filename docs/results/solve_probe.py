@@ -35,9 +35,7 @@ def main(skill: str, share: float, n: int, keep: float = 0.97, ramp: int | None 
     spec, domain = find_skill(skill), load_domain(paths.DOMAIN)
     rng = np.random.default_rng(0)
     at_goal = ended = 0
-    config = load_config()
-    if ramp is not None:
-        config = config.model_copy(update={"physics": config.physics.model_copy(update={"ramp": ramp})})
+    config = load_config() if ramp is None else load_config().replace("physics", ramp=ramp)
     with DeskScene(config) as scene:
         for i in range(n):
             start = samplers.sample_skill(scene, spec.rows[i % len(spec.rows)], rng, "train")

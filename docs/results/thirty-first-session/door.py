@@ -31,8 +31,7 @@ def old_reset(scene: DeskScene) -> Iterator[np.ndarray]:
 def main() -> None:
     cfg = load_config()
     for ramp in (1, 8):
-        physics = cfg.physics.model_copy(update={"ramp": ramp})
-        with DeskScene(cfg.model_copy(update={"physics": physics})) as s:
+        with DeskScene(cfg.replace("physics", ramp=ramp)) as s:
             for name, reset in (("old reset", old_reset), ("arm_reset", oracle.arm_reset)):
                 s.reset_world()
                 oracle.run(

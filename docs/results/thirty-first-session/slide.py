@@ -34,9 +34,7 @@ from sim.scene import DeskScene
 def with_ramp(ramp: int | None) -> SceneConfig:
     """The scene's configuration, with ``physics.ramp`` replaced where given."""
     cfg = load_config()
-    if ramp is None:
-        return cfg
-    return cfg.model_copy(update={"physics": cfg.physics.model_copy(update={"ramp": ramp})})
+    return cfg if ramp is None else cfg.replace("physics", ramp=ramp)
 
 
 def lag_cm(scene: DeskScene) -> list[float]:

@@ -33,43 +33,40 @@ def free_aim(scene: scene_module.DeskScene, targets: tuple[str, ...] = ()) -> It
     """The shipped insertion, the holder's pose moved for it to the cup's freest point."""
     hpos, horn = scene.pose(scene.holder)
     others = [n for n, it in scene.items.items() if it.kind == "marker" and truth.inserted(scene, n)]
-    if others:
-        h, r = scene.cfg.holder, scene.cfg.marker.radius
-        reach = h.inner_half - r - 0.001
-        grid = np.linspace(-reach, reach, 9)
-        points = np.array([(x, y) for x in grid for y in grid]) + hpos[:2]
-        ends = [oracle._shape(scene, n) for n in others]  # a marker's two end rings
-        axes = [np.linspace(e[:8].mean(0), e[8:].mean(0), 11)[:, :2] for e in ends]
-        clear = [min(np.linalg.norm(a - q, axis=1).min() for a in axes) for q in points]
-        best = points[int(np.argmax(clear))]
-        real = scene.pose
+    if not others:  # an empty cup: the shipped aim, at its centre
+        yield from shipped_insert(scene, targets)
+        return
+    h, r = scene.cfg.holder, scene.cfg.marker.radius
+    reach = h.inner_half - r - 0.001
+    grid = np.linspace(-reach, reach, 9)
+    points = np.array([(x, y) for x in grid for y in grid]) + hpos[:2]
+    ends = [oracle._shape(scene, n) for n in others]  # a marker's two end rings
+    axes = [np.linspace(e[:8].mean(0), e[8:].mean(0), 11)[:, :2] for e in ends]
+    clear = [min(np.linalg.norm(a - q, axis=1).min() for a in axes) for q in points]
+    best = points[int(np.argmax(clear))]
+    real = scene.pose
 
-        def pose(body: int) -> tuple[np.ndarray, np.ndarray]:
-            if body == scene.holder:
-                return np.array([best[0], best[1], hpos[2]]), horn
-            return real(body)
+    def pose(body: int) -> tuple[np.ndarray, np.ndarray]:
+        if body == scene.holder:
+            return np.array([best[0], best[1], hpos[2]]), horn
+        return real(body)
 
-        steps = shipped_insert(scene, targets)
-        scene.pose = pose  # the shipped controller reads the holder's position once, before its first step
-        try:
-            first = next(steps, None)
-        finally:
-            del scene.pose  # the truth and everything else read the real holder
-        if first is None:
-            return
+    steps = shipped_insert(scene, targets)
+    scene.pose = pose  # the shipped controller reads the holder's position once, before its first step
+    try:
+        first = next(steps, None)
+    finally:
+        del scene.pose  # the truth and everything else read the real holder
+    if first is not None:
         yield first
         yield from steps
-        return
-    yield from shipped_insert(scene, targets)
 
 
 def main(arm: str, seeds: list[int]) -> None:
     if arm not in ("centre", "free", "wide", "wide-free"):
         raise SystemExit(f"unknown arm {arm!r}; arms are centre, free, wide, wide-free")
     if arm.startswith("wide"):
-        cfg = load_config()
-        holder = cfg.holder.model_copy(update={"inner_half": 0.026, "outer_half": 0.035})
-        wide = cfg.model_copy(update={"holder": holder})
+        wide = load_config().replace("holder", inner_half=0.026, outer_half=0.035)
         scene_module.load_config = lambda *a, **k: wide  # DeskScene() reads it at construction
     if arm.endswith("free"):
         oracle.insert_marker = free_aim  # the oracle's table looks the name up at each call
