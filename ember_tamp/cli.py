@@ -60,7 +60,7 @@ def _root(
         ),
     ] = None,
 ) -> None:
-    """EMBER: example-driven model-based RL skills, sequenced by a STRIPS planner."""
+    """Options every command takes, given before it: ``ember-tamp --threads 1 eval skills ...``."""
     if threads is None:
         return
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):  # read when torch loads (commands import it late)
