@@ -1525,6 +1525,9 @@ def report(
     results: Annotated[Path, typer.Option("--results", help="Folder of the results JSON and PNGs.")] = Path(
         "docs/results"
     ),
+    weights: Annotated[
+        Path, typer.Option("--weights", "-w", help="Shipped weights whose training record results.md lists.")
+    ] = DEFAULT_WEIGHTS,
 ) -> None:
     """docs/results: the training record of a run, and the plots drawn from the results JSON files."""
     from ember_tamp.report import plot, write_tables, write_training
@@ -1532,7 +1535,7 @@ def report(
     if run_dir is not None:
         out.print(f"wrote {write_training(run_dir, results)}")
     page = results.parent / "results.md"
-    if write_tables(results, page):
+    if write_tables(results, page, weights if weights.exists() else None):
         out.print(f"updated the tables in {page}")
     for path in plot(results):
         out.print(f"wrote {path}")

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from ember_tamp.report import BEGIN, END, tables, training_summary, write_tables
+from ember_tamp.report import BEGIN, END, TRAINING_BEGIN, TRAINING_END, tables, training_summary, write_tables
 
 
 def _run(tmp_path: Path) -> Path:
@@ -44,6 +44,35 @@ def test_tables_put_ours_beside_the_paper_and_replace_only_their_block(tmp_path:
     assert write_tables(results, page)
     body = page.read_text()
     assert body.startswith("intro\n") and body.endswith("outro\n") and "old" not in body and "3/20 [20]" in body
+
+
+def test_the_training_record_is_read_from_the_weights_own_metadata(tmp_path: Path) -> None:
+    import torch
+    from safetensors.torch import save_file
+
+    from ember_tamp.learning.checkpoint import KIND
+
+    record = {
+        "_pretrain": {"trajectories": 224, "updates": 1500, "seconds": 600.0},
+        "grasp-from-desk": {"trajectories": 300, "seconds": 1200.0, "done": True, "run": "runs/desk"},
+        "place-on-desk": {"trajectories": 120, "seconds": 60.0, "done": True},
+    }
+    weights = tmp_path / "w.safetensors"
+    save_file({"x": torch.zeros(1)}, str(weights), {"ember": json.dumps({"kind": KIND, "training": record})})
+    results = tmp_path / "results"
+    results.mkdir()
+    skills = {"ember": {"grasp-from-desk/single": {"successes": 2, "trials": 20},
+                        "grasp-from-desk/clutter": {"successes": 0, "trials": 20}}}  # fmt: skip
+    (results / "skills.json").write_text(json.dumps(skills))
+    page = tmp_path / "results.md"
+    page.write_text(f"{TRAINING_BEGIN}\nstale\n{TRAINING_END}\n{BEGIN}\n{END}\n")
+    assert write_tables(results, page, weights)
+    body = page.read_text()
+    assert "stale" not in body
+    assert "| grasp-from-desk | `runs/desk` | 300 | 20.0 | clutter 0/20, single 2/20 |" in body
+    assert "| place-on-desk | the base run | 120 | 1.0 | — |" in body
+    assert "| 224 | 10.0 |" in body and "| **the 2 skills** | | 420 | 21.0 | |" in body
+    assert write_tables(results, page) and "grasp-from-desk | `runs/desk`" in page.read_text()  # left as it was
 
 
 def test_plots_are_drawn_from_the_json(tmp_path: Path) -> None:
