@@ -1,0 +1,21 @@
+# open-cabinet: stages and examples (see docs/sim.md)
+name: open-cabinet
+action: open-cabinet
+description: Lift the cabinet's door open by its handle.
+rows:
+- open-cabinet
+stages:
+- name: at-handle
+  description: the open gripper at the handle
+  when:
+  - near-handle cabinet
+- name: handle-grasped
+  description: the handle held in the gripper
+  when:
+  - holding-handle cabinet
+- name: opened
+  description: the cabinet open
+  when:
+  - holds (opened cabinet)
+mpc:
+  gripper_keep: 0.99  # the thirty-third session's arm K99 (protocol addendum 3): the robot's command kept at test time
