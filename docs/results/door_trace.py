@@ -61,7 +61,9 @@ def main(weights: Path, row: str, trials: int, split: str, where: str, skills_di
                 resets.solve_part(scene, start.action, start.targets, float(where.removeprefix("solve")), goal)
             angles, gaps, held = [scene.location_q(where_is)], [], []
 
-            def record(_: int, angles: list[float] = angles, gaps: list[float] = gaps, held: list[str] = held) -> None:
+            def record(
+                _t: int, _policy: object, angles: list[float] = angles, gaps: list[float] = gaps, held: list[str] = held
+            ) -> None:
                 angles.append(scene.location_q(where_is))
                 ee = scene.ee_pose()[0]
                 if inserting:

@@ -59,7 +59,7 @@ def own_frames(weights: Path, seed: int, trials: int) -> tuple[np.ndarray, list[
     labels: list[frozenset[str]] = []
     with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
 
-        def record(t: int) -> None:
+        def record(t: int, _policy: object = None) -> None:
             if t % 10 == 0:
                 obs.append(scene.render())
                 labels.append(truth.ground_truth(scene))
