@@ -96,6 +96,7 @@ class Chest(_Model):
 
 class Door(_Model):
     max_angle: float
+    give: float = Field(ge=0.0)
     opened_above: float
     shut_below: float
     damping: float

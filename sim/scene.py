@@ -360,9 +360,26 @@ class DeskScene:
             if k <= ramp:
                 self._drive(end_q if k == ramp else start_q + (k / ramp) * (end_q - start_q))
             p.stepSimulation(physicsClientId=self.client)
+            self._hold_lid()
         if self.gripper == 1.0 and self.grasp is None:
             self._try_grasp()
         self.steps += 1
+
+    def _hold_lid(self) -> None:
+        """Keep the cabinet's lid within its hinge's range, give or take ``door.give``.
+
+        The lid and the cabinet's walls are links of the furniture's one multibody, which does not
+        collide with itself, so only the hinge's limit holds the lid; PyBullet's limit stops motion
+        from rest but does not undo a violation. A hand pressing on the shut lid pushed it 0.5 rad
+        into the cabinet, where it stayed (docs/results.md, "A thirty-third session"); a real lid
+        rests on the walls, and an open one on the stop behind them.
+        """
+        door, j = self.cfg.cabinet.door, self.links["cabinet"]
+        q, v = p.getJointState(self.furniture, j, physicsClientId=self.client)[:2]
+        if q < -door.give:
+            p.resetJointState(self.furniture, j, -door.give, max(v, 0.0), physicsClientId=self.client)
+        elif q > door.max_angle + door.give:
+            p.resetJointState(self.furniture, j, door.max_angle + door.give, min(v, 0.0), physicsClientId=self.client)
 
     def _command(self) -> None:
         """Drive the arm to the current target at once (set-up, resets and restores)."""

@@ -65,6 +65,7 @@ cabinet:
   rgba: [0.62, 0.70, 0.80, 1.0]
   door:
     max_angle: 1.80
+    give: 0.01          # how far past 0 or max_angle the arm can press the lid: the walls and the stop hold it there
     opened_above: 1.58  # past vertical: the door then stays open by itself
     shut_below: 0.1
     damping: 0.4

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pybullet as p
 import pytest
 from catalog import DOMAIN
 from gymnasium.utils.env_checker import check_env
@@ -99,6 +100,27 @@ def test_the_arm_reset_leaves_a_door_just_past_vertical_open(scene: DeskScene) -
     assert scene.location_q("cabinet") < 1.7  # stopped just past the threshold, not at the script's end
     oracle.run(scene, oracle.arm_reset(scene), 100)
     assert "(opened cabinet)" in truth.ground_truth(scene)
+
+
+def test_a_hand_pressing_on_the_shut_lid_does_not_push_it_into_the_cabinet(scene: DeskScene) -> None:
+    """Only the hinge's limit holds the lid (the furniture does not collide with itself), and
+    PyBullet's limit does not undo a violation: pressed at its bar the lid went below shut, and
+    one put there stayed (a learned open-cabinet trial pressed it to -0.50 rad and left it there;
+    docs/results.md, "A thirty-third session")."""
+    give = scene.cfg.cabinet.door.give
+    scene.reset_world()
+    bar = oracle.handle_point(scene, "cabinet")
+    oracle.run(scene, oracle.go(scene, bar + np.array([0, 0, 0.10]), 0.0, 0.0, max_steps=60), 60)
+    oracle.run(scene, oracle.go(scene, bar, 0.0, 0.0, max_steps=30), 30)
+    lowest: list[float] = []
+    oracle.run(scene, oracle.go(scene, bar - np.array([0, 0, 0.10]), 0.0, 0.0, max_steps=20), 20,
+               on_step=lambda _: lowest.append(scene.location_q("cabinet")))  # fmt: skip
+    assert min(lowest) >= -give - 1e-6, min(lowest)  # without the hold: -0.022
+    lid = scene.links["cabinet"]
+    for q, back in ((-0.3, -give), (1.95, scene.cfg.cabinet.door.max_angle + give)):
+        p.resetJointState(scene.furniture, lid, q, physicsClientId=scene.client)
+        scene.step(np.zeros(5))
+        assert scene.location_q("cabinet") == pytest.approx(back, abs=0.02)  # without the hold: stays at q
 
 
 @pytest.mark.parametrize("task", samplers.TASKS)
