@@ -99,7 +99,9 @@ def furniture_urdf(cfg: SceneConfig) -> str:
         ((kx + hx - w / 2, ky, cab.height / 2), (w / 2, hy, cab.height / 2)),
     ):
         base.append(_box(xyz, half, cab.rgba))
-    # A stop behind the cabinet that the open door leans on (the joint limit alone gives way).
+    # A stop behind the cabinet, in the cameras' view and the arm's way. The furniture is one multibody
+    # that does not collide with itself, so the lid never touches it (nor the walls): what holds the lid
+    # is its hinge's range, kept by DeskScene._hold_lid.
     base.append(_box((kx, ky + hy + 0.031, cab.height + 0.06), (hx * 0.6, 0.006, 0.06), cab.rgba))
     links = [_link("desk", base)]
     joints: list[str] = []
