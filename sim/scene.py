@@ -372,7 +372,7 @@ class DeskScene:
         collide with itself, so only the hinge's limit holds the lid; PyBullet's limit stops motion
         from rest but does not undo a violation. A hand pressing on the shut lid pushed it 0.5 rad
         into the cabinet, where it stayed (docs/results.md, "A thirty-third session"); a real lid
-        rests on the walls, and an open one on the stop behind them.
+        rests on the walls, and an open one on a stop behind the cabinet.
         """
         door, j = self.cfg.cabinet.door, self.links["cabinet"]
         q, v = p.getJointState(self.furniture, j, physicsClientId=self.client)[:2]
