@@ -1535,7 +1535,7 @@ def report(
     if run_dir is not None:
         out.print(f"wrote {write_training(run_dir, results)}")
     page = results.parent / "results.md"
-    if write_tables(results, page, weights if weights.exists() else None):
+    if write_tables(results, page, weights):
         out.print(f"updated the tables in {page}")
     for path in plot(results):
         out.print(f"wrote {path}")

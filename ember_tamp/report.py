@@ -214,22 +214,20 @@ def _fill(text: str, begin: str, end: str, body: str) -> str | None:
 def write_tables(results: Path, page: Path, weights: Path | None = None) -> bool:
     """Rewrite the generated blocks of ``page``; False if it holds none of them.
 
-    Tables 1 and 2 always; the training record of ``weights`` when they are given.
+    Tables 1 and 2 always; the training record of ``weights``, when given and the page has its block.
     """
     if not page.exists():
         return False
     text = page.read_text()
-    blocks = [(BEGIN, END, tables(results))]
-    if weights is not None:
-        blocks.append((TRAINING_BEGIN, TRAINING_END, shipped_training(weights, results)))
-    filled = False
-    for begin, end, body in blocks:
-        new = _fill(text, begin, end, body)
-        if new is not None:
-            text, filled = new, True
-    if filled:
-        write_text(page, text)
-    return filled
+    tables_done = _fill(text, BEGIN, END, tables(results))
+    text = tables_done or text
+    record_done = None
+    if weights is not None and TRAINING_BEGIN in text:
+        record_done = _fill(text, TRAINING_BEGIN, TRAINING_END, shipped_training(weights, results))
+    if tables_done is None and record_done is None:
+        return False
+    write_text(page, record_done or text)
+    return True
 
 
 def _save(fig: Any, path: Path) -> Path:

@@ -118,6 +118,8 @@ class DeskScene:
             for j in range(p.getNumJoints(self.furniture, physicsClientId=c))
         }
         self._handle_links = {self.links[f"{loc}-handle"]: loc for loc in assets.LOCATION_LINKS}
+        door = self.cfg.cabinet.door
+        self._lid_range = (-door.give, door.max_angle + door.give)  # what _hold_lid keeps the lid within
         for link in range(-1, len(self.links)):  # a released door must fall, not fall asleep mid-air
             p.changeDynamics(
                 self.furniture, link, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=c
@@ -372,14 +374,15 @@ class DeskScene:
         collide with itself, so only the hinge's limit holds the lid; PyBullet's limit stops motion
         from rest but does not undo a violation. A hand pressing on the shut lid pushed it 0.5 rad
         into the cabinet, where it stayed (docs/results.md, "A thirty-third session"); a real lid
-        rests on the walls, and an open one on a stop behind the cabinet.
+        rests on the walls, and an open one on a stop behind the cabinet. Only the arm's steps hold
+        it: the set-up's settling steps (resets, samplers, ``oracle.settle_physics``) never press it.
         """
-        door, j = self.cfg.cabinet.door, self.links["cabinet"]
+        (low, high), j = self._lid_range, self.links["cabinet"]
         q, v = p.getJointState(self.furniture, j, physicsClientId=self.client)[:2]
-        if q < -door.give:
-            p.resetJointState(self.furniture, j, -door.give, max(v, 0.0), physicsClientId=self.client)
-        elif q > door.max_angle + door.give:
-            p.resetJointState(self.furniture, j, door.max_angle + door.give, min(v, 0.0), physicsClientId=self.client)
+        if q < low:
+            p.resetJointState(self.furniture, j, low, max(v, 0.0), physicsClientId=self.client)
+        elif q > high:
+            p.resetJointState(self.furniture, j, high, min(v, 0.0), physicsClientId=self.client)
 
     def _command(self) -> None:
         """Drive the arm to the current target at once (set-up, resets and restores)."""
