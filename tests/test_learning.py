@@ -857,6 +857,55 @@ def test_reward_holdout_reads_eq4s_reward_on_trajectories_its_classifier_never_s
     assert given[0] is not None and len(given[0]) == cfg.batch_size * (cfg.mpc.L + 1)
 
 
+def test_n_step_returns_back_a_windows_later_rewards_up_at_once() -> None:
+    """n_step: each transition's target runs over up to n of its window's steps, ending at success or on Q'."""
+    r = torch.tensor([[0.0, 0.0, 1.0, 0.0, 0.0]])
+    q = torch.full((1, 5), 0.5)
+    one = r + 0.9 * (1 - r) * q
+    assert torch.equal(losses.n_step_returns(r, q, 0.9, 1), one), "n = 1 is the one-step target"
+    # From j = 0 the reward two steps on arrives discounted twice; past it, the window's end bootstraps.
+    expected = torch.tensor([[0.81, 0.9, 1.0, 0.9 * 0.9 * 0.5, 0.9 * 0.5]])
+    assert torch.allclose(losses.n_step_returns(r, q, 0.9, 5), expected)
+    # n = 2: one reward step, then Q' (positions 0 and 3 see no reward within two steps).
+    assert torch.allclose(losses.n_step_returns(r, q, 0.9, 2), torch.tensor([[0.9 * 0.9 * 0.5, 0.9, 1.0, 0.405, 0.45]]))
+
+
+def test_n_step_reaches_eq4s_targets_from_the_trainer(tmp_path: Path) -> None:
+    """The option flows from the configuration to the targets, over each window's L transitions."""
+    with pytest.raises(ValueError, match=r"exceeds mpc\.L"):
+        LearnerConfig(n_step=6)
+    spec = _examples(tmp_path, "close-right-drawer")
+    cfg = FROZEN.model_copy(update={"n_step": 3, "max_trajectories": 1, "min_trajectories": 1})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    given: list[tuple[int, int, int]] = []
+    real_target = losses.q_target
+
+    def spy(model, stage, z_next, *args):  # type: ignore[no-untyped-def]
+        given.append((len(z_next), args[-2], args[-1]))
+        return real_target(model, stage, z_next, *args)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(losses, "q_target", spy)
+        trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()  # type: ignore[attr-defined]
+    L = cfg.mpc.L
+    assert given and all(g == (cfg.batch_size * L, 3, L) for g in given)
+    # The n-step target is n_step_returns over the one-step target's own reward and bootstrap.
+    key = f"{spec.name}/closed"  # type: ignore[attr-defined]
+    z = torch.randn(2 * L, cfg.z_dim)
+    r = torch.zeros(2 * L)
+    r[2] = 1.0  # a success in the first window's third frame
+
+    def target(reward: torch.Tensor, n: int) -> torch.Tensor:
+        g = torch.Generator().manual_seed(0)
+        return losses.q_target(trainer.model, key, z, trainer.space, 4, 0.9, g, reward, n, L)
+
+    bootstrap = target(torch.zeros(2 * L), 1) / 0.9
+    want = losses.n_step_returns(r.view(2, L), bootstrap.view(2, L), 0.9, 3).reshape(-1)
+    assert torch.allclose(target(r, 3), want)
+    assert not torch.allclose(target(r, 3), target(r, 1))
+
+
 def test_classifier_priors_are_checked(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="a share of D"):
         LearnerConfig(classifier_priors={"close-right-drawer/closed": 1.0})

@@ -313,6 +313,12 @@ class LearnerConfig(BaseModel):
         "frozen-latent only; docs/learning.md)",
     )
     q_actions: int = Field(32, ge=1, description="actions sampled for max_a' in the training targets of Eq. 4 (ours)")
+    n_step: int = Field(
+        1,
+        ge=1,
+        description="Eq. 4's targets back each stage's reward up over this many of a window's steps at once "
+        "(n-step returns; ours; 1 = the paper's one-step target; at most mpc.L; docs/learning.md)",
+    )
     reward: Literal["classifier", "truth"] = Field(
         "classifier",
         description="Eq. 4's reward and the stages a trajectory is in while collecting: the stages' classifiers "
@@ -391,6 +397,8 @@ class LearnerConfig(BaseModel):
                 "reward_holdout needs head_data: skill, and neither label_queries nor skill_negatives "
                 "(it splits the skill's own trajectories between the classifiers and the Q-functions)"
             )
+        if self.n_step > self.mpc.L:
+            raise ValueError(f"n_step {self.n_step} exceeds mpc.L {self.mpc.L}: the returns run within one window")
         if self.reward == "truth" and self.head_data != "skill":
             raise ValueError("reward: truth needs head_data: skill (D records the truth of a skill's own stages only)")
         afters = [level.after for level in self.reset_schedule]

@@ -161,14 +161,40 @@ def q_target(
     gamma: float,
     generator: torch.Generator | None = None,
     r: torch.Tensor | None = None,
+    n_step: int = 1,
+    window: int = 1,
 ) -> torch.Tensor:
-    """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given."""
+    """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given.
+
+    With ``n_step`` > 1, z_next holds the next frames of windows of ``window`` transitions each
+    (flattened), and each target backs the rewards of up to ``n_step`` of its window's later
+    frames up at once (``n_step_returns``).
+    """
     if r is None:
         r = (model.success_prob(z_next, stage) > 0.5).float()
     b = len(z_next)
     a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
     q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)
-    return r + gamma * (1 - r) * q
+    if n_step == 1:
+        return r + gamma * (1 - r) * q
+    return n_step_returns(r.view(-1, window), q.view(-1, window), gamma, n_step).reshape(-1)
+
+
+def n_step_returns(r: torch.Tensor, q: torch.Tensor, gamma: float, n: int) -> torch.Tensor:
+    """Eq. 4's targets for windows of L transitions, each backed up over h = min(n, L − j) steps.
+
+    r[:, j] is the reward at frame j + 1 of a window, q[:, j] the bootstrap max_a Q'(z_{j+1}, a);
+    y_j = r_j + gamma·(1 − r_j)·y_{j+1} over h steps, ending on q (termination at success, as
+    the one-step target; the window's own later actions stand in for the maximum between).
+    n = 1 is the one-step target.
+    """
+    L = r.shape[1]
+    g = r + gamma * (1 - r) * q  # one step from every j
+    y = g.clone()
+    for h in range(2, min(n, L) + 1):
+        g = r[:, : L - h + 1] + gamma * (1 - r[:, : L - h + 1]) * g[:, 1:]  # h steps from j = 0 .. L - h
+        y[:, : L - h + 1] = g
+    return y
 
 
 def _over_actions(model: EmberModel, head: torch.nn.Module, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# This session's arms (protocol.md, measure 1): SKILL trained with n_step: 5 on the shipped
+# weights' shared model, 120 trajectories, exported and grafted in fp16 into the shipped weights.
+# Run from the repository root:
+#   bash docs/results/thirty-fifth-session/train.sh SKILL ARM
+# An arm whose name ends in 1 is draw 1 (configs/ember-cpu-nstep-draw1.yaml), any other draw 0.
+set -euo pipefail
+skill=$1 arm=$2
+cfg=configs/ember-cpu-nstep.yaml
+[ "${arm: -1}" = 1 ] && cfg=configs/ember-cpu-nstep-draw1.yaml
+out=runs/s37
+mkdir -p "$out"
+ember-tamp --threads 1 train --skill "$skill" --config "$cfg" --run "$out/$arm" \
+    --pretrained-from weights/ember.safetensors > "$out/train-$arm.log" 2>&1
+ember-tamp export --run weights/ember.safetensors --skills-from "$out/$arm:$skill" \
+    --out "$out/$arm.safetensors" >> "$out/train-$arm.log" 2>&1
