@@ -1,0 +1,21 @@
+# configs/ember-cpu-truth.yaml (the twenty-sixth session's diagnostic: a perfect success classifier,
+# `reward: truth`, privileged, never shipped) with Eq. 4's targets backed up over five of a window's
+# steps (`n_step: 5`): the thirty-fifth session's arm TP5 (docs/results.md, "A thirty-fifth session").
+#   ember-tamp train --skill place-in-cabinet --config configs/ember-cpu-truth-nstep.yaml --run runs/s37/TP5 \
+#       --pretrained-from weights/ember.safetensors
+schedule: frozen-latent
+pretrain_trajectories: 16
+pretrain_updates: 1500
+pretrain_batch: 16
+hidden: 192
+batch_size: 32
+J: 20
+q_actions: 8
+mpc:
+  fast: true
+min_trajectories: 20
+max_trajectories: 120
+reset_start: 0.5
+head_data: skill
+reward: truth
+n_step: 5
