@@ -880,9 +880,9 @@ def test_n_step_reaches_eq4s_targets_from_the_trainer(tmp_path: Path) -> None:
     given: list[tuple[int, int, int]] = []
     real_target = losses.q_target
 
-    def spy(model, stage, z_next, *args):  # type: ignore[no-untyped-def]
-        given.append((len(z_next), args[-2], args[-1]))
-        return real_target(model, stage, z_next, *args)
+    def spy(model, stage, z_next, *args, **kwargs):  # type: ignore[no-untyped-def]
+        given.append((len(z_next), kwargs["n_step"], kwargs["window"]))
+        return real_target(model, stage, z_next, *args, **kwargs)
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(losses, "q_target", spy)

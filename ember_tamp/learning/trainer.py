@@ -792,8 +792,9 @@ class Trainer:
             )
             r = rewards[s] if rewards is not None else None
             y = losses.q_target(
-                model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r, cfg.n_step, a.shape[1]
-            )
+                model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r,
+                n_step=cfg.n_step, window=a.shape[1],
+            )  # fmt: skip
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
                 target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
