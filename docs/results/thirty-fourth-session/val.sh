@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # This session's validation trials: ROW on validation objects, 20 trials per seed, for each
-# named arm (ARM: runs/s36/ARM.safetensors, or `shipped` for weights/ember.safetensors).
-# Run from the repository root:
+# named arm: ARM (runs/s36/ARM.safetensors), `shipped` (weights/ember.safetensors), or
+# NAME=PATH for weights elsewhere. Run from the repository root:
 #   bash docs/results/thirty-fourth-session/val.sh ROW "SEEDS" ARM...
-# Each (arm, seed) writes runs/s36/val-ARM-sSEED.json and its trials' log -sSEED.jsonl.
+# Each (arm, seed) writes runs/s36/val-NAME-ROW-sSEED.json and its trials' log (.jsonl).
+# VAL_RUNS names another folder for the arms and the records (the thirty-fifth session's runs/s37).
 set -euo pipefail
 row=$1 seeds=$2
+runs=${VAL_RUNS:-runs/s36}
 shift 2
 for arm in "$@"; do
-    w=runs/s36/$arm.safetensors
+    name=${arm%%=*} w=$runs/$arm.safetensors
     [ "$arm" = shipped ] && w=weights/ember.safetensors
+    [ "$name" != "$arm" ] && w=${arm#*=}
     for s in $seeds; do
-        out=runs/s36/val-$arm-$row-s$s
+        out=$runs/val-$name-$row-s$s
         [ -f "$out.json" ] && continue
         ember-tamp --threads 1 eval skills --methods ember --rows "$row" --trials 20 --objects val --seed "$s" \
             -w "$w" --log "$out.jsonl" --json > "$out.tmp" 2> "$out.err"
