@@ -857,6 +857,16 @@ def test_reward_holdout_reads_eq4s_reward_on_trajectories_its_classifier_never_s
     assert given[0] is not None and len(given[0]) == cfg.batch_size * (cfg.mpc.L + 1)
 
 
+def test_every_configuration_shipped_in_configs_loads() -> None:
+    """Each recipe docs/results.md cites can be trained from as it stands (a renamed field breaks none silently)."""
+    from ember_tamp import paths
+
+    files = sorted((paths.ROOT / "configs").glob("*.yaml"))
+    assert len(files) > 50
+    for f in files:
+        LearnerConfig.load(f)
+
+
 def test_n_step_returns_back_a_windows_later_rewards_up_at_once() -> None:
     """n_step: each transition's target runs over up to n of its window's steps, ending at success or on Q'."""
     r = torch.tensor([[0.0, 0.0, 1.0, 0.0, 0.0]])
