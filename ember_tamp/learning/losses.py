@@ -166,17 +166,15 @@ def q_target(
 ) -> torch.Tensor:
     """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given.
 
-    With ``n_step`` > 1, z_next holds the next frames of windows of ``window`` transitions each
-    (flattened), and each target backs the rewards of up to ``n_step`` of its window's later
-    frames up at once (``n_step_returns``).
+    z_next holds the next frames of windows of ``window`` transitions each (flattened), and each
+    target backs the rewards of up to ``n_step`` of its window's later frames up at once
+    (``n_step_returns``; n_step 1, the default, is the one-step target above).
     """
     if r is None:
         r = (model.success_prob(z_next, stage) > 0.5).float()
     b = len(z_next)
     a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
     q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)
-    if n_step == 1:
-        return r + gamma * (1 - r) * q
     return n_step_returns(r.view(-1, window), q.view(-1, window), gamma, n_step).reshape(-1)
 
 
