@@ -1438,6 +1438,15 @@ def export(
             "with --pretrained-from this one (same encoder); repeatable.",
         ),
     ] = None,
+    members_from: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--members-from",
+            help="RUN:SKILL[,SKILL...]: those skills' heads and f_T added as ensemble members beside the skills' "
+            "own (ours: the members' mean classifier and mean Eq. 5 score); RUN begun with --pretrained-from "
+            "these weights; repeatable, after any --skills-from.",
+        ),
+    ] = None,
     fp32: Annotated[bool, typer.Option("--fp32", help="Keep float32 (default: fp16).")] = False,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
@@ -1457,18 +1466,26 @@ def export(
         training = _training_record(run_dir)
     _warn_if_told(meta, run_dir)
     skills = dict(meta.get("skills", {}))
-    for spec in skills_from or []:
-        donor_dir, _, names = spec.rpartition(":")
-        wanted = [n for n in names.split(",") if n]
-        if not donor_dir or not wanted:
-            raise BadInput(Problem(f"expected --skills-from RUN:SKILL[,SKILL...], got {spec!r}"))
-        donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
-        _warn_if_told(donor_meta, Path(donor_dir))
-        model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
-        record = _training_record(Path(donor_dir))
-        for name in wanted:
-            skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
-            training[name] = {**record.get(name, {}), "run": donor_dir}
+    for option, specs in (("--skills-from", skills_from), ("--members-from", members_from)):
+        for spec in specs or []:
+            donor_dir, _, names = spec.rpartition(":")
+            wanted = [n for n in names.split(",") if n]
+            if not donor_dir or not wanted:
+                raise BadInput(Problem(f"expected {option} RUN:SKILL[,SKILL...], got {spec!r}"))
+            donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
+            _warn_if_told(donor_meta, Path(donor_dir))
+            record = _training_record(Path(donor_dir))
+            if option == "--members-from":
+                model = checkpoint.add_members(model, donor, wanted, Path(donor_dir))
+                for name in wanted:  # the skill's record lists its members' runs and training
+                    mine = training.get(name, {})
+                    member = {**record.get(name, {}), "run": donor_dir}
+                    training[name] = {**mine, "members": [*mine.get("members", []), member]}
+                continue
+            model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
+            for name in wanted:
+                skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
+                training[name] = {**record.get(name, {}), "run": donor_dir}
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
     from ember_tamp.grounding.calibration import calibration_path

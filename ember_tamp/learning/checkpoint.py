@@ -18,7 +18,7 @@ from safetensors.torch import load_file, save_file
 from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.learning.config import LearnerConfig
-from ember_tamp.learning.models import ColourCue, Dynamics, EmberModel, skill_of
+from ember_tamp.learning.models import MEMBER, ColourCue, Dynamics, EmberModel, is_member, member_stage, skill_of
 
 KIND = "ember-tamp learner"
 
@@ -52,6 +52,7 @@ def save(
         "stages": model.stages,
         "dynamics": model.own_dynamics,
         "cues": model.own_cues,
+        "memory": sorted(model.memory),
         "config": model.cfg.model_dump(mode="json"),
         **(extra or {}),
     }
@@ -99,6 +100,7 @@ def load(
     model = EmberModel(cfg)
     for skill in meta.get("cues", []):  # the shapes first; every weight and buffer is loaded below
         model.cue_own[skill] = ColourCue(len(cfg.cameras), cfg.image_size)
+    model.memory = set(meta.get("memory", []))  # before the heads: their width depends on it
     for stage in meta["stages"]:
         model.add_stage(stage)
     for skill in meta.get("dynamics", []):
@@ -164,11 +166,62 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
         if not given:
             has = ", ".join(sorted({skill_of(s) for s in donor.stages})) or "none"
             raise BadInput(Problem(f"no heads for skill {skill!r} here; it has {has}", donor_path))
+        _drop_members(model, skill)  # they acted with the heads replaced here
         for stage in model.stages_of(skill):
             model.remove_stage(stage)
         cue = donor.cue_of(skill)
         model.set_cue(skill, None if cue is None or _same_weights(cue, base.cue) else cue)
+        model.memory.discard(skill)
+        if donor.reads_memory(skill):  # before its heads are made: they read the memory too
+            model.memory.add(skill)
         for stage in given:
             model.copy_stage(stage, donor)
         model.set_dynamics(skill, donor.dynamics(given[0]))
     return model
+
+
+def add_members(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Path) -> EmberModel:
+    """``base`` with ``donor``'s heads and f_T for ``skills`` added as ensemble members (ours).
+
+    A member acts with the skill's own heads (``EmberModel.members``): its classifiers' mean is
+    each stage's success probability, and Eq. 5 scores a candidate by the members' mean score,
+    each rolled through its own f_T. The donor must share the encoder (a run begun with
+    ``--pretrained-from`` these weights) and train the same stages; a skill with a colour cue of
+    its own takes no members. BadInput otherwise.
+    """
+    if not _same_weights(donor.f_enc, base.f_enc):
+        raise BadInput(
+            Problem("these heads read another encoder's latent (start the run with --pretrained-from)", donor_path)
+        )
+    model = copy.deepcopy(base)
+    for skill in skills:
+        mine = [s.partition("/")[2] for s in model.stages_of(skill)]
+        given = donor.stages_of(skill)
+        if not mine:
+            raise BadInput(Problem(f"these weights have no heads for {skill!r} to add members to", donor_path))
+        if [s.partition("/")[2] for s in given] != mine:
+            theirs = ", ".join(s.partition("/")[2] for s in given) or "none"
+            raise BadInput(
+                Problem(f"a member must train {skill}'s stages ({', '.join(mine)}); these have {theirs}", donor_path)
+            )
+        if skill in model.cue_own or donor.cue_of(skill) is not None or model.cue is not None:
+            raise BadInput(Problem(f"{skill} reads a colour cue; members are for skills without one", donor_path))
+        if donor.reads_memory(skill) != model.reads_memory(skill):
+            has = "reads" if model.reads_memory(skill) else "does not read"
+            raise BadInput(Problem(f"{skill} {has} the gripper memory here, and these heads differ", donor_path))
+        i = len(model.members(model.stages_of(skill)[0]))
+        if model.reads_memory(skill):
+            model.memory.add(skill_of(member_stage(given[0], i)))
+        for stage in given:
+            model.copy_stage(stage, donor, as_stage=member_stage(stage, i))
+        model.set_dynamics(skill_of(member_stage(given[0], i)), donor.dynamics(given[0]))
+    return model
+
+
+def _drop_members(model: EmberModel, skill: str) -> None:
+    """Remove a skill's ensemble members: their heads and their f_T."""
+    for stage in [s for s in model.stages if is_member(s) and skill_of(s).partition(MEMBER)[0] == skill]:
+        model.remove_stage(stage)
+        model.memory.discard(skill_of(stage))
+        if skill_of(stage) in model.f_T_own:
+            del model.f_T_own[skill_of(stage)]

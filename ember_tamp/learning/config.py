@@ -209,6 +209,11 @@ class LearnerConfig(BaseModel):
         description="features appended to z for f_T and the heads: 'rare-colour', where each camera's rarely seen "
         "colours are among its moving pixels (models.ColourCue; ours, the eighteenth session; docs/learning.md)",
     )
+    grip_memory: bool = Field(
+        False,
+        description="the Q-functions and value heads read z and the gripper command last executed (the robot's "
+        "own, not an observation); f_T and the classifiers read z alone (ours; docs/learning.md)",
+    )
     # Reinforcement learning.
     gamma: float = Field(0.98, description="paper: 0.98")
     H_train: int = Field(50, description="paper: 50-step training episodes")
@@ -396,6 +401,11 @@ class LearnerConfig(BaseModel):
             raise ValueError(
                 "reward_holdout needs head_data: skill, and neither label_queries nor skill_negatives "
                 "(it splits the skill's own trajectories between the classifiers and the Q-functions)"
+            )
+        if self.grip_memory and (self.method == "ember-no-vae" or self.schedule != "frozen-latent"):
+            raise ValueError(
+                "grip_memory needs schedule: frozen-latent (the commands join the cached latents) and the latent "
+                "heads (ember-no-vae's read pixels)"
             )
         if self.n_step > self.mpc.L:
             raise ValueError(f"n_step {self.n_step} exceeds mpc.L {self.mpc.L}: the returns run within one window")

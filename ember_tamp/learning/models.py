@@ -306,6 +306,21 @@ def skill_of(stage: str) -> str:
     return stage.split("/")[0]
 
 
+#: Marks an ensemble member's heads: ``"<skill>~<i>/<stage>"`` acts with ``"<skill>/<stage>"``.
+MEMBER = "~"
+
+
+def member_stage(stage: str, i: int) -> str:
+    """The key of member ``i``'s heads for ``stage`` (``"<skill>/<stage>"``)."""
+    skill, _, name = stage.partition("/")
+    return f"{skill}{MEMBER}{i}/{name}"
+
+
+def is_member(stage: str) -> bool:
+    """Whether a stage key (or skill name) is an ensemble member's, not a skill's own."""
+    return MEMBER in skill_of(stage)
+
+
 def _key(stage: str) -> str:
     return stage.replace("/", "__")  # ModuleDict keys may not contain dots; slashes are fine but explicit
 
@@ -333,6 +348,10 @@ class EmberModel(nn.Module):
         self.cue_own = nn.ModuleDict()
         #: ``ember-no-vae``: the heads work on pixels through CNNs; there is no latent and no f_T.
         self.pixels = cfg.method == "ember-no-vae"
+        #: Skills whose Q-functions and value heads read z with the gripper command last executed
+        #: appended (``with_memory``): every skill of a run trained with ``grip_memory``, and a
+        #: grafted skill that was (``checkpoint.graft``). f_T and the classifiers read z alone.
+        self.memory: set[str] = set()
         self.f_R = nn.ModuleDict()
         self.f_Q = nn.ModuleDict()
         self.f_Q_target = nn.ModuleDict()
@@ -350,15 +369,34 @@ class EmberModel(nn.Module):
         if k in self.f_R:
             return
         c, width = self.cfg, self.latent_dim_of(skill_of(stage))
+        acting = width + (1 if self.reads_memory(stage) else 0)  # what Q and V read
         if self.pixels:
             n = 3 * len(c.cameras)
             self.f_R[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=False)
             self.f_Q[k] = PixelHead(n, c.channels, c.image_size, c.hidden, with_action=True)
         else:
             self.f_R[k] = LatentHead(width, c.hidden, c.head_layers, with_action=False)
-            self.f_Q[k] = LatentHead(width, c.hidden, c.head_layers, with_action=True)
+            self.f_Q[k] = LatentHead(acting, c.hidden, c.head_layers, with_action=True)
         self.f_Q_target[k] = copy.deepcopy(self.f_Q[k]).requires_grad_(False)
-        self.f_V[k] = LatentHead(width, c.hidden, 3, with_action=False)
+        self.f_V[k] = LatentHead(acting, c.hidden, 3, with_action=False)
+
+    def reads_memory(self, stage: str) -> bool:
+        """Whether a stage's (or skill's) Q-function and value head read the gripper memory."""
+        return self.cfg.grip_memory or skill_of(stage) in self.memory
+
+    def with_memory(self, z: torch.Tensor, stage: str, grip: torch.Tensor | float | None) -> torch.Tensor:
+        """What ``stage``'s Q and V read: z, with the normalised gripper command last executed where they read it.
+
+        ``grip`` is that command, 0 open or 1 shut (a float for every row, or a tensor (B,) of
+        them); None, not known, reads as halfway (0 once normalised).
+        """
+        if not self.reads_memory(stage):
+            return z
+        if grip is None:
+            g = torch.zeros(z.shape[:-1])
+        else:
+            g = torch.as_tensor(grip, dtype=z.dtype).expand(z.shape[:-1]) * 2 - 1
+        return torch.cat([z, g.unsqueeze(-1)], dim=-1)
 
     def latent_dim_of(self, skill: str) -> int:
         """The width of the latent a skill's heads and f_T read: z, and its own cue or the model's."""
@@ -395,6 +433,20 @@ class EmberModel(nn.Module):
     def stages_of(self, skill: str) -> list[str]:
         return [s for s in self.stages if skill_of(s) == skill]
 
+    def members(self, stage: str) -> list[str]:
+        """The heads that act for ``stage``: its own, then its ensemble members' (``checkpoint.graft(member=)``).
+
+        A skill with members (ours, not the paper's) reads each stage's success probability as
+        the mean of its members' classifiers, and Eq. 5 scores a candidate by the mean of its
+        members' scores, each through its own f_T (``mpc.select_action``).
+        """
+        keys = set(self.f_R)
+        found, i = [stage], 1
+        while _key(member_stage(stage, i)) in keys:
+            found.append(member_stage(stage, i))
+            i += 1
+        return found
+
     @property
     def own_dynamics(self) -> list[str]:
         return list(self.f_T_own)
@@ -407,11 +459,12 @@ class EmberModel(nn.Module):
         for part in HEAD_PARTS:
             del getattr(self, part)[_key(stage)]
 
-    def copy_stage(self, stage: str, other: EmberModel) -> None:
-        """Give a stage the heads ``other`` has for it (same shapes), replacing any it has."""
-        self.add_stage(stage)
+    def copy_stage(self, stage: str, other: EmberModel, as_stage: str | None = None) -> None:
+        """Give a stage (or ``as_stage``) the heads ``other`` has for ``stage`` (same shapes), replacing any."""
+        mine = as_stage or stage
+        self.add_stage(mine)
         for part in HEAD_PARTS:
-            getattr(self, part)[_key(stage)].load_state_dict(getattr(other, part)[_key(stage)].state_dict())
+            getattr(self, part)[_key(mine)].load_state_dict(getattr(other, part)[_key(stage)].state_dict())
 
     def R(self, stage: str) -> LatentHead | PixelHead:
         return self.f_R[_key(stage)]  # type: ignore[return-value]
@@ -466,8 +519,11 @@ class EmberModel(nn.Module):
 
     @torch.no_grad()
     def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:
-        """f_R^k(z) as a probability."""
-        return torch.sigmoid(self.R(stage)(z))
+        """f_R^k(z) as a probability (the mean of its ensemble members', where it has them)."""
+        if not self.pixels:  # the gripper memory, if z carries it, is not read
+            z = z[..., : self.latent_dim_of(skill_of(stage))]
+        members = self.members(stage)
+        return torch.stack([torch.sigmoid(self.R(m)(z)) for m in members]).mean(0)
 
     @torch.no_grad()
     def update_targets(self, tau: float) -> None:

@@ -41,31 +41,56 @@ def select_action(
     """
     m0, m1, L = cfg.m0, cfg.m1, cfg.L
     fixed = cfg.wrist == "fixed"
+    members = model.members(stage)  # the stage's own heads, then its ensemble members'
     if method in ("ember-no-dynamics", "ember-no-vae"):
         a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed)[:, 0]
         if model.pixels:  # z is the image (1, C, H, W): one CNN pass, m1 actions scored against it
             q = model.Q(stage)(z, space.normalize(a)[None])[0]
         else:
-            q = model.Q(stage)(z.expand(m1, -1), space.normalize(a))
+            q = torch.stack(
+                [model.Q(m)(model.with_memory(z, m, previous_grip).expand(m1, -1), space.normalize(a)) for m in members]
+            ).mean(0)
         return a[int(q.argmax())]
-    # 1. m0 candidate sequences of L actions.
+    # 1. m0 candidate sequences of L actions, drawn once for every member.
     seqs = space.sample_sequences(
         m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold, fixed
     )
-    # 2. Roll the latent dynamics L steps from z_t through each.
-    z_L = model.dynamics(stage).rollout(z.expand(m0, -1), space.normalize(seqs))[:, -1]
-    # 3. Score each predicted z_{t+L}.
-    if method == "bee":
-        score = torch.sigmoid(model.R(stage)(z_L))
-    elif cfg.fast:
-        score = model.V(stage)(z_L)
-    else:
-        a = space.normalize(space.sample(m0 * m1, generator, fixed)).view(m0, m1, 5)
-        score = model.Q(stage)(z_L.unsqueeze(1).expand(m0, m1, -1), a).amax(dim=1)
+    # 2-3. Each member rolls its f_T L steps from z_t through each and scores the predicted z_{t+L}
+    # (the m1 actions of Eq. 5's maximum drawn once too); a candidate's score is their mean.
+    actions = space.normalize(seqs)
+    maximised: torch.Tensor | None = None
+    if method != "bee" and not cfg.fast:
+        maximised = space.normalize(space.sample(m0 * m1, generator, fixed)).view(m0, m1, 5)
+    score = torch.stack([_score(model, m, z, actions, maximised, method) for m in members]).mean(0)
     # 4. Execute the first action of the best sequence (its gripper command from Q at z_t, if asked).
     first = seqs[int(score.argmax()), 0]
     if cfg.gripper == "q" and method != "bee":
         both = first.repeat(2, 1)
         both[:, 4] = torch.tensor([0.0, 1.0])
-        first = both[int(model.Q(stage)(z.expand(2, -1), space.normalize(both)).argmax())]
+        z_g = [model.with_memory(z, m, previous_grip).expand(2, -1) for m in members]
+        q = torch.stack([model.Q(m)(zm, space.normalize(both)) for m, zm in zip(members, z_g, strict=True)]).mean(0)
+        first = both[int(q.argmax())]
     return first
+
+
+def _score(
+    model: EmberModel,
+    stage: str,
+    z: torch.Tensor,
+    actions: torch.Tensor,
+    a: torch.Tensor | None,
+    method: str,
+) -> torch.Tensor:
+    """One set of heads' scores (m0,) of the normalised candidates ``actions`` (m0, L, 5) from z_t.
+
+    ``a`` (m0, m1, 5) are Eq. 5's sampled actions for the maximum of Q (None for ``bee`` and the
+    fast mode, which score by the classifier and the value head).
+    """
+    z_L = model.dynamics(stage).rollout(z.expand(actions.shape[0], -1), actions)[:, -1]
+    if method == "bee":
+        return torch.sigmoid(model.R(stage)(z_L))
+    # With the gripper memory, z_{t+L} carries the command of the sequence's last step.
+    z_L = model.with_memory(z_L, stage, (actions[:, -1, 4] + 1) / 2)
+    if a is None:
+        return model.V(stage)(z_L)
+    return model.Q(stage)(z_L.unsqueeze(1).expand(-1, a.shape[1], -1), a).amax(dim=1)

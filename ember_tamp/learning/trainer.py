@@ -422,7 +422,7 @@ class Trainer:
             total = 0.0
             for _ in range(chunk):
                 z, a = self._windows(usable, cfg.pretrain_batch, cfg.mpc.L)
-                dyn = losses.dynamics_loss(self.model.f_T, z, a)
+                dyn = self._dynamics_loss(z, a)
                 self.opt.zero_grad(set_to_none=True)
                 dyn.backward()
                 self.opt.step()
@@ -450,13 +450,27 @@ class Trainer:
         emit(event)
 
     def _latent(self, index: int) -> tuple[torch.Tensor, torch.Tensor]:
-        """The cached latents (T + 1, z) and normalised actions (T, 5) of one episode of D."""
+        """The cached latents (T + 1, z) and normalised actions (T, 5) of one episode of D.
+
+        With ``grip_memory`` each latent carries the gripper command last executed before its
+        frame (``EmberModel.with_memory``): the episode's first from its record (the robot's
+        command as the skill began; an episode recorded without it takes its first action's),
+        then each action's.
+        """
         if index not in self._latents:
             obs = self.D.obs(index)
             z = torch.cat([self.model.encode(np.array(obs[i : i + 128])) for i in range(0, len(obs), 128)])
-            a = self.space.normalize(torch.as_tensor(self.D.steps(index)["actions"]))
-            self._latents[index] = (z, a)
+            acts = torch.as_tensor(self.D.steps(index)["actions"])
+            if self.cfg.grip_memory:
+                first = self.D.record(index)["info"].get("grip", float(acts[0, 4]) if len(acts) else 0.0)
+                commands = torch.cat([torch.tensor([float(first)]), acts[:, 4]])
+                z = torch.cat([z, (commands * 2 - 1).unsqueeze(-1)], dim=-1)
+            self._latents[index] = (z, self.space.normalize(acts))
         return self._latents[index]
+
+    def _dynamics_loss(self, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+        """Eq. 2 on cached latent windows: f_T reads and predicts z alone (not the gripper memory)."""
+        return losses.dynamics_loss(self.model.f_T, z[..., : self.model.latent_dim], a)
 
     def _train_skill(self, spec: SkillSpec, emit: Callable[[Event], None]) -> None:
         state = self.progress.setdefault(
@@ -569,6 +583,7 @@ class Trainer:
             def told() -> list[bool]:  # the frame just recorded (record_truth runs after each render)
                 return [s.split("/", 1)[1] in reached[-1] for s in stages]
 
+        grip = scene.gripper  # the robot's command as the skill begins (recorded for grip_memory)
         policy = EmberPolicy(
             self.model,
             stages or ["-"],
@@ -576,7 +591,7 @@ class Trainer:
             self.space,
             seed=cfg.seed + len(self.D) + DRAW_STRIDE * cfg.draw,
             explore=True,
-            grip=scene.gripper,
+            grip=grip,
             told=told,
         )
 
@@ -607,7 +622,14 @@ class Trainer:
             np.asarray(acts, np.float32),
             np.asarray(stage_ids, np.int16),
             atoms,
-            {"row": row, "targets": list(start.targets), "believed": policy.succeeded, "true": true, "stages": reached},
+            {
+                "row": row,
+                "targets": list(start.targets),
+                "grip": grip,
+                "believed": policy.succeeded,
+                "true": true,
+                "stages": reached,
+            },
             labels,
         )
         return ep, policy.succeeded, true
@@ -679,7 +701,7 @@ class Trainer:
         trajectories (the first, the third, ...) and the Q-functions' and value heads' windows are
         drawn from the rest, so Eq. 4 reads each reward on frames its classifier never saw.
         """
-        cfg, model = self.cfg, self.model
+        cfg = self.cfg
         L, B = cfg.mpc.L, cfg.batch_size
         usable = [e.index for e in self.D.entries if e.length >= L]
         if not usable:
@@ -694,7 +716,7 @@ class Trainer:
         totals: dict[str, float] = {}
         for _ in range(steps):
             z, a, at = self._windows_at(usable, B, L)  # (B, L + 1, z_dim), (B, L, 5)
-            dyn = losses.dynamics_loss(model.f_T, z, a)
+            dyn = self._dynamics_loss(z, a)
             if own_windows:
                 z, a, at = self._windows_at(q_windows, B, L)
             negatives, neg_at = None, at

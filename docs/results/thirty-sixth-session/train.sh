@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# This session's arms: SKILL trained with CONFIG on the shipped weights' shared model (120
+# trajectories), exported and grafted in fp16 into the shipped weights as runs/s38/ARM.safetensors.
+# Run from the repository root:
+#   bash docs/results/thirty-sixth-session/train.sh SKILL ARM CONFIG
+# (addendum 1: GP0 configs/ember-cpu-grip.yaml, GP1 -grip-draw1.yaml, TG0 -truth-grip.yaml,
+# TG1 -truth-grip-draw1.yaml).
+set -euo pipefail
+skill=$1 arm=$2 cfg=$3
+out=runs/s38
+mkdir -p "$out"
+ember-tamp --threads 1 train --skill "$skill" --config "$cfg" --run "$out/$arm" \
+    --pretrained-from weights/ember.safetensors > "$out/train-$arm.log" 2>&1
+ember-tamp export --run weights/ember.safetensors --skills-from "$out/$arm:$skill" \
+    --out "$out/$arm.safetensors" >> "$out/train-$arm.log" 2>&1
