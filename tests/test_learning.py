@@ -1635,3 +1635,120 @@ def test_gripper_from_q_takes_the_command_q_prefers_at_z_t() -> None:
         mpc = cfg.mpc.model_copy(update={"gripper": "q"})
         chosen = select_action(model, torch.zeros(1, 2), stage, mpc, SPACE, generator=torch.Generator().manual_seed(i))
         assert float(chosen[4]) == 1.0 and torch.equal(chosen[:4], plain[:4]), "only the gripper is Q's"
+
+
+def _two_on_one_encoder(stage: str, **cfg: Any) -> tuple[EmberModel, EmberModel]:
+    """A base and a donor for ``stage`` sharing one encoder, their heads and f_T apart."""
+    torch.manual_seed(0)
+    base = EmberModel(TINY.model_copy(update=cfg))
+    base.add_stage(stage)
+    donor = EmberModel(TINY.model_copy(update=cfg))
+    donor.f_enc.load_state_dict(base.f_enc.state_dict())
+    donor.add_stage(stage)
+    return base, donor
+
+
+def test_ensemble_members_act_on_their_mean_classifier_and_mean_eq5_score(tmp_path: Path) -> None:
+    """``export --members-from RUN:SKILL``: the donor's heads and f_T join the skill's own; a stage's
+    success probability is the members' mean, and Eq. 5 takes the candidate with the best mean score,
+    each member rolling its own f_T. Another skill's heads, or another encoder, are refused (exit 2);
+    replacing the skill (``--skills-from``) drops its members."""
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    sha, stage = load_domain(DOMAIN).sha256, "close-left-drawer/closed"
+    base, donor = _two_on_one_encoder(stage)
+    for name, model in (("base", base), ("donor", donor)):
+        (tmp_path / name).mkdir()
+        checkpoint.save(model, tmp_path / name / "model.safetensors", sha)
+    out = tmp_path / "ensemble.safetensors"
+
+    def export(*args: str) -> Any:
+        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+
+    result = export("--members-from", f"{tmp_path / 'donor'}:close-left-drawer")
+    assert result.exit_code == 0, result.output
+    both, meta = checkpoint.load(out, sha)
+    assert both.members(stage) == [stage, "close-left-drawer~1/closed"]
+    assert meta["training"]["close-left-drawer"]["members"][0]["run"] == str(tmp_path / "donor")
+    z = torch.randn(5, TINY.z_dim)
+    mean = (base.success_prob(z, stage) + donor.success_prob(z, stage)) / 2
+    assert torch.allclose(both.success_prob(z, stage), mean, atol=1e-6)
+
+    mpc = TINY.mpc.model_copy(update={"fast": True, "m0": 32})
+    z1 = torch.randn(1, TINY.z_dim)
+    chosen = select_action(both, z1, stage, mpc, SPACE, generator=torch.Generator().manual_seed(3))
+    seqs = SPACE.sample_sequences(32, mpc.L, 0.0, None, torch.Generator().manual_seed(3))  # the same draws
+    a = SPACE.normalize(seqs)
+    score = sum(m.V(stage)(m.f_T.rollout(z1.expand(32, -1), a)[:, -1]) for m in (base, donor))
+    assert torch.equal(chosen, seqs[int(score.argmax()), 0])
+    alone = select_action(base, z1, stage, mpc, SPACE, generator=torch.Generator().manual_seed(3))
+    twin = checkpoint.add_members(base, copy.deepcopy(base), ["close-left-drawer"], tmp_path)
+    assert torch.equal(select_action(twin, z1, stage, mpc, SPACE, generator=torch.Generator().manual_seed(3)), alone)
+
+    other = EmberModel(TINY)
+    other.f_enc.load_state_dict(base.f_enc.state_dict())
+    other.add_stage("close-left-drawer/shut")
+    (tmp_path / "other").mkdir()
+    checkpoint.save(other, tmp_path / "other" / "model.safetensors", sha)
+    result = export("--members-from", f"{tmp_path / 'other'}:close-left-drawer")
+    assert result.exit_code == 2 and "a member must train close-left-drawer's stages (closed)" in result.output
+    replaced = checkpoint.graft(both, donor, ["close-left-drawer"], tmp_path)
+    assert replaced.members(stage) == [stage] and replaced.own_dynamics == ["close-left-drawer"]
+
+
+def test_the_gripper_memory_joins_q_and_v_and_moves_eq5_by_a_candidates_own_command(tmp_path: Path) -> None:
+    """``grip_memory``: Q and V read z and the gripper command last executed, the classifier z alone;
+    in Eq. 5 a candidate's predicted z_{t+L} carries its own last command; a grafted skill keeps it."""
+    with pytest.raises(ValueError, match="grip_memory needs schedule: frozen-latent"):
+        LearnerConfig(grip_memory=True)
+    stage = "toy/goal"
+    cfg = FROZEN.model_copy(update={"grip_memory": True, "mpc": MPCConfig(m0=16, m1=4, L=1, fast=True)})
+    model = EmberModel(cfg)
+    model.add_stage(stage)
+    z = torch.randn(3, cfg.z_dim)
+    with_memory = model.with_memory(z, stage, 1.0)
+    assert with_memory.shape == (3, cfg.z_dim + 1) and torch.equal(with_memory[:, -1], torch.ones(3))
+    assert torch.equal(model.success_prob(with_memory, stage), model.success_prob(z, stage))
+    model.Q(stage)(with_memory, torch.zeros(3, 5))  # Q and V read the wider latent
+    model.V(stage)(with_memory)
+
+    class Shut(torch.nn.Module):  # a value that is the memory: +1 with the gripper shut
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return x[..., -1:]
+
+    model.V(stage).net = Shut()  # type: ignore[assignment]
+    for i in range(6):
+        chosen = select_action(model, z[:1], stage, cfg.mpc, SPACE, generator=torch.Generator().manual_seed(i))
+        assert float(chosen[4]) == 1.0, "the candidate ending shut scores highest"
+
+    sha = load_domain(DOMAIN).sha256
+    base, donor = _two_on_one_encoder("close-left-drawer/closed")
+    remembering = EmberModel(cfg)
+    remembering.f_enc.load_state_dict(base.f_enc.state_dict())
+    remembering.add_stage("close-left-drawer/closed")
+    merged = checkpoint.graft(base, remembering, ["close-left-drawer"], tmp_path)
+    checkpoint.save(merged, tmp_path / "merged.safetensors", sha, half=True, shipping=True)
+    loaded, _ = checkpoint.load(tmp_path / "merged.safetensors", sha)
+    assert loaded.memory == {"close-left-drawer"} and loaded.reads_memory("close-left-drawer/closed")
+    assert loaded.V("close-left-drawer/closed").net[0].in_features == cfg.z_dim + 1
+    with pytest.raises(BadInput, match="reads the gripper memory here"):
+        checkpoint.add_members(loaded, donor, ["close-left-drawer"], tmp_path)
+
+
+def test_a_run_with_the_gripper_memory_caches_each_frames_last_command(tmp_path: Path) -> None:
+    """The cached latents carry, per frame, the command executed before it: the episode's first from
+    its record (the robot's command as the skill began), then each action's; f_T is fitted on z alone."""
+    spec = _examples(tmp_path, "close-right-drawer")
+    cfg = FROZEN.model_copy(update={"grip_memory": True, "max_trajectories": 1, "min_trajectories": 1})
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()  # type: ignore[attr-defined]
+    entry = trainer.D.entries[-1]
+    z, _ = trainer._latent(entry.index)
+    record = trainer.D.record(entry.index)["info"]
+    commands = [record["grip"], *trainer.D.steps(entry.index)["actions"][:, 4].tolist()]
+    assert z.shape[-1] == cfg.z_dim + 1
+    assert z[:, -1].tolist() == [2 * c - 1 for c in commands]
+    assert trainer.model.f_T.net[0].in_features == cfg.z_dim + 5  # f_T reads z and the action, no memory
