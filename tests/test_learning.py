@@ -16,6 +16,7 @@ from safetensors.torch import load_file
 
 from ember_tamp.errors import BadInput
 from ember_tamp.learning import checkpoint, losses
+from ember_tamp.learning import trainer as trainer_module
 from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
 from ember_tamp.learning.models import ActionSpace, EmberModel, to_input
@@ -1739,12 +1740,17 @@ def test_the_gripper_memory_joins_q_and_v_and_moves_eq5_by_a_candidates_own_comm
 
 def test_a_run_with_the_gripper_memory_caches_each_frames_last_command(tmp_path: Path) -> None:
     """The cached latents carry, per frame, the command executed before it: the episode's first from
-    its record (the robot's command as the skill began), then each action's; f_T is fitted on z alone."""
+    its record (the robot's command as the skill began), then each action's; f_T is fitted on z
+    alone, and the frames a person labels join the classifier's positives without it."""
     spec = _examples(tmp_path, "close-right-drawer")
-    cfg = FROZEN.model_copy(update={"grip_memory": True, "max_trajectories": 1, "min_trajectories": 1})
+    update = {"grip_memory": True, "max_trajectories": 1, "min_trajectories": 1, "label_queries": 7}
+    cfg = FROZEN.model_copy(update=update)
     trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
-    trainer.train([spec.name])  # type: ignore[attr-defined]
+    with pytest.MonkeyPatch.context() as mp:  # the person says every stage holds in every frame
+        mp.setattr(trainer_module, "person_labels", lambda reached, names, k: np.ones((len(reached), len(names))))
+        trainer.train([spec.name])  # type: ignore[attr-defined]
     trainer.close()  # type: ignore[attr-defined]
+    assert trainer._labelled[f"{spec.name}/closed"] > 0  # type: ignore[attr-defined]
     entry = trainer.D.entries[-1]
     z, _ = trainer._latent(entry.index)
     record = trainer.D.record(entry.index)["info"]

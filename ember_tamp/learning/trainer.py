@@ -681,7 +681,7 @@ class Trainer:
             labels = self.D.steps(entry.index).get("labels")
             if labels is None:
                 continue
-            z = self._latent(entry.index)[0]
+            z = self._latent(entry.index)[0][..., : self.model.latent_dim_of(spec.name)]  # no gripper memory
             for column, stage in enumerate(spec.stages):
                 said = np.flatnonzero(labels[:, column] == 1)
                 key = f"{spec.name}/{stage.name}"
