@@ -7,7 +7,7 @@ Run from the repository root::
     python docs/results/thirty-fifth-session/tally.py record ARM...      # per trajectory, as JSON (training.json)
 
 The same commands as ../thirty-fourth-session/tally.py, on this session's runs (runs/s37/ARM) and
-its committed trial logs (val/, written by val.sh).
+its committed trial logs (val/, written by val.sh); ``main`` serves a later session's runs too.
 """
 
 from __future__ import annotations
@@ -21,13 +21,19 @@ _spec = importlib.util.spec_from_file_location("tally34", HERE.parent / "thirty-
 assert _spec is not None and _spec.loader is not None
 tally = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(tally)
-tally.RUNS, tally.LOGS = Path("runs/s37"), HERE / "val"
 
-if __name__ == "__main__":
-    what, *rest = sys.argv[1:]
+
+def main(argv: list[str], runs: Path = Path("runs/s37"), logs: Path = HERE / "val") -> None:
+    """One of the three commands above, on ``runs`` and the trial logs in ``logs``."""
+    tally.RUNS, tally.LOGS = runs, logs
+    what, *rest = argv
     if what == "training":
         tally.training(rest)
     elif what == "record":
         tally.record(rest)
     else:
         tally.val(rest[0], rest[1:])
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
