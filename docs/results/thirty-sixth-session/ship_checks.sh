@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Addendum 7 of this session's protocol: the checks a shipping graft must pass, as the
+# thirty-fourth session's ship_checks.sh ran them for close-left-drawer, for ROW's skill. Run
+# from the repository root before anything in weights/ changes:
+#   bash docs/results/thirty-sixth-session/ship_checks.sh GRAFT ROW
+# (here runs/s38/GR1.safetensors place-in-right-drawer). Its calibration goes beside the graft;
+# the records to runs/s38/ship-*.
+set -euo pipefail
+G=$1 row=$2
+E="ember-tamp --threads 1"
+out=runs/s38/ship
+mkdir -p "$out"
+$E calibrate --weights "$G" --json > "$out/calibrate.json" 2> "$out/calibrate.err"
+$E eval grounding --stages --objects test --trials 10 --seed 23 -w "$G" --json > "$out/audit-stages-graft.json" 2> "$out/audit-g.err" &
+$E eval grounding --stages --objects test --trials 10 --seed 23 --json > "$out/audit-stages-shipped.json" 2> "$out/audit-s.err"
+wait
+$E eval skills --methods ember --rows "$row" --trials 20 --objects test -w "$G" \
+    --log "$out/t1-ember.jsonl" --json > "$out/t1-ember.json" 2> "$out/t1.err" &
+$E eval skills --methods ember-no-dynamics,bee,ember-skill-reward --rows "$row" --trials 10 --objects test -w "$G" \
+    --log "$out/t1-comp.jsonl" --json > "$out/t1-comp.json" 2> "$out/t1c.err"
+wait
