@@ -2,6 +2,12 @@
 # shipped recipe with the gripper memory (`grip_memory: true`: the Q-functions and value heads read z
 # and the robot's gripper command last executed; f_T and the classifiers read z alone; ours).
 #   ember-tamp train --skill place-in-cabinet --config THIS --run runs/s38/ARM --pretrained-from weights/ember.safetensors
+# The shipped place-in-right-drawer is this file's draw GR1 (docs/results.md, "A thirty-sixth session", 6):
+#   ember-tamp examples --skill place-in-right-drawer --count 100
+#   ember-tamp train --skill place-in-right-drawer --config configs/ember-cpu-grip-draw1.yaml --run runs/s38/GR1 \
+#       --pretrained-from weights/ember.safetensors
+#   ember-tamp export --run weights/ember.safetensors --skills-from runs/s38/GR1:place-in-right-drawer --out W
+#   ember-tamp calibrate --weights W
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500

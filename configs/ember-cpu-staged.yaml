@@ -41,6 +41,8 @@
 #       --pretrained-from weights/ember.safetensors
 #   ember-tamp export --run weights/ember.safetensors --skills-from runs/s35/CL0:close-left-drawer --out W
 #   ember-tamp calibrate --weights W
+# place-in-right-drawer was drawn again with the gripper memory (`grip_memory: true`) and replaced the
+# sixteenth session's draw: configs/ember-cpu-grip-draw1.yaml says how ("A thirty-sixth session").
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
