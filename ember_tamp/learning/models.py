@@ -434,7 +434,7 @@ class EmberModel(nn.Module):
         return [s for s in self.stages if skill_of(s) == skill]
 
     def members(self, stage: str) -> list[str]:
-        """The heads that act for ``stage``: its own, then its ensemble members' (``checkpoint.graft(member=)``).
+        """The heads that act for ``stage``: its own, then its ensemble members' (``checkpoint.add_members``).
 
         A skill with members (ours, not the paper's) reads each stage's success probability as
         the mean of its members' classifiers, and Eq. 5 scores a candidate by the mean of its

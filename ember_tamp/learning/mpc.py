@@ -38,6 +38,11 @@ def select_action(
     rollout is the score; no Q), ``ember-no-vae`` (Qt-Opt-like: argmax over m1 sampled actions of a
     CNN Q-function on the pixels). ``ember-skill-reward`` selects like ``ember``: it differs in its
     stages, not here.
+
+    A stage with ensemble members (``EmberModel.members``) scores every candidate with each
+    member's f_T and heads and takes the mean; where Q and V read the gripper memory
+    (``EmberModel.with_memory``), z_t carries ``previous_grip`` and a candidate's z_{t+L} its own
+    last command.
     """
     m0, m1, L = cfg.m0, cfg.m1, cfg.L
     fixed = cfg.wrist == "fixed"
