@@ -15,7 +15,7 @@ import json
 import os
 import sys
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, TypeVar
 
@@ -1466,26 +1466,19 @@ def export(
         training = _training_record(run_dir)
     _warn_if_told(meta, run_dir)
     skills = dict(meta.get("skills", {}))
-    for option, specs in (("--skills-from", skills_from), ("--members-from", members_from)):
-        for spec in specs or []:
-            donor_dir, _, names = spec.rpartition(":")
-            wanted = [n for n in names.split(",") if n]
-            if not donor_dir or not wanted:
-                raise BadInput(Problem(f"expected {option} RUN:SKILL[,SKILL...], got {spec!r}"))
-            donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
-            _warn_if_told(donor_meta, Path(donor_dir))
-            record = _training_record(Path(donor_dir))
-            if option == "--members-from":
-                model = checkpoint.add_members(model, donor, wanted, Path(donor_dir))
-                for name in wanted:  # the skill's record lists its members' runs and training
-                    mine = training.get(name, {})
-                    member = {**record.get(name, {}), "run": donor_dir}
-                    training[name] = {**mine, "members": [*mine.get("members", []), member]}
-                continue
-            model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
-            for name in wanted:
-                skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
-                training[name] = {**record.get(name, {}), "run": donor_dir}
+    for donor_dir, wanted, donor, donor_meta in _donors("--skills-from", skills_from, sha):
+        model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
+        record = _training_record(Path(donor_dir))
+        for name in wanted:
+            skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
+            training[name] = {**record.get(name, {}), "run": donor_dir}
+    for donor_dir, wanted, donor, _ in _donors("--members-from", members_from, sha):
+        model = checkpoint.add_members(model, donor, wanted, Path(donor_dir))
+        record = _training_record(Path(donor_dir))
+        for name in wanted:  # the skill's record lists its members' runs and training
+            mine = training.get(name, {})
+            member = {**record.get(name, {}), "run": donor_dir}
+            training[name] = {**mine, "members": [*mine.get("members", []), member]}
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
     from ember_tamp.grounding.calibration import calibration_path
@@ -1498,6 +1491,20 @@ def export(
         print(json.dumps({"weights": str(out_path), "bytes": size, "stages": len(model.stages)}))
         return
     out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
+
+
+def _donors(option: str, specs: list[str] | None, sha: str) -> Iterator[tuple[str, list[str], Any, dict[str, Any]]]:
+    """Each ``RUN:SKILL[,SKILL...]`` of ``option``: the run, the skills, its weights and their metadata."""
+    from ember_tamp.learning import checkpoint
+
+    for spec in specs or []:
+        donor_dir, _, names = spec.rpartition(":")
+        wanted = [n for n in names.split(",") if n]
+        if not donor_dir or not wanted:
+            raise BadInput(Problem(f"expected {option} RUN:SKILL[,SKILL...], got {spec!r}"))
+        donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
+        _warn_if_told(donor_meta, Path(donor_dir))
+        yield donor_dir, wanted, donor, donor_meta
 
 
 def _warn_if_told(meta: dict[str, Any], where: Path) -> None:

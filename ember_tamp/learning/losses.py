@@ -13,7 +13,7 @@ from __future__ import annotations
 import torch
 from torch.nn import functional as F
 
-from ember_tamp.learning.models import ActionSpace, Dynamics, EmberModel, skill_of, to_input
+from ember_tamp.learning.models import ActionSpace, Dynamics, EmberModel, to_input
 
 MOVING = 0.1  # summed colour difference from the batch's per-pixel median that counts as moving
 
@@ -85,9 +85,7 @@ def classifier_loss(
 
     The classifier reads z alone: a gripper memory the latents carry (``grip_memory``) is cut off.
     """
-    if not model.pixels:
-        width = model.latent_dim_of(skill_of(stage))
-        z_pos, z_neg = z_pos[..., :width], z_neg[..., :width]
+    z_pos, z_neg = model.classifier_input(z_pos, stage), model.classifier_input(z_neg, stage)
     return classifier_head_loss(model.R(stage), z_pos, z_neg, prior, mixup, generator)
 
 

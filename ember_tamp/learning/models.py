@@ -321,6 +321,12 @@ def is_member(stage: str) -> bool:
     return MEMBER in skill_of(stage)
 
 
+def append_memory(z: torch.Tensor, memory: torch.Tensor | float) -> torch.Tensor:
+    """A latent z (..., d) with the gripper memory appended: normalised commands (-1 open, +1 shut; 0 unknown)."""
+    g = torch.as_tensor(memory, dtype=z.dtype).expand(z.shape[:-1])
+    return torch.cat([z, g.unsqueeze(-1)], dim=-1)
+
+
 def _key(stage: str) -> str:
     return stage.replace("/", "__")  # ModuleDict keys may not contain dots; slashes are fine but explicit
 
@@ -392,11 +398,11 @@ class EmberModel(nn.Module):
         """
         if not self.reads_memory(stage):
             return z
-        if grip is None:
-            g = torch.zeros(z.shape[:-1])
-        else:
-            g = torch.as_tensor(grip, dtype=z.dtype).expand(z.shape[:-1]) * 2 - 1
-        return torch.cat([z, g.unsqueeze(-1)], dim=-1)
+        return append_memory(z, 0.0 if grip is None else torch.as_tensor(grip, dtype=z.dtype) * 2 - 1)
+
+    def classifier_input(self, z: torch.Tensor, stage: str) -> torch.Tensor:
+        """What ``stage``'s classifier reads of a latent: z alone, any gripper memory it carries cut off."""
+        return z if self.pixels else z[..., : self.latent_dim_of(skill_of(stage))]
 
     def latent_dim_of(self, skill: str) -> int:
         """The width of the latent a skill's heads and f_T read: z, and its own cue or the model's."""
@@ -440,9 +446,8 @@ class EmberModel(nn.Module):
         the mean of its members' classifiers, and Eq. 5 scores a candidate by the mean of its
         members' scores, each through its own f_T (``mpc.select_action``).
         """
-        keys = set(self.f_R)
         found, i = [stage], 1
-        while _key(member_stage(stage, i)) in keys:
+        while _key(member_stage(stage, i)) in self.f_R:
             found.append(member_stage(stage, i))
             i += 1
         return found
@@ -520,8 +525,7 @@ class EmberModel(nn.Module):
     @torch.no_grad()
     def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:
         """f_R^k(z) as a probability (the mean of its ensemble members', where it has them)."""
-        if not self.pixels:  # the gripper memory, if z carries it, is not read
-            z = z[..., : self.latent_dim_of(skill_of(stage))]
+        z = self.classifier_input(z, stage)
         members = self.members(stage)
         return torch.stack([torch.sigmoid(self.R(m)(z)) for m in members]).mean(0)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import torch
 
 from ember_tamp.learning.config import MPCConfig
-from ember_tamp.learning.models import ActionSpace, EmberModel
+from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory
 
 
 @torch.no_grad()
@@ -72,8 +72,9 @@ def select_action(
     if cfg.gripper == "q" and method != "bee":
         both = first.repeat(2, 1)
         both[:, 4] = torch.tensor([0.0, 1.0])
-        z_g = [model.with_memory(z, m, previous_grip).expand(2, -1) for m in members]
-        q = torch.stack([model.Q(m)(zm, space.normalize(both)) for m, zm in zip(members, z_g, strict=True)]).mean(0)
+        q = torch.stack(
+            [model.Q(m)(model.with_memory(z, m, previous_grip).expand(2, -1), space.normalize(both)) for m in members]
+        ).mean(0)
         first = both[int(q.argmax())]
     return first
 
@@ -94,8 +95,8 @@ def _score(
     z_L = model.dynamics(stage).rollout(z.expand(actions.shape[0], -1), actions)[:, -1]
     if method == "bee":
         return torch.sigmoid(model.R(stage)(z_L))
-    # With the gripper memory, z_{t+L} carries the command of the sequence's last step.
-    z_L = model.with_memory(z_L, stage, (actions[:, -1, 4] + 1) / 2)
+    if model.reads_memory(stage):  # z_{t+L} carries the (normalised) command of the sequence's last step
+        z_L = append_memory(z_L, actions[:, -1, 4])
     if a is None:
         return model.V(stage)(z_L)
     return model.Q(stage)(z_L.unsqueeze(1).expand(-1, a.shape[1], -1), a).amax(dim=1)

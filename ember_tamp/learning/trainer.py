@@ -36,7 +36,7 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, windows_to_input
+from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -461,11 +461,11 @@ class Trainer:
             obs = self.D.obs(index)
             z = torch.cat([self.model.encode(np.array(obs[i : i + 128])) for i in range(0, len(obs), 128)])
             acts = torch.as_tensor(self.D.steps(index)["actions"])
+            a = self.space.normalize(acts)
             if self.cfg.grip_memory:
                 first = self.D.record(index)["info"].get("grip", float(acts[0, 4]) if len(acts) else 0.0)
-                commands = torch.cat([torch.tensor([float(first)]), acts[:, 4]])
-                z = torch.cat([z, (commands * 2 - 1).unsqueeze(-1)], dim=-1)
-            self._latents[index] = (z, self.space.normalize(acts))
+                z = append_memory(z, torch.cat([torch.tensor([2 * float(first) - 1]), a[:, 4]]))
+            self._latents[index] = (z, a)
         return self._latents[index]
 
     def _dynamics_loss(self, z: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
@@ -681,12 +681,13 @@ class Trainer:
             labels = self.D.steps(entry.index).get("labels")
             if labels is None:
                 continue
-            z = self._latent(entry.index)[0][..., : self.model.latent_dim_of(spec.name)]  # no gripper memory
+            z = self._latent(entry.index)[0]
             for column, stage in enumerate(spec.stages):
                 said = np.flatnonzero(labels[:, column] == 1)
                 key = f"{spec.name}/{stage.name}"
                 if len(said) and key in self._z_positives:
-                    self._z_positives[key] = torch.cat([self._z_positives[key], z[said]])
+                    positives = self.model.classifier_input(z[said], key)  # as the examples: no gripper memory
+                    self._z_positives[key] = torch.cat([self._z_positives[key], positives])
                     self._labelled[key] += len(said)
                     self._said.setdefault(key, {})[entry.index] = labels[:, column] == 1
 
