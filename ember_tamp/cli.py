@@ -1447,6 +1447,15 @@ def export(
             "these weights; repeatable, after any --skills-from.",
         ),
     ] = None,
+    classifiers_from: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--classifiers-from",
+            help="SOURCE:STAGE[,STAGE...]: only those stages' success classifiers (skill/stage, or a skill for "
+            "all of its stages) from SOURCE, a run or exported weights on the same encoder (ours: a skill's policy "
+            "and its classifiers from two draws); repeatable, after any --skills-from.",
+        ),
+    ] = None,
     fp32: Annotated[bool, typer.Option("--fp32", help="Keep float32 (default: fp16).")] = False,
     domain: DomainOpt = Path("domain/ember.pddl"),
     as_json: JsonOpt = False,
@@ -1479,6 +1488,14 @@ def export(
             mine = training.get(name, {})
             member = {**record.get(name, {}), "run": donor_dir}
             training[name] = {**mine, "members": [*mine.get("members", []), member]}
+    for source, wanted, donor, donor_meta in _donors("--classifiers-from", classifiers_from, sha, "STAGE"):
+        model = checkpoint.take_classifiers(model, donor, wanted, Path(source))
+        for name in wanted:  # the skill's record names the run its classifiers were trained in
+            skill, _, stage = name.partition("/")
+            origin = donor_meta.get("training", {}).get(skill, {}).get("run", source)  # exported weights' own record
+            taken = training.setdefault(skill, {}).setdefault("classifiers_from", {})
+            for own in [stage] if stage else [m.partition("/")[2] for m in model.stages_of(skill)]:
+                taken[own] = origin
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
     from ember_tamp.grounding.calibration import calibration_path
@@ -1493,15 +1510,17 @@ def export(
     out.print(f"wrote {out_path}: {size / 2**20:.1f} MiB, {len(model.stages)} stages, {'fp32' if fp32 else 'fp16'}")
 
 
-def _donors(option: str, specs: list[str] | None, sha: str) -> Iterator[tuple[str, list[str], Any, dict[str, Any]]]:
-    """Each ``RUN:SKILL[,SKILL...]`` of ``option``: the run, the skills, its weights and their metadata."""
+def _donors(
+    option: str, specs: list[str] | None, sha: str, what: str = "SKILL"
+) -> Iterator[tuple[str, list[str], Any, dict[str, Any]]]:
+    """Each ``RUN:SKILL[,SKILL...]`` of ``option``: the run (or weights), the names, its weights and their metadata."""
     from ember_tamp.learning import checkpoint
 
     for spec in specs or []:
         donor_dir, _, names = spec.rpartition(":")
         wanted = [n for n in names.split(",") if n]
         if not donor_dir or not wanted:
-            raise BadInput(Problem(f"expected {option} RUN:SKILL[,SKILL...], got {spec!r}"))
+            raise BadInput(Problem(f"expected {option} RUN:{what}[,{what}...], got {spec!r}"))
         donor, donor_meta = checkpoint.load(_run_weights(Path(donor_dir)), sha)
         _warn_if_told(donor_meta, Path(donor_dir))
         yield donor_dir, wanted, donor, donor_meta
@@ -1517,6 +1536,11 @@ def _warn_if_told(meta: dict[str, Any], where: Path) -> None:
 
 
 def _run_weights(run_dir: Path) -> Path:
+    """A run directory's weights; exported weights (``*.safetensors``) are their own."""
+    if run_dir.suffix == ".safetensors":
+        if not run_dir.is_file():
+            raise BadInput(Problem("no such weights file; name a run directory or exported weights", run_dir))
+        return run_dir
     source = run_dir / "model.safetensors"
     if not source.exists():
         raise BadInput(Problem("no weights in this run directory; train with `ember-tamp train --all`", source))

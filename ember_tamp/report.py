@@ -159,7 +159,8 @@ def shipped_training(weights: Path, results: Path) -> str:
     """The shipped weights' training record in Markdown, read from their own metadata.
 
     Per skill: the run its heads and f_T came from (a graft names its donor run; the others are
-    the base run's), trajectories collected, minutes of its per-skill phase, and its Table 1
+    the base run's) and any stage's classifier taken from another (``export --classifiers-from``),
+    trajectories collected, minutes of its per-skill phase, and its Table 1
     ``ember`` rows from ``skills.json``; then the shared pretraining and the totals.
     """
     from ember_tamp.learning.checkpoint import read_metadata
@@ -176,6 +177,8 @@ def shipped_training(weights: Path, results: Path) -> str:
     skills = {k: v for k, v in sorted(record.items()) if not k.startswith("_")}
     for name, r in skills.items():
         where = f"`{r['run']}`" if r.get("run") else "the base run"
+        for stage, source in sorted(r.get("classifiers_from", {}).items()):  # export --classifiers-from
+            where += f"; classifier `{stage}` from `{source}`"
         lines.append(
             f"| {name} | {where} | {r.get('trajectories', '—')} | {r.get('seconds', 0.0) / 60:.1f} | "
             f"{_ember_rows(doc, name)} |"

@@ -1390,6 +1390,77 @@ def test_export_grafts_into_exported_weights_keeping_their_training_record(tmp_p
     assert result.exit_code == 2 and "no such weights file" in result.output
 
 
+def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Path) -> None:
+    """``export --classifiers-from SOURCE:STAGE``: that stage's f_R is SOURCE's (exported weights
+    or a run); its Q-function, value, f_T and the skill's other stages stay the base's, and the
+    policy's belief follows the new classifier. A whole skill's name takes all of its stages. A
+    stage SOURCE lacks, another encoder or a bad spec is refused with exit 2."""
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    sha = load_domain(DOMAIN).sha256
+    torch.manual_seed(0)
+    stages = ["place-in-left-drawer/over-left-drawer", "place-in-left-drawer/placed"]
+    base = EmberModel(TINY)
+    for stage in [*stages, "close-left-drawer/closed"]:
+        base.add_stage(stage)
+    donor = EmberModel(TINY)  # other heads on the base's encoder
+    donor.f_enc.load_state_dict(base.f_enc.state_dict())
+    for stage in stages:
+        donor.add_stage(stage)
+    with torch.no_grad():  # the donor's last classifier fires everywhere, the base's nowhere
+        donor.R(stages[1]).net[-1].bias.fill_(50.0)
+        base.R(stages[1]).net[-1].bias.fill_(-50.0)
+    stranger = EmberModel(TINY)
+    stranger.add_stage(stages[1])
+    (tmp_path / "base").mkdir()
+    checkpoint.save(base, tmp_path / "base" / "model.safetensors", sha)
+    record = {"training": {"place-in-left-drawer": {"run": "runs/a"}}}
+    checkpoint.save(donor, tmp_path / "donor.safetensors", sha, record)
+    checkpoint.save(stranger, tmp_path / "stranger.safetensors", sha)
+    out = tmp_path / "merged.safetensors"
+
+    def export(*args: str) -> Any:
+        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+
+    result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:{stages[1]}")
+    assert result.exit_code == 0, result.output
+    merged, meta = checkpoint.load(out, sha)
+
+    def same(a: torch.nn.Module, b: torch.nn.Module) -> bool:
+        return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
+
+    assert same(merged.R(stages[1]), donor.R(stages[1])) and not same(merged.R(stages[1]), base.R(stages[1]))
+    assert same(merged.R(stages[0]), base.R(stages[0])) and same(merged.Q(stages[1]), base.Q(stages[1]))
+    assert same(merged.V(stages[1]), base.V(stages[1])) and same(merged.f_T, base.f_T)
+    assert merged.own_dynamics == [] and sorted(merged.stages) == sorted(base.stages)
+    # exported weights name the run their classifier was trained in, from their own record
+    assert meta["training"]["place-in-left-drawer"]["classifiers_from"] == {"placed": "runs/a"}
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    for model, believes in ((base, False), (merged, True)):
+        policy = EmberPolicy(model, stages, TINY, SPACE, seed=1)
+        policy.observe(obs)
+        assert (policy.probs[1] > 0.5) is believes
+
+    result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:place-in-left-drawer")
+    assert result.exit_code == 0, result.output
+    merged, meta = checkpoint.load(out, sha)
+    assert all(same(merged.R(s), donor.R(s)) for s in stages) and same(merged.Q(stages[0]), base.Q(stages[0]))
+    assert set(meta["training"]["place-in-left-drawer"]["classifiers_from"]) == {"over-left-drawer", "placed"}
+
+    result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:close-left-drawer/closed")
+    assert result.exit_code == 2 and "no classifier for 'close-left-drawer/closed' here" in result.output
+    result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:open-cabinet")
+    assert result.exit_code == 2 and "no skill 'open-cabinet'" in result.output
+    result = export("--classifiers-from", f"{tmp_path / 'stranger.safetensors'}:{stages[1]}")
+    assert result.exit_code == 2 and "another encoder" in result.output
+    result = export("--classifiers-from", f"{tmp_path / 'typo.safetensors'}:{stages[1]}")
+    assert result.exit_code == 2 and "no such weights file" in result.output
+    result = export("--classifiers-from", stages[1])
+    assert result.exit_code == 2 and "expected --classifiers-from RUN:STAGE" in result.output
+
+
 def test_gripper_keep_makes_sampled_gripper_commands_persist() -> None:
     """keep = 0 is the paper's uniform sampling, draw for draw; keep = 1 repeats the executed command."""
     g = lambda: torch.Generator().manual_seed(5)  # noqa: E731

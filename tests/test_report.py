@@ -55,7 +55,7 @@ def test_the_training_record_is_read_from_the_weights_own_metadata(tmp_path: Pat
     record = {
         "_pretrain": {"trajectories": 224, "updates": 1500, "seconds": 600.0},
         "grasp-from-desk": {"trajectories": 300, "seconds": 1200.0, "done": True, "run": "runs/desk"},
-        "place-on-desk": {"trajectories": 120, "seconds": 60.0, "done": True},
+        "place-on-desk": {"trajectories": 120, "seconds": 60.0, "done": True, "classifiers_from": {"placed": "runs/p"}},
     }
     weights = tmp_path / "w.safetensors"
     save_file({"x": torch.zeros(1)}, str(weights), {"ember": json.dumps({"kind": KIND, "training": record})})
@@ -70,7 +70,7 @@ def test_the_training_record_is_read_from_the_weights_own_metadata(tmp_path: Pat
     body = page.read_text()
     assert "stale" not in body
     assert "| grasp-from-desk | `runs/desk` | 300 | 20.0 | clutter 0/20, single 2/20 |" in body
-    assert "| place-on-desk | the base run | 120 | 1.0 | — |" in body
+    assert "| place-on-desk | the base run; classifier `placed` from `runs/p` | 120 | 1.0 | — |" in body
     assert "| 224 | 10.0 |" in body and "| **the 2 skills** | | 420 | 21.0 | |" in body
     assert write_tables(results, page) and "grasp-from-desk | `runs/desk`" in page.read_text()  # left as it was
 

@@ -218,6 +218,43 @@ def add_members(base: EmberModel, donor: EmberModel, skills: list[str], donor_pa
     return model
 
 
+def take_classifiers(base: EmberModel, donor: EmberModel, names: list[str], donor_path: Path) -> EmberModel:
+    """``base`` with the success classifiers f_R of ``names`` taken from ``donor`` (ours).
+
+    A name is a stage (``skill/stage``) or a skill (all of its stages). Only f_R moves: the
+    skill's Q-functions, values and f_T stay the base's. A last stage's classifier decides when
+    a skill believes itself done and, under the grounding's ``--stages`` binding, what an atom
+    reads; a middle stage's decides when the policy moves to the next Q-function. Both models
+    must read the same latent for the skill (one encoder, one colour cue or none) and train the
+    named stages. BadInput otherwise.
+    """
+    differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]
+    if differ:
+        raise BadInput(Problem(f"these classifiers were trained with another {', '.join(differ)}", donor_path))
+    if not _same_weights(donor.f_enc, base.f_enc):
+        raise BadInput(
+            Problem("these classifiers read another encoder's latent (start the run --pretrained-from)", donor_path)
+        )
+    model = copy.deepcopy(base)
+    for name in names:
+        stages = [name] if "/" in name else model.stages_of(name)
+        if not stages:
+            has = ", ".join(sorted({skill_of(s) for s in model.stages if not is_member(s)})) or "none"
+            raise BadInput(Problem(f"the weights have no skill {name!r} to take classifiers for; they have {has}"))
+        for stage in stages:
+            if stage not in model.stages:
+                has = ", ".join(model.stages_of(skill_of(stage))) or "none"
+                raise BadInput(Problem(f"the weights have no stage {stage!r} to take a classifier for; it has {has}"))
+            if stage not in donor.stages:
+                has = ", ".join(donor.stages_of(skill_of(stage))) or "none"
+                raise BadInput(Problem(f"no classifier for {stage!r} here; it has {has}", donor_path))
+            cue, theirs = model.cue_of(skill_of(stage)), donor.cue_of(skill_of(stage))
+            if (cue is None) != (theirs is None) or (cue is not None and not _same_weights(cue, theirs)):
+                raise BadInput(Problem(f"{stage}'s classifier reads another colour cue here", donor_path))
+            model.R(stage).load_state_dict(donor.R(stage).state_dict())
+    return model
+
+
 def _drop_members(model: EmberModel, skill: str) -> None:
     """Remove a skill's ensemble members: their heads and their f_T."""
     for stage in [s for s in model.stages if is_member(s) and skill_of(s).partition(MEMBER)[0] == skill]:

@@ -4,10 +4,11 @@
 # Run from the repository root:
 #   bash docs/results/thirty-sixth-session/train.sh SKILL ARM CONFIG
 # (addendum 1: GP0 configs/ember-cpu-grip.yaml, GP1 -grip-draw1.yaml, TG0 -truth-grip.yaml,
-# TG1 -truth-grip-draw1.yaml).
+# TG1 -truth-grip-draw1.yaml). TRAIN_RUNS names another folder for the runs (the thirty-seventh
+# session's runs/s39).
 set -euo pipefail
 skill=$1 arm=$2 cfg=$3
-out=runs/s38
+out=${TRAIN_RUNS:-runs/s38}
 mkdir -p "$out"
 ember-tamp --threads 1 train --skill "$skill" --config "$cfg" --run "$out/$arm" \
     --pretrained-from weights/ember.safetensors > "$out/train-$arm.log" 2>&1
