@@ -1747,6 +1747,14 @@ def test_ensemble_members_act_on_their_mean_classifier_and_mean_eq5_score(tmp_pa
     z = torch.randn(5, TINY.z_dim)
     mean = (base.success_prob(z, stage) + donor.success_prob(z, stage)) / 2
     assert torch.allclose(both.success_prob(z, stage), mean, atol=1e-6)
+    from ember_tamp.grounding.grounder import Grounder
+    from ember_tamp.grounding.registry import Binding
+
+    obs = np.random.default_rng(1).integers(0, 255, (4, len(TINY.cameras), 64, 64, 3), dtype=np.uint8)
+    z_obs = both.encode(obs)
+    grounded = Grounder(both, [Binding("(closed left-drawer)", (stage,))]).logits(obs)[stage]  # --stages reads it too
+    mean = (base.success_prob(z_obs, stage) + donor.success_prob(z_obs, stage)) / 2
+    assert torch.allclose(torch.sigmoid(grounded), mean, atol=1e-6)
 
     mpc = TINY.mpc.model_copy(update={"fast": True, "m0": 32})
     z1 = torch.randn(1, TINY.z_dim)

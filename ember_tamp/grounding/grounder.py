@@ -127,11 +127,14 @@ class Grounder:
 
     @torch.no_grad()
     def logits(self, obs: np.ndarray) -> dict[str, torch.Tensor]:
-        """Every stage classifier's logit for a batch of observations (B, n_cameras, H, W, 3)."""
+        """Every stage classifier's logit for a batch of observations (B, n_cameras, H, W, 3).
+
+        A stage with ensemble members reads the logit of their mean probability, as its skill does.
+        """
         if not self.stages:
             return {}
         z = self.model.latents(obs, self.stages)
-        return {s: self.model.R(s)(z[s]) for s in self.stages}
+        return {s: self.model.success_logit(z[s], s) for s in self.stages}
 
     def atom_logits(self, obs: np.ndarray) -> np.ndarray:
         """Each bound atom's logit, (B, n_bindings).

@@ -523,11 +523,25 @@ class EmberModel(nn.Module):
         return torch.cat([mu, self.cue(x).detach()], dim=-1)
 
     @torch.no_grad()
-    def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:
-        """f_R^k(z) as a probability (the mean of its ensemble members', where it has them)."""
+    def success_logit(self, z: torch.Tensor, stage: str) -> torch.Tensor:
+        """f_R^k(z) as a logit: the stage's own, or the logit of its ensemble members' mean probability.
+
+        The mean is taken in log space, log mean p - log mean (1 - p), so it stays exact where the
+        members are sure; the grounding's ``--stages`` binding reads it, and ``success_prob`` is
+        its sigmoid.
+        """
         z = self.classifier_input(z, stage)
         members = self.members(stage)
-        return torch.stack([torch.sigmoid(self.R(m)(z)) for m in members]).mean(0)
+        if len(members) == 1:
+            logit: torch.Tensor = self.R(stage)(z)
+            return logit
+        x = torch.stack([self.R(m)(z) for m in members])
+        return torch.logsumexp(nn.functional.logsigmoid(x), 0) - torch.logsumexp(nn.functional.logsigmoid(-x), 0)
+
+    @torch.no_grad()
+    def success_prob(self, z: torch.Tensor, stage: str) -> torch.Tensor:
+        """f_R^k(z) as a probability (the mean of its ensemble members', where it has them)."""
+        return torch.sigmoid(self.success_logit(z, stage))
 
     @torch.no_grad()
     def update_targets(self, tau: float) -> None:
