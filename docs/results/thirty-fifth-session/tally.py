@@ -7,12 +7,15 @@ Run from the repository root::
     python docs/results/thirty-fifth-session/tally.py record ARM...      # per trajectory, as JSON (training.json)
 
 The same commands as ../thirty-fourth-session/tally.py, on this session's runs (runs/s37/ARM) and
-its committed trial logs (val/, written by val.sh); ``main`` serves a later session's runs too.
+its committed trial logs (val/, written by val.sh); ``main`` serves a later session's runs too,
+as do the environment's TALLY_RUNS and TALLY_LOGS (the thirty-seventh session's runs/s39 and
+docs/results/thirty-seventh-session/val).
 """
 
 from __future__ import annotations
 
 import importlib.util
+import os
 import sys
 from pathlib import Path
 
@@ -36,4 +39,4 @@ def main(argv: list[str], runs: Path = Path("runs/s37"), logs: Path = HERE / "va
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    main(sys.argv[1:], Path(os.environ.get("TALLY_RUNS", "runs/s37")), Path(os.environ.get("TALLY_LOGS", HERE / "val")))
