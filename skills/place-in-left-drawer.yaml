@@ -16,3 +16,4 @@ stages:
   - not (grasped robot)
 mpc:
   gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
+  stop_frames: 3  # believed done on three frames running (docs/results.md, "A thirty-seventh session")
