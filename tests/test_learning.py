@@ -1231,13 +1231,24 @@ def test_mpc_rolls_a_skills_own_dynamics_where_it_has_one() -> None:
     assert set(rolled) == {"shared"}
 
 
+def _export(run: Path, out: Path, *args: str) -> Any:
+    """``ember-tamp export --run RUN --out OUT --fp32 ARGS...`` through the CLI."""
+    from typer.testing import CliRunner
+
+    from ember_tamp.cli import app
+
+    return CliRunner().invoke(app, ["export", "--run", str(run), "--out", str(out), "--fp32", *args])
+
+
+def _same(a: torch.nn.Module, b: torch.nn.Module) -> bool:
+    """Whether two modules hold exactly the same parameters and buffers."""
+    return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
+
+
 def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path: Path) -> None:
     """``export --skills-from RUN:SKILL``: that skill's heads (all of its stages, a new one
     included) and RUN's f_T as that skill's own, the rest of the model and every other skill's
     heads the base's; a donor on another encoder, or without the skill, is refused with exit 2."""
-    from typer.testing import CliRunner
-
-    from ember_tamp.cli import app
 
     sha = load_domain(DOMAIN).sha256
     torch.manual_seed(0)
@@ -1258,7 +1269,7 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     out = tmp_path / "merged.safetensors"
 
     def export(*args: str) -> Any:
-        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+        return _export(tmp_path / "base", out, *args)
 
     stale = out.with_suffix(".calibration.json")  # fitted for the weights the export replaces
     stale.write_text("{}")
@@ -1276,15 +1287,12 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
         "run": str(tmp_path / "donor"),
     }
 
-    def same(a: torch.nn.Module, b: torch.nn.Module) -> bool:
-        return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
-
-    assert same(merged.Q("open-left-drawer/pulled"), donor.Q("open-left-drawer/pulled"))
-    assert same(merged.R("open-left-drawer/opened"), donor.R("open-left-drawer/opened"))
-    assert not same(merged.R("open-left-drawer/opened"), base.R("open-left-drawer/opened"))
-    assert same(merged.R("close-left-drawer/closed"), base.R("close-left-drawer/closed"))
-    assert same(merged.f_T, base.f_T) and same(merged.f_enc, base.f_enc)
-    assert same(merged.dynamics("open-left-drawer/opened"), donor.f_T) and not same(donor.f_T, base.f_T)
+    assert _same(merged.Q("open-left-drawer/pulled"), donor.Q("open-left-drawer/pulled"))
+    assert _same(merged.R("open-left-drawer/opened"), donor.R("open-left-drawer/opened"))
+    assert not _same(merged.R("open-left-drawer/opened"), base.R("open-left-drawer/opened"))
+    assert _same(merged.R("close-left-drawer/closed"), base.R("close-left-drawer/closed"))
+    assert _same(merged.f_T, base.f_T) and _same(merged.f_enc, base.f_enc)
+    assert _same(merged.dynamics("open-left-drawer/opened"), donor.f_T) and not _same(donor.f_T, base.f_T)
     assert merged.dynamics("close-left-drawer/closed") is merged.f_T and merged.own_dynamics == ["open-left-drawer"]
 
     result = export("--skills-from", f"{tmp_path / 'stranger'}:open-left-drawer")
@@ -1395,9 +1403,6 @@ def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Pat
     or a run); its Q-function, value, f_T and the skill's other stages stay the base's, and the
     policy's belief follows the new classifier. A whole skill's name takes all of its stages. A
     stage SOURCE lacks, another encoder or a bad spec is refused with exit 2."""
-    from typer.testing import CliRunner
-
-    from ember_tamp.cli import app
 
     sha = load_domain(DOMAIN).sha256
     torch.manual_seed(0)
@@ -1422,18 +1427,15 @@ def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Pat
     out = tmp_path / "merged.safetensors"
 
     def export(*args: str) -> Any:
-        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+        return _export(tmp_path / "base", out, *args)
 
     result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:{stages[1]}")
     assert result.exit_code == 0, result.output
     merged, meta = checkpoint.load(out, sha)
 
-    def same(a: torch.nn.Module, b: torch.nn.Module) -> bool:
-        return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values(), strict=True))
-
-    assert same(merged.R(stages[1]), donor.R(stages[1])) and not same(merged.R(stages[1]), base.R(stages[1]))
-    assert same(merged.R(stages[0]), base.R(stages[0])) and same(merged.Q(stages[1]), base.Q(stages[1]))
-    assert same(merged.V(stages[1]), base.V(stages[1])) and same(merged.f_T, base.f_T)
+    assert _same(merged.R(stages[1]), donor.R(stages[1])) and not _same(merged.R(stages[1]), base.R(stages[1]))
+    assert _same(merged.R(stages[0]), base.R(stages[0])) and _same(merged.Q(stages[1]), base.Q(stages[1]))
+    assert _same(merged.V(stages[1]), base.V(stages[1])) and _same(merged.f_T, base.f_T)
     assert merged.own_dynamics == [] and sorted(merged.stages) == sorted(base.stages)
     # exported weights name the run their classifier was trained in, from their own record
     assert meta["training"]["place-in-left-drawer"]["classifiers_from"] == {"placed": "runs/a"}
@@ -1446,7 +1448,7 @@ def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Pat
     result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:place-in-left-drawer")
     assert result.exit_code == 0, result.output
     merged, meta = checkpoint.load(out, sha)
-    assert all(same(merged.R(s), donor.R(s)) for s in stages) and same(merged.Q(stages[0]), base.Q(stages[0]))
+    assert all(_same(merged.R(s), donor.R(s)) for s in stages) and _same(merged.Q(stages[0]), base.Q(stages[0]))
     assert set(meta["training"]["place-in-left-drawer"]["classifiers_from"]) == {"over-left-drawer", "placed"}
 
     result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:close-left-drawer/closed")
@@ -1725,9 +1727,6 @@ def test_ensemble_members_act_on_their_mean_classifier_and_mean_eq5_score(tmp_pa
     success probability is the members' mean, and Eq. 5 takes the candidate with the best mean score,
     each member rolling its own f_T. Another skill's heads, or another encoder, are refused (exit 2);
     replacing the skill (``--skills-from``) drops its members."""
-    from typer.testing import CliRunner
-
-    from ember_tamp.cli import app
 
     sha, stage = load_domain(DOMAIN).sha256, "close-left-drawer/closed"
     base, donor = _two_on_one_encoder(stage)
@@ -1737,7 +1736,7 @@ def test_ensemble_members_act_on_their_mean_classifier_and_mean_eq5_score(tmp_pa
     out = tmp_path / "ensemble.safetensors"
 
     def export(*args: str) -> Any:
-        return CliRunner().invoke(app, ["export", "--run", str(tmp_path / "base"), "--out", str(out), "--fp32", *args])
+        return _export(tmp_path / "base", out, *args)
 
     result = export("--members-from", f"{tmp_path / 'donor'}:close-left-drawer")
     assert result.exit_code == 0, result.output

@@ -222,11 +222,11 @@ def take_classifiers(base: EmberModel, donor: EmberModel, names: list[str], dono
     """``base`` with the success classifiers f_R of ``names`` taken from ``donor`` (ours).
 
     A name is a stage (``skill/stage``) or a skill (all of its stages). Only f_R moves: the
-    skill's Q-functions, values and f_T stay the base's, and so do its ensemble members'. A last stage's classifier decides when
-    a skill believes itself done and, under the grounding's ``--stages`` binding, what an atom
-    reads; a middle stage's decides when the policy moves to the next Q-function. Both models
-    must read the same latent for the skill (one encoder, one colour cue or none) and train the
-    named stages. BadInput otherwise.
+    skill's Q-functions, values and f_T stay the base's, and so do its ensemble members'. A
+    last stage's classifier decides when a skill believes itself done and, under the
+    grounding's ``--stages`` binding, what an atom reads; a middle stage's decides when the
+    policy moves to the next Q-function. Both models must read the same latent for the skill
+    (one encoder, one colour cue or none) and train the named stages. BadInput otherwise.
     """
     differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]
     if differ:
