@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import shutil
 from pathlib import Path
@@ -1268,8 +1269,7 @@ def test_export_grafts_one_skills_heads_from_a_run_on_the_same_encoder(tmp_path:
     (tmp_path / "donor" / "progress.json").write_text(json.dumps(progress))
     out = tmp_path / "merged.safetensors"
 
-    def export(*args: str) -> Any:
-        return _export(tmp_path / "base", out, *args)
+    export = functools.partial(_export, tmp_path / "base", out)
 
     stale = out.with_suffix(".calibration.json")  # fitted for the weights the export replaces
     stale.write_text("{}")
@@ -1426,8 +1426,7 @@ def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Pat
     checkpoint.save(stranger, tmp_path / "stranger.safetensors", sha)
     out = tmp_path / "merged.safetensors"
 
-    def export(*args: str) -> Any:
-        return _export(tmp_path / "base", out, *args)
+    export = functools.partial(_export, tmp_path / "base", out)
 
     result = export("--classifiers-from", f"{tmp_path / 'donor.safetensors'}:{stages[1]}")
     assert result.exit_code == 0, result.output
@@ -1735,8 +1734,7 @@ def test_ensemble_members_act_on_their_mean_classifier_and_mean_eq5_score(tmp_pa
         checkpoint.save(model, tmp_path / name / "model.safetensors", sha)
     out = tmp_path / "ensemble.safetensors"
 
-    def export(*args: str) -> Any:
-        return _export(tmp_path / "base", out, *args)
+    export = functools.partial(_export, tmp_path / "base", out)
 
     result = export("--members-from", f"{tmp_path / 'donor'}:close-left-drawer")
     assert result.exit_code == 0, result.output
