@@ -1492,10 +1492,10 @@ def export(
         model = checkpoint.take_classifiers(model, donor, wanted, Path(source))
         for name in wanted:  # the skill's record names the run its classifiers were trained in
             skill, _, stage = name.partition("/")
-            origin = donor_meta.get("training", {}).get(skill, {}).get("run", source)  # exported weights' own record
+            theirs = donor_meta.get("training", {}).get(skill, {})  # exported weights' own record
             taken = training.setdefault(skill, {}).setdefault("classifiers_from", {})
             for own in [stage] if stage else [m.partition("/")[2] for m in model.stages_of(skill)]:
-                taken[own] = origin
+                taken[own] = theirs.get("classifiers_from", {}).get(own, theirs.get("run", source))
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
     from ember_tamp.grounding.calibration import calibration_path

@@ -1438,6 +1438,11 @@ def test_export_takes_only_the_named_classifiers_from_another_draw(tmp_path: Pat
     assert merged.own_dynamics == [] and sorted(merged.stages) == sorted(base.stages)
     # exported weights name the run their classifier was trained in, from their own record
     assert meta["training"]["place-in-left-drawer"]["classifiers_from"] == {"placed": "runs/a"}
+    again = tmp_path / "again.safetensors"  # taken from weights that took it: its run, not theirs
+    assert _export(out, again, "--classifiers-from", f"{out}:{stages[1]}").exit_code == 0
+    assert checkpoint.read_metadata(again)["training"]["place-in-left-drawer"]["classifiers_from"] == {
+        "placed": "runs/a"
+    }
     obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
     for model, believes in ((base, False), (merged, True)):
         policy = EmberPolicy(model, stages, TINY, SPACE, seed=1)
