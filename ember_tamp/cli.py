@@ -1465,37 +1465,32 @@ def export(
     from ember_tamp.planning.domain import load_domain
 
     sha = load_domain(paths.resolve(domain)).sha256
-    if run_dir.suffix == ".safetensors" and not run_dir.exists():
-        raise BadInput(Problem("no such weights file; name a run directory or exported weights", run_dir))
-    if run_dir.is_file():  # exported weights: their own training record comes with them
-        model, meta = checkpoint.load(run_dir, sha)
-        training = dict(meta.get("training", {}))
-    else:
-        model, meta = checkpoint.load(_run_weights(run_dir), sha)
-        training = _training_record(run_dir)
+    model, meta = checkpoint.load(_run_weights(run_dir), sha)
+    training = _record_of(run_dir, meta)
     _warn_if_told(meta, run_dir)
     skills = dict(meta.get("skills", {}))
     for donor_dir, wanted, donor, donor_meta in _donors("--skills-from", skills_from, sha):
         model = checkpoint.graft(model, donor, wanted, Path(donor_dir))
-        record = _training_record(Path(donor_dir))
+        record = _record_of(Path(donor_dir), donor_meta)
         for name in wanted:
             skills[name] = {**donor_meta.get("skills", {}).get(name, {}), "run": donor_dir}
-            training[name] = {**record.get(name, {}), "run": donor_dir}
-    for donor_dir, wanted, donor, _ in _donors("--members-from", members_from, sha):
+            training[name] = {**record.get(name, {}), "run": _run_of(record, name, donor_dir)}
+    for donor_dir, wanted, donor, donor_meta in _donors("--members-from", members_from, sha):
         model = checkpoint.add_members(model, donor, wanted, Path(donor_dir))
-        record = _training_record(Path(donor_dir))
+        record = _record_of(Path(donor_dir), donor_meta)
         for name in wanted:  # the skill's record lists its members' runs and training
             mine = training.get(name, {})
-            member = {**record.get(name, {}), "run": donor_dir}
+            member = {**record.get(name, {}), "run": _run_of(record, name, donor_dir)}
             training[name] = {**mine, "members": [*mine.get("members", []), member]}
     for source, wanted, donor, donor_meta in _donors("--classifiers-from", classifiers_from, sha, "STAGE"):
         model = checkpoint.take_classifiers(model, donor, wanted, Path(source))
+        record = _record_of(Path(source), donor_meta)
         for name in wanted:  # the skill's record names the run its classifiers were trained in
             skill, _, stage = name.partition("/")
-            theirs = donor_meta.get("training", {}).get(skill, {})  # exported weights' own record
+            theirs = record.get(skill, {}).get("classifiers_from", {})
             taken = training.setdefault(skill, {}).setdefault("classifiers_from", {})
             for own in [stage] if stage else [m.partition("/")[2] for m in model.stages_of(skill)]:
-                taken[own] = theirs.get("classifiers_from", {}).get(own, theirs.get("run", source))
+                taken[own] = theirs.get(own, _run_of(record, skill, source))
     checkpoint.save(model, out_path, sha, {"skills": skills, "training": training}, not fp32, True)
     size = out_path.stat().st_size
     from ember_tamp.grounding.calibration import calibration_path
@@ -1536,8 +1531,8 @@ def _warn_if_told(meta: dict[str, Any], where: Path) -> None:
 
 
 def _run_weights(run_dir: Path) -> Path:
-    """A run directory's weights; exported weights (``*.safetensors``) are their own."""
-    if run_dir.suffix == ".safetensors":
+    """A run directory's weights; exported weights (``_is_weights``) are their own."""
+    if _is_weights(run_dir):
         if not run_dir.is_file():
             raise BadInput(Problem("no such weights file; name a run directory or exported weights", run_dir))
         return run_dir
@@ -1545,6 +1540,21 @@ def _run_weights(run_dir: Path) -> Path:
     if not source.exists():
         raise BadInput(Problem("no weights in this run directory; train with `ember-tamp train --all`", source))
     return source
+
+
+def _is_weights(path: Path) -> bool:
+    """Whether ``path`` names exported weights (a file, ``*.safetensors``) rather than a run directory."""
+    return path.suffix == ".safetensors" or path.is_file()
+
+
+def _record_of(source: Path, meta: dict[str, Any]) -> dict[str, Any]:
+    """The training record of a run (its progress.json), or the one exported weights carry."""
+    return dict(meta.get("training", {})) if _is_weights(source) else _training_record(source)
+
+
+def _run_of(record: dict[str, Any], skill: str, source: str) -> str:
+    """Where ``skill`` of ``source`` was trained: the run its record names (exported weights), else ``source``."""
+    return str(record.get(skill, {}).get("run", source))
 
 
 def _training_record(run_dir: Path) -> dict[str, Any]:

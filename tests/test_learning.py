@@ -1394,6 +1394,13 @@ def test_export_grafts_into_exported_weights_keeping_their_training_record(tmp_p
     for k, v in merged.R("open-left-drawer/opened").state_dict().items():
         assert torch.equal(v, donor.R("open-left-drawer/opened").state_dict()[k].half().float()), k
     assert merged.own_dynamics == ["open-left-drawer"]
+    # Exported weights as the donor: the skill's record comes from theirs, naming the run it was trained in.
+    again = tmp_path / "again.safetensors"
+    result = CliRunner().invoke(
+        app, ["export", "--run", str(shipped), "--out", str(again), "--skills-from", f"{out}:open-left-drawer"]
+    )
+    assert result.exit_code == 0, result.output
+    assert checkpoint.read_metadata(again)["training"]["open-left-drawer"] == meta["training"]["open-left-drawer"]
     result = CliRunner().invoke(app, ["export", "--run", str(tmp_path / "typo.safetensors"), "--out", str(out)])
     assert result.exit_code == 2 and "no such weights file" in result.output
 
