@@ -44,8 +44,8 @@ class SkillSpec(BaseModel):
     mpc: dict[str, Any] = Field(
         default_factory=dict,
         description="this skill's MPC settings over the run's, in training and at test (MPCConfig's fields: m0, "
-        "m1, L, fast, gripper, gripper_steps, gripper_keep, motion_hold, wrist, advance_frames, stop_frames, "
-        "stop_in_order); a command line's --mpc and --stop settings still come last",
+        "m1, L, fast, gripper, gripper_steps, gripper_keep, motion_hold, wrist, advance_frames, stage_rule, "
+        "stop_frames, stop_in_order); a command line's --mpc and --stop settings still come last",
     )
     path: Path | None = Field(default=None, exclude=True)
 

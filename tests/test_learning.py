@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import torch
 from catalog import DOMAIN
+from pydantic import ValidationError
 from safetensors.torch import load_file
 
 from ember_tamp.errors import BadInput
@@ -375,6 +376,24 @@ def test_a_skill_moves_on_when_its_stage_classifier_has_fired_long_enough(
         policy.observe(obs)
         ks.append(policy.k)
     assert ks.index(1) == moved_at and ks[moved_at:] == [1] * (8 - moved_at), "and it never goes back"
+
+
+def test_with_the_recheck_rule_a_skill_works_on_its_first_stage_not_yet_held(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Ours (mpc.stage_rule: recheck): the stage is read afresh each frame, so a lost stage is worked on again."""
+    script = [(p, 0.0) for p in (0.1, 0.9, 0.2, 0.9, 0.9, 0.1)]  # the first stage's classifier
+    policy = _scripted_policy(monkeypatch, script, stage_rule="recheck")
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    ks = []
+    for _ in script:
+        policy.observe(obs)
+        ks.append(policy.k)
+    assert ks == [0, 1, 0, 1, 1, 0]
+
+
+def test_the_recheck_rule_refuses_a_count_before_moving_on() -> None:
+    """advance_frames belongs to the rule that moves on for good; with recheck the configuration says so."""
+    with pytest.raises(ValidationError, match="advance_frames"):
+        MPCConfig(stage_rule="recheck", advance_frames=3)
 
 
 @pytest.mark.parametrize("method", ["ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward"])

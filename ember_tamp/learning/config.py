@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal, NamedTuple
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from ember_tamp.errors import BadInput, Problem, closest
 
@@ -80,6 +80,19 @@ class MPCConfig(BaseModel):
         description="a skill moves on from a stage when that stage's classifier has fired on this many consecutive "
         "frames (1: on the first, as the paper's stages; ours; docs/learning.md)",
     )
+    stage_rule: Literal["advance", "recheck"] = Field(
+        "advance",
+        description="how the skill's stage follows its classifiers: 'advance', on to the next stage once the "
+        "current stage's classifier fires (after advance_frames), never back; 'recheck', every frame the first "
+        "stage whose classifier does not fire, so a stage whose condition is lost is worked on again and a "
+        "classifier's one-frame misfire moves the skill on for that frame only (ours; docs/learning.md)",
+    )
+
+    @model_validator(mode="after")
+    def _one_way_to_move_on(self) -> MPCConfig:
+        if self.stage_rule == "recheck" and self.advance_frames > 1:
+            raise ValueError("advance_frames counts frames before moving on for good; stage_rule 'recheck' never does")
+        return self
 
 
 #: The paper's search (Eq. 5 with its Table of hyper-parameters, MPCConfig's defaults): ``mpc_option``'s ``paper``.

@@ -2,7 +2,9 @@
 
 This is all a learned skill ever sees of the world: the camera observation. It encodes it with
 f_enc, advances to the next stage when the current stage's classifier fires (f_R^k > 0.5), and
-picks its action by latent MPC (Eq. 5) with that stage's Q-function. It believes itself done
+picks its action by latent MPC (Eq. 5) with that stage's Q-function (with ``mpc.stage_rule:
+recheck``, ours, its stage is instead the first whose classifier does not fire, read afresh every
+frame, so it can go back). It believes itself done
 when its last stage's classifier fires (Algorithm 2), or, with ``mpc.stop_frames`` and
 ``mpc.stop_in_order`` (ours), when it has fired on that many consecutive frames, counted only
 once the skill has reached its last stage.
@@ -97,6 +99,8 @@ class EmberPolicy:
             with torch.no_grad():
                 self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
+        if self.cfg.mpc.stage_rule == "recheck":  # the first stage whose classifier does not fire
+            self.k = next((j for j, p in enumerate(self.probs[:last]) if p <= 0.5), last)
         while self.k < last and self.probs[self.k] > 0.5:
             self.advancing += 1
             if self.advancing < self.cfg.mpc.advance_frames:
