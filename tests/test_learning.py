@@ -1818,7 +1818,12 @@ def test_the_gripper_memory_joins_q_and_v_and_moves_eq5_by_a_candidates_own_comm
     z = torch.randn(3, cfg.z_dim)
     with_memory = model.with_memory(z, stage, 1.0)
     assert with_memory.shape == (3, cfg.z_dim + 1) and torch.equal(with_memory[:, -1], torch.ones(3))
-    assert torch.equal(model.success_prob(with_memory, stage), model.success_prob(z, stage))
+    # The classifier reads z alone: the memory moves nothing (to the bit), and z cut out of the wider
+    # latent reads as z (to rounding: a strided slice may take another matmul path).
+    assert torch.equal(
+        model.success_prob(with_memory, stage), model.success_prob(model.with_memory(z, stage, 0.0), stage)
+    )
+    torch.testing.assert_close(model.success_prob(with_memory, stage), model.success_prob(z, stage), rtol=0, atol=1e-6)
     model.Q(stage)(with_memory, torch.zeros(3, 5))  # Q and V read the wider latent
     model.V(stage)(with_memory)
 

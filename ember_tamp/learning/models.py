@@ -80,7 +80,7 @@ class ActionSpace:
         return seqs
 
     def normalize(self, a: torch.Tensor) -> torch.Tensor:
-        return torch.cat([a[..., :4] / self.scale, a[..., 4:] * 2 - 1], dim=-1)
+        return torch.cat([a[..., :4] / self.scale, grip_signal(a[..., 4:])], dim=-1)
 
 
 def mlp(inp: int, hidden: int, out: int, layers: int) -> nn.Sequential:
@@ -321,6 +321,11 @@ def is_member(stage: str) -> bool:
     return MEMBER in skill_of(stage)
 
 
+def grip_signal(grip: torch.Tensor | float) -> torch.Tensor:
+    """A gripper command (0 open, 1 shut) as the networks read it: -1 open, +1 shut."""
+    return torch.as_tensor(grip) * 2 - 1
+
+
 def append_memory(z: torch.Tensor, memory: torch.Tensor | float) -> torch.Tensor:
     """A latent z (..., d) with the gripper memory appended: normalised commands (-1 open, +1 shut; 0 unknown)."""
     g = torch.as_tensor(memory, dtype=z.dtype).expand(z.shape[:-1])
@@ -398,7 +403,7 @@ class EmberModel(nn.Module):
         """
         if not self.reads_memory(stage):
             return z
-        return append_memory(z, 0.0 if grip is None else torch.as_tensor(grip, dtype=z.dtype) * 2 - 1)
+        return append_memory(z, 0.0 if grip is None else grip_signal(torch.as_tensor(grip, dtype=z.dtype)))
 
     def classifier_input(self, z: torch.Tensor, stage: str) -> torch.Tensor:
         """What ``stage``'s classifier reads of a latent: z alone, any gripper memory it carries cut off."""

@@ -36,7 +36,7 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory, windows_to_input
+from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory, grip_signal, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -464,7 +464,7 @@ class Trainer:
             a = self.space.normalize(acts)
             if self.cfg.grip_memory:
                 first = self.D.record(index)["info"].get("grip", float(acts[0, 4]) if len(acts) else 0.0)
-                z = append_memory(z, torch.cat([torch.tensor([2 * float(first) - 1]), a[:, 4]]))
+                z = append_memory(z, torch.cat([grip_signal(torch.tensor([float(first)])), a[:, 4]]))
             self._latents[index] = (z, a)
         return self._latents[index]
 
