@@ -25,3 +25,4 @@ stages:
 # the target success rate.
 mpc:
   stop_frames: 5
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

@@ -24,3 +24,4 @@ stages:
   - lifted
 mpc:
   gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session" and "A twentieth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

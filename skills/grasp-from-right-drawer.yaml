@@ -16,3 +16,5 @@ stages:
   when:
   - holds (in ? robot)
   - lifted
+mpc:
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

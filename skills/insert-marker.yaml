@@ -16,3 +16,5 @@ stages:
   - holds (inserted ?)
 # The paper scripts the marker's re-orientation and runs it right before this skill.
 prelude: reorient-marker
+mpc:
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

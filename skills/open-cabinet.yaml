@@ -17,3 +17,5 @@ stages:
   description: the cabinet open
   when:
   - holds (opened cabinet)
+mpc:
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

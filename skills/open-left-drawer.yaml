@@ -19,3 +19,4 @@ stages:
   - holds (opened left-drawer)
 mpc:
   L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A twenty-seventh session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

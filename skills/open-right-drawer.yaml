@@ -17,3 +17,5 @@ stages:
   description: the right drawer open
   when:
   - holds (opened right-drawer)
+mpc:
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

@@ -17,3 +17,4 @@ stages:
 mpc:
   gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
   stop_frames: 3  # believed done on three frames running (docs/results.md, "A thirty-seventh session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")

@@ -14,3 +14,5 @@ stages:
   when:
   - holds (at ? desk)
   - not (grasped robot)
+mpc:
+  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
