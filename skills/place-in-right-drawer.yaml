@@ -16,4 +16,4 @@ stages:
   - not (grasped robot)
 mpc:
   gripper_keep: 0.9  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  # stage_rule stays advance here: recheck was 5 behind over 80 validation trials (docs/results.md, "A thirty-eighth session")

@@ -16,6 +16,7 @@ and in how many the work was done at some frame.
 from __future__ import annotations
 
 import sys
+from itertools import pairwise
 from pathlib import Path
 
 HERE = Path(__file__).parent
@@ -33,7 +34,7 @@ def summary(paths: list[Path]) -> dict[str, float]:
         "done at some frame": sum(any(x["truth"] for x in f) for f in trials),
         "on a later stage, the first not held (trials)": sum(a > 0 for a in astray),
         "... share of all frames": round(sum(astray) / frames, 3),
-        "stage went back (trials)": sum(any(b["k"] < a["k"] for a, b in zip(f, f[1:], strict=False)) for f in trials),
+        "stage went back (trials)": sum(any(b["k"] < a["k"] for a, b in pairwise(f)) for f in trials),
     }
 
 
