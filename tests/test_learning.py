@@ -1682,7 +1682,8 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     from ember_tamp.skillspec import load_skill
 
     spec = find_skill("grasp-from-left-drawer")
-    assert skill_config(spec, TINY) is TINY, "no settings of its own: the run's"
+    assert skill_config(spec, TINY).mpc.stage_rule == "recheck", "its YAML's setting"
+    assert skill_config(spec.model_copy(update={"mpc": {}}), TINY) is TINY, "no settings of its own: the run's"
     tuned = spec.model_copy(update={"mpc": {"gripper_keep": 0.7, "m0": 9}})
     got = skill_config(tuned, TINY)
     assert (got.mpc.gripper_keep, got.mpc.m0, got.mpc.m1) == (0.7, 9, TINY.mpc.m1)
@@ -1691,7 +1692,7 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     short = spec.model_copy(update={"mpc": {"L": 2}})  # as skills/place-in-cabinet.yaml sets it
     assert skill_config(short, TINY, mpc_option("fast")).mpc.L == 2, "a mode keeps the skill's horizon"
     assert skill_config(short, TINY, mpc_option("paper")).mpc.L == 5, "the paper's search is the paper's"
-    text = spec.path.read_text() if spec.path else ""
+    text = (spec.path.read_text() if spec.path else "").split("\nmpc:\n")[0] + "\n"  # its own block dropped
     for bad, said in [
         ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),
         ("gripper_keep: 2", "less than or equal to 1"),
