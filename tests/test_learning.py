@@ -1670,6 +1670,7 @@ def test_the_mpc_option_reads_a_mode_and_settings() -> None:
         ("l=2", "did you mean 'L'"),
         ("L=0", "--mpc: L='0': Input should be greater than or equal to 1"),
         ("fast,m0=many", "--mpc: m0='many'"),
+        ("stage_rule=recheck,advance_frames=3", "--mpc: Value error, advance_frames counts frames"),
     ]:
         with pytest.raises(BadInput) as e:
             mpc_option(bad)

@@ -137,8 +137,9 @@ def mpc_option(text: str, option: str = "--mpc") -> dict[str, Any]:
         parsed = MPCConfig.model_validate(update)
     except ValidationError as e:
         first = e.errors()[0]
-        where = ".".join(str(x) for x in first["loc"])
-        raise BadInput(Problem(f"{option}: {where}={update.get(where)!r}: {first['msg']} (in {text!r})")) from None
+        where = ".".join(str(x) for x in first["loc"])  # empty where settings conflict (a model-level check)
+        said = f"{where}={update.get(where)!r}: " if where else ""
+        raise BadInput(Problem(f"{option}: {said}{first['msg']} (in {text!r})")) from None
     return {name: getattr(parsed, name) for name in update}
 
 
