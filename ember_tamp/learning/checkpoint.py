@@ -225,7 +225,7 @@ def take_classifiers(base: EmberModel, donor: EmberModel, names: list[str], dono
     skill's Q-functions, values and f_T stay the base's, and so do its ensemble members'. A
     last stage's classifier decides when a skill believes itself done and, under the
     grounding's ``--stages`` binding, what an atom reads; a middle stage's decides when the
-    policy moves to the next Q-function. Both models must read the same latent for the skill
+    policy works with the next stage's Q-function. Both models must read the same latent for the skill
     (one encoder, one colour cue or none) and train the named stages. BadInput otherwise.
     """
     differ = [k for k in HEAD_KEYS if getattr(base.cfg, k) != getattr(donor.cfg, k)]

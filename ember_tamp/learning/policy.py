@@ -101,16 +101,19 @@ class EmberPolicy:
         last = len(self.stages) - 1
         if self.cfg.mpc.stage_rule == "recheck":  # the first stage whose classifier does not fire
             self.k = next((j for j, p in enumerate(self.probs[:last]) if p <= 0.5), last)
-        while self.k < last and self.probs[self.k] > 0.5:
-            self.advancing += 1
-            if self.advancing < self.cfg.mpc.advance_frames:
-                break
-            self.k, self.advancing = self.k + 1, 0
-        else:
-            self.advancing = 0
+        else:  # on while the current stage's classifier fires (advance_frames running), never back
+            self._advance(last)
         self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
         self.succeeded = self.believed >= self.cfg.mpc.stop_frames
         return z
+
+    def _advance(self, last: int) -> None:
+        while self.k < last and self.probs[self.k] > 0.5:
+            self.advancing += 1
+            if self.advancing < self.cfg.mpc.advance_frames:
+                return
+            self.k, self.advancing = self.k + 1, 0
+        self.advancing = 0
 
     def random_action(self) -> np.ndarray:
         """A uniformly random action (exploration, and the random-action data of frozen-latent).
