@@ -13,7 +13,10 @@ change of a sequence's score between the two, beside the spread (standard deviat
 scores across the candidates, and the share of frames in which the best sequence closes the
 gripper. For comparison, the same for the stage's Q-function read at z_t itself (as
 ``ember-no-dynamics`` reads it): the mean of Q(z_t, a) with a's gripper closed minus opened,
-over m1 sampled actions, beside the spread of those Q values.
+over m1 sampled actions, beside the spread of those Q values. Where the stage's Q and V read the
+gripper memory (``grip_memory``), z_t carries the command D recorded one step before the frame
+(unknown, halfway, on a trajectory's first frame) and a candidate's z_{t+L} its last step's, as
+Eq. 5 reads them (``mpc._score``).
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ import torch
 
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.dataset import EpisodeStore
-from ember_tamp.learning.models import ActionSpace
+from ember_tamp.learning.models import ActionSpace, append_memory
 
 
 @torch.no_grad()
@@ -36,28 +39,33 @@ def main(weights: Path, run: Path, skill: str, stage: str, frames: int) -> dict[
     mpc, space, key = model.cfg.mpc, ActionSpace(), f"{skill}/{stage}"
     gen = torch.Generator().manual_seed(0)
     D = EpisodeStore(run / "data", readonly=True)
-    z_held = []
+    z_held, grip_held = [], []
     for e in D.entries:
         if e.skill == skill:
             held = np.array(["(grasped robot)" in atoms for atoms in D.record(e.index)["truth"]])
             if held.any():
                 z_held.append(model.encode(np.array(D.obs(e.index))[held]))
-    z_all = torch.cat(z_held)[:frames]
+                before = np.concatenate([[np.nan], D.steps(e.index)["actions"][:, 4]])  # the command before each frame
+                grip_held.append(torch.as_tensor(before[: len(held)][held], dtype=torch.float32))
+    z_all, grip_all = torch.cat(z_held)[:frames], torch.cat(grip_held)[:frames]
 
     def score(z: torch.Tensor, seqs: torch.Tensor) -> torch.Tensor:
         z_L = model.dynamics(key).rollout(z.expand(len(seqs), -1), space.normalize(seqs))[:, -1]
+        if model.reads_memory(key):  # z_{t+L} carries the sequence's last command, as Eq. 5 reads it
+            z_L = append_memory(z_L, space.normalize(seqs)[:, -1, 4])
         if mpc.fast:
             return model.V(key)(z_L)
         a = space.normalize(space.sample(len(seqs) * mpc.m1, gen)).view(len(seqs), mpc.m1, 5)
         return model.Q(key)(z_L.unsqueeze(1).expand(-1, mpc.m1, -1), a).amax(dim=1)
 
     change, spread, closes, q_change, q_spread = [], [], 0, [], []
-    for z in z_all:
+    for z, grip in zip(z_all, grip_all, strict=True):
         a = space.sample(mpc.m1, gen)
         shut_a, open_a = a.clone(), a.clone()
         shut_a[:, 4], open_a[:, 4] = 1.0, 0.0
-        q_shut = model.Q(key)(z[None].expand(len(a), -1), space.normalize(shut_a))
-        q_open = model.Q(key)(z[None].expand(len(a), -1), space.normalize(open_a))
+        z_t = model.with_memory(z[None], key, None if torch.isnan(grip) else float(grip))
+        q_shut = model.Q(key)(z_t.expand(len(a), -1), space.normalize(shut_a))
+        q_open = model.Q(key)(z_t.expand(len(a), -1), space.normalize(open_a))
         q_change.append(float((q_shut - q_open).mean()))
         q_spread.append(float(torch.cat([q_shut, q_open]).std()))
         seqs = space.sample(mpc.m0 * mpc.L, gen).view(mpc.m0, mpc.L, 5)

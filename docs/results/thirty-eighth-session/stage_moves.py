@@ -18,14 +18,18 @@ all frames (frames it held, of those the classifier fired on, all frames it fire
 
 from __future__ import annotations
 
+import importlib.util
 import sys
 from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
 HERE = Path(__file__).parent
-sys.path.insert(0, str(HERE.parent))
-from stop_rules import read, stop_frame  # noqa: E402
+_spec = importlib.util.spec_from_file_location("stop_rules", HERE.parent / "stop_rules.py")
+assert _spec is not None and _spec.loader is not None
+_stop_rules = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_stop_rules)
+read, stop_frame = _stop_rules.read, _stop_rules.stop_frame
 
 
 def summary(trials: list[list[dict[str, Any]]]) -> dict[str, float]:
