@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem
@@ -45,7 +45,7 @@ class SkillSpec(BaseModel):
         default_factory=dict,
         description="this skill's MPC settings over the run's, in training and at test (MPCConfig's fields: m0, "
         "m1, L, fast, gripper, gripper_steps, gripper_keep, motion_hold, wrist, advance_frames, stage_rule, "
-        "stop_frames, stop_in_order); a command line's --mpc and --stop settings still come last",
+        "skip_stages, stop_frames, stop_in_order); a command line's --mpc and --stop settings still come last",
     )
     path: Path | None = Field(default=None, exclude=True)
 
@@ -61,6 +61,30 @@ class SkillSpec(BaseModel):
                 raise ValueError(f"unknown MPC setting {key!r}" + (f" (did you mean {hint!r}?)" if hint else ""))
         MPCConfig.model_validate(value)
         return value
+
+    @model_validator(mode="after")
+    def _skips_are_stages(self) -> SkillSpec:
+        from ember_tamp.learning.config import MPCConfig
+
+        problem = self.skip_problem(MPCConfig.model_validate(self.mpc).skip_stages)
+        if problem:
+            raise ValueError(f"mpc: {problem}")
+        return self
+
+    def skip_problem(self, skips: Sequence[str]) -> str | None:
+        """What is wrong with ``mpc.skip_stages`` for this skill, or None: a name not its stage's, or its last."""
+        from ember_tamp.errors import closest
+
+        names = [st.name for st in self.stages]
+        for name in skips:
+            if name not in names:
+                hint = closest(name, names[:-1])
+                return f"skip_stages: {name!r} is not a stage of {self.name} (its stages: {', '.join(names)})" + (
+                    f"; did you mean {hint!r}?" if hint else ""
+                )
+            if name == names[-1]:
+                return f"skip_stages: {name!r} is {self.name}'s last stage, which cannot be skipped"
+        return None
 
     def examples_dir(self, stage: str) -> Path:
         """Where the examples of a stage live (a user's own folder, or the generated ones)."""

@@ -326,9 +326,13 @@ def test_a_learned_skill_sees_pixels_only() -> None:
             scene.step(action)
 
 
-def _scripted_policy(monkeypatch: pytest.MonkeyPatch, script: list[tuple[float, float]], **mpc: object) -> EmberPolicy:
-    """A two-stage skill whose classifiers say, frame by frame, what ``script`` says (first, last)."""
-    stages = ["open-cabinet/reach", "open-cabinet/opened"]
+def _scripted_policy(
+    monkeypatch: pytest.MonkeyPatch,
+    script: list[tuple[float, ...]],
+    stages: tuple[str, ...] = ("open-cabinet/reach", "open-cabinet/opened"),
+    **mpc: object,
+) -> EmberPolicy:
+    """A skill (two stages unless told) whose classifiers say, frame by frame, what ``script`` says."""
     model = EmberModel(TINY)
     for s in stages:
         model.add_stage(s)
@@ -340,7 +344,7 @@ def _scripted_policy(monkeypatch: pytest.MonkeyPatch, script: list[tuple[float, 
         return torch.tensor([frame[0][stages.index(stage)]])
 
     monkeypatch.setattr(model, "success_prob", prob)
-    return EmberPolicy(model, stages, TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)}), SPACE)
+    return EmberPolicy(model, list(stages), TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)}), SPACE)
 
 
 @pytest.mark.parametrize(
@@ -388,6 +392,29 @@ def test_with_the_recheck_rule_a_skill_works_on_its_first_stage_not_yet_held(mon
         policy.observe(obs)
         ks.append(policy.k)
     assert ks == [0, 1, 0, 1, 1, 0]
+
+
+@pytest.mark.parametrize(("rule", "expected"), [("advance", [0, 2, 2, 2, 2]), ("recheck", [0, 2, 0, 2, 0])])
+def test_a_skipped_stage_is_passed_over(monkeypatch: pytest.MonkeyPatch, rule: str, expected: list[int]) -> None:
+    """Ours (mpc.skip_stages): the middle stage never acts and its classifier moves nothing."""
+    stages = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
+    # The first stage's classifier fires at frames 1, 3; the skipped middle one at 2 and 4 (alone).
+    script = [(0.1, 0.1, 0.0), (0.9, 0.1, 0.0), (0.1, 0.9, 0.0), (0.9, 0.9, 0.0), (0.1, 0.9, 0.0)]
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+
+    def stages_worked_on(**mpc: object) -> list[int]:
+        policy = _scripted_policy(monkeypatch, script, stages, stage_rule=rule, **mpc)
+        ks = []
+        for _ in script:
+            policy.observe(obs)
+            ks.append(policy.k)
+        return ks
+
+    assert stages_worked_on(skip_stages=("handle-grasped",)) == expected
+    from ember_tamp.learning.config import mpc_option
+
+    assert stages_worked_on(**mpc_option("skip_stages=handle-grasped")) == expected, "as --mpc gives it"
+    assert 1 in stages_worked_on(), "without the skip the middle stage acts"
 
 
 def test_the_recheck_rule_refuses_a_count_before_moving_on() -> None:
@@ -1690,6 +1717,8 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     assert (got.mpc.gripper_keep, got.mpc.m0, got.mpc.m1) == (0.7, 9, TINY.mpc.m1)
     over = skill_config(tuned, TINY, {"m0": 4, "fast": True})
     assert (over.mpc.gripper_keep, over.mpc.m0, over.mpc.fast) == (0.7, 4, True), "the command line's come last"
+    with pytest.raises(BadInput, match="--mpc: skip_stages: 'at-handel' is not a stage"):
+        skill_config(spec, TINY, mpc_option("skip_stages=at-handel"))
     short = spec.model_copy(update={"mpc": {"L": 2}})  # as skills/place-in-cabinet.yaml sets it
     assert skill_config(short, TINY, mpc_option("fast")).mpc.L == 2, "a mode keeps the skill's horizon"
     assert skill_config(short, TINY, mpc_option("paper")).mpc.L == 5, "the paper's search is the paper's"
@@ -1697,6 +1726,8 @@ def test_a_skills_own_mpc_settings_apply_over_the_runs(tmp_path: Path) -> None:
     for bad, said in [
         ("gripper_kep: 0.5", "did you mean 'gripper_keep'"),
         ("gripper_keep: 2", "less than or equal to 1"),
+        ("skip_stages: [grasp]", "'grasp' is not a stage of grasp-from-left-drawer"),
+        ("skip_stages: [grasped]", "is grasp-from-left-drawer's last stage, which cannot be skipped"),
     ]:
         path = tmp_path / "grasp-from-left-drawer.yaml"
         path.write_text(text + f"mpc:\n  {bad}\n")

@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal, NamedTuple
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from ember_tamp.errors import BadInput, Problem, closest
 
@@ -87,6 +87,18 @@ class MPCConfig(BaseModel):
         "stage whose classifier does not fire, so a stage whose condition is lost is worked on again and a "
         "classifier's one-frame misfire moves the skill on for that frame only (ours; docs/learning.md)",
     )
+
+    skip_stages: tuple[str, ...] = Field(
+        (),
+        description="stages, by name, the skill does not work through: their classifiers do not move it and their "
+        "Q-functions do not act, as if the skill had the other stages alone; their heads are still trained, and the "
+        "last stage cannot be skipped. On a command line, names joined by '+' (ours; docs/learning.md)",
+    )
+
+    @field_validator("skip_stages", mode="before")
+    @classmethod
+    def _names(cls, value: Any) -> Any:
+        return tuple(n.strip() for n in value.split("+") if n.strip()) if isinstance(value, str) else value
 
     @model_validator(mode="after")
     def _one_way_to_move_on(self) -> MPCConfig:

@@ -4,7 +4,8 @@ This is all a learned skill ever sees of the world: the camera observation. It e
 f_enc, advances to the next stage when the current stage's classifier fires (f_R^k > 0.5), and
 picks its action by latent MPC (Eq. 5) with that stage's Q-function (with ``mpc.stage_rule:
 recheck``, ours, its stage is instead the first whose classifier does not fire, read afresh every
-frame, so it can go back). It believes itself done
+frame, so it can go back; a stage named in ``mpc.skip_stages``, ours, is passed over, its
+classifier moving nothing and its Q-function never acting). It believes itself done
 when its last stage's classifier fires (Algorithm 2), or, with ``mpc.stop_frames`` and
 ``mpc.stop_in_order`` (ours), when it has fired on that many consecutive frames, counted only
 once the skill has reached its last stage.
@@ -67,6 +68,8 @@ class EmberPolicy:
         check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
         self.told = told
+        skipped = set(cfg.mpc.skip_stages)
+        self.skipped = {j for j, s in enumerate(stages) if s.rpartition("/")[2] in skipped and j < len(stages) - 1}
         self.skill = skill_of(stages[0])  # whose latent it reads (its own cue, where it has one)
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
@@ -79,7 +82,7 @@ class EmberPolicy:
         too), not an observation of the world; it matters only to ``mpc.gripper_keep`` and
         ``mpc.gripper_steps: one``, which continue from the command last executed.
         """
-        self.k = 0
+        self.k = min(set(range(len(self.stages))) - self.skipped)  # the first stage worked through
         self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
         self.believed = 0  # the stop rule's frames running (believed_frames)
@@ -100,7 +103,7 @@ class EmberPolicy:
                 self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
         if self.cfg.mpc.stage_rule == "recheck":  # the first stage whose classifier does not fire
-            self.k = next((j for j, p in enumerate(self.probs[:last]) if p <= 0.5), last)
+            self.k = next((j for j, p in enumerate(self.probs[:last]) if p <= 0.5 and j not in self.skipped), last)
         else:  # on while the current stage's classifier fires (advance_frames running), never back
             self._advance(last)
         self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
@@ -108,12 +111,16 @@ class EmberPolicy:
         return z
 
     def _advance(self, last: int) -> None:
-        while self.k < last and self.probs[self.k] > 0.5:
+        while self.k < last and self.probs[self.k] > 0.5:  # (a skipped stage is never the current one)
             self.advancing += 1
             if self.advancing < self.cfg.mpc.advance_frames:
                 return
-            self.k, self.advancing = self.k + 1, 0
+            self.k, self.advancing = self._next(self.k), 0
         self.advancing = 0
+
+    def _next(self, k: int) -> int:
+        """The stage after ``k`` that the skill works through (the last is never skipped)."""
+        return next(j for j in range(k + 1, len(self.stages)) if j not in self.skipped)
 
     def random_action(self) -> np.ndarray:
         """A uniformly random action (exploration, and the random-action data of frozen-latent).

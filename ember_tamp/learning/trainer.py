@@ -29,12 +29,13 @@ from typing import Any
 
 import numpy as np
 import torch
+from pydantic import ValidationError
 
 from ember_tamp.atomic import write_text, write_via
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
-from ember_tamp.learning.config import LearnerConfig
+from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
 from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory, grip_signal, windows_to_input
 from ember_tamp.learning.policy import EmberPolicy
@@ -60,7 +61,14 @@ def skill_config(spec: SkillSpec, cfg: LearnerConfig, mpc: dict[str, Any] | None
     update = {**spec.mpc, **(mpc or {})}
     if not update:
         return cfg
-    return cfg.model_copy(update={"mpc": cfg.mpc.model_copy(update=update)})
+    try:
+        merged = MPCConfig.model_validate({**cfg.mpc.model_dump(), **update})
+    except ValidationError as e:  # each part valid alone (the run's, the skill's, --mpc), not together
+        raise BadInput(Problem(f"{spec.name}: MPC settings that conflict: {e.errors()[0]['msg']}")) from None
+    problem = spec.skip_problem(merged.skip_stages)
+    if problem:  # a command line's --mpc skip_stages naming a stage this skill lacks
+        raise BadInput(Problem(f"--mpc: {problem}"))
+    return cfg.model_copy(update={"mpc": merged})
 
 
 BUDGET = ("target_success", "window", "min_trajectories", "max_trajectories", "dataset_updates")
