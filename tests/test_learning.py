@@ -394,7 +394,9 @@ def test_with_the_recheck_rule_a_skill_works_on_its_first_stage_not_yet_held(mon
     assert ks == [0, 1, 0, 1, 1, 0]
 
 
-@pytest.mark.parametrize(("rule", "expected"), [("advance", [0, 2, 2, 2, 2]), ("recheck", [0, 2, 0, 2, 0])])
+@pytest.mark.parametrize(
+    ("rule", "expected"), [("advance", [0, 2, 2, 2, 2]), ("recheck", [0, 2, 0, 2, 0]), ("furthest", [0, 2, 0, 2, 0])]
+)
 def test_a_skipped_stage_is_passed_over(monkeypatch: pytest.MonkeyPatch, rule: str, expected: list[int]) -> None:
     """Ours (mpc.skip_stages): the middle stage never acts and its classifier moves nothing."""
     stages = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
@@ -417,10 +419,29 @@ def test_a_skipped_stage_is_passed_over(monkeypatch: pytest.MonkeyPatch, rule: s
     assert 1 in stages_worked_on(), "without the skip the middle stage acts"
 
 
-def test_the_recheck_rule_refuses_a_count_before_moving_on() -> None:
-    """advance_frames belongs to the rule that moves on for good; with recheck the configuration says so."""
+@pytest.mark.parametrize(
+    ("rule", "expected"), [("advance", [0, 1, 2, 2, 2]), ("recheck", [0, 1, 0, 2, 0]), ("furthest", [0, 1, 2, 2, 0])]
+)
+def test_with_the_furthest_rule_a_skill_works_past_the_furthest_stage_that_holds(
+    monkeypatch: pytest.MonkeyPatch, rule: str, expected: list[int]
+) -> None:
+    """Ours (mpc.stage_rule: furthest): the hand at the handle, then the handle held and the hand no longer 'at' it."""
+    stages = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
+    script = [(0.1, 0.1, 0.0), (0.9, 0.1, 0.0), (0.1, 0.9, 0.0), (0.9, 0.9, 0.0), (0.1, 0.1, 0.0)]
+    policy = _scripted_policy(monkeypatch, script, stages, stage_rule=rule)
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    ks = []
+    for _ in script:
+        policy.observe(obs)
+        ks.append(policy.k)
+    assert ks == expected
+
+
+@pytest.mark.parametrize("rule", ["recheck", "furthest"])
+def test_the_rules_that_read_afresh_refuse_a_count_before_moving_on(rule: str) -> None:
+    """advance_frames belongs to the rule that moves on for good; with recheck or furthest the configuration says so."""
     with pytest.raises(ValidationError, match="advance_frames"):
-        MPCConfig(stage_rule="recheck", advance_frames=3)
+        MPCConfig(stage_rule=rule, advance_frames=3)
 
 
 @pytest.mark.parametrize("method", ["ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward"])

@@ -80,12 +80,14 @@ class MPCConfig(BaseModel):
         description="a skill moves on from a stage when that stage's classifier has fired on this many consecutive "
         "frames (1: on the first, as the paper's stages; ours; docs/learning.md)",
     )
-    stage_rule: Literal["advance", "recheck"] = Field(
+    stage_rule: Literal["advance", "recheck", "furthest"] = Field(
         "advance",
         description="how the skill's stage follows its classifiers: 'advance', on to the next stage once the "
         "current stage's classifier fires (after advance_frames), never back; 'recheck', every frame the first "
         "stage whose classifier does not fire, so a stage whose condition is lost is worked on again and a "
-        "classifier's one-frame misfire moves the skill on for that frame only (ours; docs/learning.md)",
+        "classifier's one-frame misfire moves the skill on for that frame only; 'furthest', every frame the stage "
+        "after the furthest one whose classifier fires (the first stage if none does), for stages that follow one "
+        "another rather than add up, as the hand at the handle and then the handle held (ours; docs/learning.md)",
     )
 
     skip_stages: tuple[str, ...] = Field(
@@ -102,8 +104,10 @@ class MPCConfig(BaseModel):
 
     @model_validator(mode="after")
     def _one_way_to_move_on(self) -> MPCConfig:
-        if self.stage_rule == "recheck" and self.advance_frames > 1:
-            raise ValueError("advance_frames counts frames before moving on for good; stage_rule 'recheck' never does")
+        if self.stage_rule != "advance" and self.advance_frames > 1:
+            raise ValueError(
+                f"advance_frames counts frames before moving on for good; stage_rule {self.stage_rule!r} never does"
+            )
         return self
 
 

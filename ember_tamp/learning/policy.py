@@ -2,13 +2,14 @@
 
 This is all a learned skill ever sees of the world: the camera observation. It encodes it with
 f_enc, advances to the next stage when the current stage's classifier fires (f_R^k > 0.5), and
-picks its action by latent MPC (Eq. 5) with that stage's Q-function (with ``mpc.stage_rule:
-recheck``, ours, its stage is instead the first whose classifier does not fire, read afresh every
-frame, so it can go back; a stage named in ``mpc.skip_stages``, ours, is passed over, its
-classifier moving nothing and its Q-function never acting). It believes itself done
-when its last stage's classifier fires (Algorithm 2), or, with ``mpc.stop_frames`` and
-``mpc.stop_in_order`` (ours), when it has fired on that many consecutive frames, counted only
-once the skill has reached its last stage.
+picks its action by latent MPC (Eq. 5) with that stage's Q-function. Ours: with ``mpc.stage_rule:
+recheck`` its stage is instead the first whose classifier does not fire, read afresh every
+frame, so it can go back; with ``furthest`` the one after the furthest whose classifier fires,
+for stages whose conditions follow rather than include one another; a stage named in
+``mpc.skip_stages`` is passed over, its classifier moving nothing and its Q-function never
+acting. It believes itself done when its last stage's classifier fires (Algorithm 2), or, with
+``mpc.stop_frames`` and ``mpc.stop_in_order`` (ours), when it has fired on that many consecutive
+frames, counted only once the skill has reached its last stage.
 """
 
 from __future__ import annotations
@@ -102,8 +103,12 @@ class EmberPolicy:
             with torch.no_grad():
                 self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
-        if self.cfg.mpc.stage_rule == "recheck":  # the first stage whose classifier does not fire
-            self.k = next((j for j, p in enumerate(self.probs[:last]) if p <= 0.5 and j not in self.skipped), last)
+        rule, worked = self.cfg.mpc.stage_rule, [j for j in range(last) if j not in self.skipped]
+        if rule == "recheck":  # the first stage whose classifier does not fire
+            self.k = next((j for j in worked if self.probs[j] <= 0.5), last)
+        elif rule == "furthest":  # the stage after the furthest one whose classifier fires
+            fired = [j for j in worked if self.probs[j] > 0.5]
+            self.k = self._next(fired[-1]) if fired else min(worked, default=last)
         else:  # on while the current stage's classifier fires (advance_frames running), never back
             self._advance(last)
         self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
