@@ -11,7 +11,8 @@ once; the skill's own YAML rule is read by ``stop_rules.py why``), in how many t
 at some frame, in how many the skill was ever on a later stage while its first stage did not
 truly hold (a stage taken on a misfire, or held on after its condition was lost) and the share
 of frames so spent, the share of frames on the first stage, in how many the stage went back,
-and how the skill first left its first stage (its condition truly holding, or a misfire). Then,
+how the skill first left its first stage (its condition truly holding, or a misfire) and which
+stage it was in the frame before the work was first done (the thirty-ninth session). Then,
 per stage: the trials in which it ever truly held, and its classifier against the truth over
 all frames (frames it held, of those the classifier fired on, all frames it fired on, precision).
 """
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import importlib.util
 import sys
+from collections import Counter
 from itertools import pairwise
 from pathlib import Path
 from typing import Any
@@ -32,7 +34,7 @@ _spec.loader.exec_module(_stop_rules)
 read, stop_frame = _stop_rules.read, _stop_rules.stop_frame
 
 
-def summary(trials: list[list[dict[str, Any]]]) -> dict[str, float]:
+def summary(trials: list[list[dict[str, Any]]]) -> dict[str, float | str]:
     frames = [x for f in trials for x in f]
     astray = [sum(x["k"] > 0 and not x["held"][0] for x in f) for f in trials]
     left = [next((x for x in f if x["k"] > 0), None) for f in trials]  # the frame it first left stage 0
@@ -46,7 +48,15 @@ def summary(trials: list[list[dict[str, Any]]]) -> dict[str, float]:
         "stage went back (trials)": sum(any(b["k"] < a["k"] for a, b in pairwise(f)) for f in trials),
         "first left the first stage: it held": sum(x is not None and bool(x["held"][0]) for x in left),
         "... on a misfire": sum(x is not None and not x["held"][0] for x in left),
+        "the stage the frame before the work was first done (trials)": before_done(trials),
     }
+
+
+def before_done(trials: list[list[dict[str, Any]]]) -> str:
+    """Which stage the skill was in the frame before the work was first done, over the trials it was done in."""
+    done = [(f, next(i for i, x in enumerate(f) if x["truth"])) for f in trials if any(x["truth"] for x in f)]
+    ks = Counter(f[max(i - 1, 0)]["k"] for f, i in done)
+    return ", ".join(f"stage {k}: {n}" for k, n in sorted(ks.items())) or "-"
 
 
 def classifiers(trials: list[list[dict[str, Any]]]) -> dict[str, str]:
