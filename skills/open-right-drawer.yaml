@@ -17,5 +17,12 @@ stages:
   description: the right drawer open
   when:
   - holds (opened right-drawer)
+# The skill works on its last stage alone (since the thirty-ninth session; its shipped networks
+# were trained with all three stages, and a retraining still trains the first two's heads): their
+# classifiers miss the robot's own frames (`at-handle` 10 %, `handle-grasped` 4 % of those where
+# they hold), so the staged skill sat on its reaching stage; on fresh validation seeds its
+# `opened` Q-function from the first frame opened 17 of 40 against 3 (docs/results.md, "A
+# thirty-ninth session").
 mpc:
   stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  skip_stages: [at-handle, handle-grasped]
