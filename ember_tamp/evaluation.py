@@ -197,7 +197,8 @@ def evaluate_skills(
         from ember_tamp.learning.config import LearnerConfig
         from ember_tamp.learning.trainer import skill_config
 
-        keeps = {name: skill_config(sp, LearnerConfig(), mpc).mpc.gripper_keep for name, sp in skills.items()}
+        run = {skill or start_action(row) for row in rows}  # the skills these rows run (--mpc may name their stages)
+        keeps = {name: skill_config(skills[name], LearnerConfig(), mpc).mpc.gripper_keep for name in run}
     cameras = tuple(model.cfg.cameras) if model is not None else None
     results: dict[str, dict[str, int]] = {}
     for row in rows:
