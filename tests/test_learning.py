@@ -347,6 +347,19 @@ def _scripted_policy(
     return EmberPolicy(model, list(stages), TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)}), SPACE)
 
 
+def _stages_worked_on(policy: EmberPolicy, frames: int) -> list[int]:
+    """The stage the policy is in after each of ``frames`` observations (its script's readings)."""
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    ks = []
+    for _ in range(frames):
+        policy.observe(obs)
+        ks.append(policy.k)
+    return ks
+
+
+THREE_STAGES = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
+
+
 @pytest.mark.parametrize(
     ("frames", "in_order", "done_at"),
     [(1, False, 1), (2, False, 2), (1, True, 3), (2, True, 4), (5, False, None)],
@@ -374,11 +387,7 @@ def test_a_skill_moves_on_when_its_stage_classifier_has_fired_long_enough(
     """Paper: the stage's classifier fires once. Ours (mpc.advance_frames): on n frames running."""
     script = [(p, 0.0) for p in (0.1, 0.9, 0.9, 0.2, 0.9, 0.9, 0.9, 0.1)]  # the first stage's classifier
     policy = _scripted_policy(monkeypatch, script, advance_frames=frames)
-    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
-    ks = []
-    for _ in script:
-        policy.observe(obs)
-        ks.append(policy.k)
+    ks = _stages_worked_on(policy, len(script))
     assert ks.index(1) == moved_at and ks[moved_at:] == [1] * (8 - moved_at), "and it never goes back"
 
 
@@ -386,12 +395,7 @@ def test_with_the_recheck_rule_a_skill_works_on_its_first_stage_not_yet_held(mon
     """Ours (mpc.stage_rule: recheck): the stage is read afresh each frame, so a lost stage is worked on again."""
     script = [(p, 0.0) for p in (0.1, 0.9, 0.2, 0.9, 0.9, 0.1)]  # the first stage's classifier
     policy = _scripted_policy(monkeypatch, script, stage_rule="recheck")
-    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
-    ks = []
-    for _ in script:
-        policy.observe(obs)
-        ks.append(policy.k)
-    assert ks == [0, 1, 0, 1, 1, 0]
+    assert _stages_worked_on(policy, len(script)) == [0, 1, 0, 1, 1, 0]
 
 
 @pytest.mark.parametrize(
@@ -399,18 +403,12 @@ def test_with_the_recheck_rule_a_skill_works_on_its_first_stage_not_yet_held(mon
 )
 def test_a_skipped_stage_is_passed_over(monkeypatch: pytest.MonkeyPatch, rule: str, expected: list[int]) -> None:
     """Ours (mpc.skip_stages): the middle stage never acts and its classifier moves nothing."""
-    stages = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
     # The first stage's classifier fires at frames 1, 3; the skipped middle one at 2 and 4 (alone).
     script = [(0.1, 0.1, 0.0), (0.9, 0.1, 0.0), (0.1, 0.9, 0.0), (0.9, 0.9, 0.0), (0.1, 0.9, 0.0)]
-    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
 
     def stages_worked_on(**mpc: object) -> list[int]:
-        policy = _scripted_policy(monkeypatch, script, stages, stage_rule=rule, **mpc)
-        ks = []
-        for _ in script:
-            policy.observe(obs)
-            ks.append(policy.k)
-        return ks
+        policy = _scripted_policy(monkeypatch, script, THREE_STAGES, stage_rule=rule, **mpc)
+        return _stages_worked_on(policy, len(script))
 
     assert stages_worked_on(skip_stages=("handle-grasped",)) == expected
     from ember_tamp.learning.config import mpc_option
@@ -426,15 +424,9 @@ def test_with_the_furthest_rule_a_skill_works_past_the_furthest_stage_that_holds
     monkeypatch: pytest.MonkeyPatch, rule: str, expected: list[int]
 ) -> None:
     """Ours (mpc.stage_rule: furthest): the hand at the handle, then the handle held and the hand no longer 'at' it."""
-    stages = ("open-left-drawer/at-handle", "open-left-drawer/handle-grasped", "open-left-drawer/opened")
     script = [(0.1, 0.1, 0.0), (0.9, 0.1, 0.0), (0.1, 0.9, 0.0), (0.9, 0.9, 0.0), (0.1, 0.1, 0.0)]
-    policy = _scripted_policy(monkeypatch, script, stages, stage_rule=rule)
-    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
-    ks = []
-    for _ in script:
-        policy.observe(obs)
-        ks.append(policy.k)
-    assert ks == expected
+    policy = _scripted_policy(monkeypatch, script, THREE_STAGES, stage_rule=rule)
+    assert _stages_worked_on(policy, len(script)) == expected
 
 
 @pytest.mark.parametrize("rule", ["recheck", "furthest"])

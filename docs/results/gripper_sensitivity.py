@@ -50,9 +50,10 @@ def main(weights: Path, run: Path, skill: str, stage: str, frames: int) -> dict[
     z_all, grip_all = torch.cat(z_held)[:frames], torch.cat(grip_held)[:frames]
 
     def score(z: torch.Tensor, seqs: torch.Tensor) -> torch.Tensor:
-        z_L = model.dynamics(key).rollout(z.expand(len(seqs), -1), space.normalize(seqs))[:, -1]
+        actions = space.normalize(seqs)
+        z_L = model.dynamics(key).rollout(z.expand(len(seqs), -1), actions)[:, -1]
         if model.reads_memory(key):  # z_{t+L} carries the sequence's last command, as Eq. 5 reads it
-            z_L = append_memory(z_L, space.normalize(seqs)[:, -1, 4])
+            z_L = append_memory(z_L, actions[:, -1, 4])
         if mpc.fast:
             return model.V(key)(z_L)
         a = space.normalize(space.sample(len(seqs) * mpc.m1, gen)).view(len(seqs), mpc.m1, 5)

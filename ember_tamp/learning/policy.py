@@ -69,8 +69,9 @@ class EmberPolicy:
         check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
         self.told = told
-        skipped = set(cfg.mpc.skip_stages)
-        self.skipped = {j for j, s in enumerate(stages) if s.rpartition("/")[2] in skipped and j < len(stages) - 1}
+        skipped, last = set(cfg.mpc.skip_stages), len(stages) - 1
+        #: the stages before the last that the skill works through (all but those in mpc.skip_stages)
+        self.worked = [j for j in range(last) if stages[j].rpartition("/")[2] not in skipped]
         self.skill = skill_of(stages[0])  # whose latent it reads (its own cue, where it has one)
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
@@ -83,7 +84,7 @@ class EmberPolicy:
         too), not an observation of the world; it matters only to ``mpc.gripper_keep`` and
         ``mpc.gripper_steps: one``, which continue from the command last executed.
         """
-        self.k = min(set(range(len(self.stages))) - self.skipped)  # the first stage worked through
+        self.k = self._next(-1)  # the first stage worked through
         self.grip: float | None = grip  # the gripper command last executed
         self.probs: list[float] = [0.0] * len(self.stages)
         self.believed = 0  # the stop rule's frames running (believed_frames)
@@ -103,12 +104,12 @@ class EmberPolicy:
             with torch.no_grad():
                 self.probs = [float(self.model.success_prob(z, s)[0]) for s in self.stages]
         last = len(self.stages) - 1
-        rule, worked = self.cfg.mpc.stage_rule, [j for j in range(last) if j not in self.skipped]
+        rule = self.cfg.mpc.stage_rule
         if rule == "recheck":  # the first stage whose classifier does not fire
-            self.k = next((j for j in worked if self.probs[j] <= 0.5), last)
+            self.k = next((j for j in self.worked if self.probs[j] <= 0.5), last)
         elif rule == "furthest":  # the stage after the furthest one whose classifier fires
-            fired = [j for j in worked if self.probs[j] > 0.5]
-            self.k = self._next(fired[-1]) if fired else min(worked, default=last)
+            fired = [j for j in self.worked if self.probs[j] > 0.5]
+            self.k = self._next(fired[-1] if fired else -1)
         else:  # on while the current stage's classifier fires (advance_frames running), never back
             self._advance(last)
         self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
@@ -125,7 +126,7 @@ class EmberPolicy:
 
     def _next(self, k: int) -> int:
         """The stage after ``k`` that the skill works through (the last is never skipped)."""
-        return next(j for j in range(k + 1, len(self.stages)) if j not in self.skipped)
+        return next((j for j in self.worked if j > k), len(self.stages) - 1)
 
     def random_action(self) -> np.ndarray:
         """A uniformly random action (exploration, and the random-action data of frozen-latent).
