@@ -1,0 +1,153 @@
+"""A skill stopped by the grounding heads' reading of its action's effects (the fortieth session).
+
+Run from the repository root::
+
+    python docs/results/fortieth-session/heads_stop.py record WEIGHTS HEADS OUT.jsonl [SPLIT [TRIALS [ROWS [SEED]]]]
+    python docs/results/fortieth-session/heads_stop.py rules OUT.jsonl [OUT.jsonl ...]
+
+``record`` is ``docs/results/stop_rules.py record`` (each Table 1 row's shipped skill from
+``eval skills``' seeded starts, never stopped, for the full 100 steps; per frame the skill's
+stage, its stage classifiers' probabilities and the simulator's verdict, the last for this
+report only) with one more field per frame: ``heads``, the grounding heads' probability of
+every atom of domain/grounding.yaml on the frame the skill has just observed. A rerun skips the
+trials its file already holds.
+
+``rules`` replays stop rules on the records (until a rule stops a trial, the trial is the same
+whatever the rule, so the verdict at its frame is what ``eval skills`` would score): ``own``
+(the skill's YAML rule, Table 1's), ``heads,n=N`` (the action's effects, as the heads read them,
+on N frames running), ``either`` (``own`` or ``heads,n=1``, whichever comes first), and the
+references ``at-100`` and ``any`` that no skill can run.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_world
+from ember_tamp.grounding.grounder import Grounder
+from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
+from ember_tamp.learning import checkpoint
+from ember_tamp.learning.config import MPCConfig
+from ember_tamp.planning.domain import load_domain
+from ember_tamp.skillspec import load_skills
+from sim import samplers
+
+HERE = Path(__file__).parent
+_spec = importlib.util.spec_from_file_location("stop_rules", HERE.parent / "stop_rules.py")
+assert _spec is not None and _spec.loader is not None
+_stop_rules = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_stop_rules)
+read, believed_at = _stop_rules.read, _stop_rules.believed_at
+
+HEADS_N = (1, 2, 3, 5)
+
+
+def effect_literals(domain: Any, action: str) -> list[tuple[str, bool]]:
+    """The action's effects as (binding atom, positive) that a wildcard reading can tell (the protocol)."""
+    schema = domain.actions[action]
+    robot = {v for v, t in schema.params if t == "robot"}
+    atoms = {b.atom for b in load_registry(GROUNDING_YAML)}
+    out = []
+    for lit in schema.effects:
+        args = ["robot" if a in robot else "?" if a.startswith("?") else a for a in lit.args]
+        atom = f"({' '.join((lit.predicate, *args))})"
+        if atom in atoms and (lit.positive or "?" not in args):
+            out.append((atom, lit.positive))
+    return out
+
+
+def record(weights: Path, heads: Path, out: Path, split: str, trials: int, rows: Iterable[str], seed: int) -> None:
+    torch.set_num_threads(1)
+    model = checkpoint.load(weights)[0]
+    skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
+    grounder = Grounder.from_checkpoint(weights, domain.sha256, load_registry(GROUNDING_YAML), heads=heads)
+    done = {(r["row"], r["trial"]) for r in read([out])} if out.exists() else set()
+    with out.open("a") as sink:
+        for row in rows:
+            for i in range(trials):
+                if (row, i) in done:
+                    continue
+                frames: list[dict[str, Any]] = []
+                with trial_world(row, i, split, seed, tuple(model.cfg.cameras)) as (scene, start, trial):
+
+                    def look(t: int, policy: Any, scene: Any = scene, start: Any = start) -> None:
+                        readings = grounder.ground(scene.render())  # the frame the skill has just observed
+                        frames.append(
+                            {
+                                "k": policy.k,
+                                "p": [round(p, 4) for p in policy.probs],
+                                "heads": {r.atom: round(r.p, 4) for r in readings},
+                                "truth": judge_skill(domain, start.action, start.targets, scene),
+                            }
+                        )
+
+                    spec = skills[start_action(row)]
+                    run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look)
+                line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
+                sink.write(json.dumps(line) + "\n")
+                sink.flush()
+            print(f"{row}: recorded", flush=True)
+
+
+def heads_at(frames: list[dict[str, Any]], effects: list[tuple[str, bool]], n: int) -> int | None:
+    """The first frame at which the heads have read the effects on n frames running, or None."""
+    running = 0
+    for t, f in enumerate(frames):
+        p = min(f["heads"][a] if positive else 1.0 - f["heads"][a] for a, positive in effects)
+        running = running + 1 if p > 0.5 else 0
+        if running >= n:
+            return t
+    return None
+
+
+def rules(paths: list[Path]) -> None:
+    skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
+    trials = read(paths)
+    names = ["own", *(f"heads,n={n}" for n in HEADS_N), "either", "at-100", "any"]
+    print("| row | effects read | " + " | ".join(names) + " |\n|---|---|" + "---|" * len(names))
+    totals = [0] * len(names)
+    for row in dict.fromkeys(t["row"] for t in trials):
+        action = start_action(row)
+        mpc = MPCConfig.model_validate(skills[action].mpc)
+        effects = effect_literals(domain, action)
+        counts = [0] * len(names)
+        mine = [t["frames"] for t in trials if t["row"] == row]
+        for f in mine:
+            last = len(f) - 1
+            own = believed_at(f, mpc.stop_in_order, mpc.stop_frames)
+            by_heads = [heads_at(f, effects, n) for n in HEADS_N]
+            either = min((x for x in (own, by_heads[0]) if x is not None), default=None)
+            at = [own, *by_heads, either]
+            for j, x in enumerate(at):
+                counts[j] += f[last if x is None else x]["truth"]
+            counts[-2] += f[last]["truth"]
+            counts[-1] += any(x["truth"] for x in f)
+        totals = [a + b for a, b in zip(totals, counts, strict=True)]
+        read_as = ", ".join(a if positive else f"(not {a})" for a, positive in effects)
+        print(f"| {row} ({len(mine)}) | {read_as} | " + " | ".join(map(str, counts)) + " |")
+    print("| all rows | | " + " | ".join(map(str, totals)) + " |")
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    if args[:1] == ["record"]:
+        record(
+            Path(args[1]),
+            Path(args[2]),
+            Path(args[3]),
+            args[4] if len(args) > 4 else "val",
+            int(args[5]) if len(args) > 5 else 20,
+            tuple(args[6].split(",")) if len(args) > 6 and args[6] != "all" else samplers.SKILL_ROWS,
+            int(args[7]) if len(args) > 7 else 0,
+        )
+    elif args[:1] == ["rules"]:
+        rules([Path(a) for a in args[1:]])
+    else:
+        sys.exit(__doc__)
