@@ -728,8 +728,9 @@ StopOpt = Annotated[
     typer.Option(
         "--stop",
         help="When a learned skill is done: paper (its last stage's classifier fires once, Algorithm 2), or "
-        "n=K (on K consecutive frames), in-order (once its stages have led it to the last), in-order,n=K; "
-        "default: each skill's own (mpc.stop_frames, mpc.stop_in_order in its YAML).",
+        "any of n=K (on K consecutive frames), in-order (once its stages have led it to the last) and grounding "
+        "(the planner's grounding reads its action's effects, in place of the classifier), joined by commas; "
+        "default: each skill's own (mpc.stop_frames, mpc.stop_in_order, mpc.stop_by in its YAML).",
     ),
 ]
 OutOpt = Annotated[
@@ -789,6 +790,13 @@ def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
     return update or None
 
 
+def _stops_by_grounding(skills: dict[str, Any], names: list[str], model: Any, mpc: dict[str, Any] | None) -> bool:
+    """Whether any of the named skills stops when the planner's grounding reads its effects (mpc.stop_by)."""
+    from ember_tamp.learning.trainer import skill_config
+
+    return any(skill_config(skills[n], model.cfg, mpc).mpc.stop_by == "grounding" for n in dict.fromkeys(names))
+
+
 def _merge_results(path: Path, results: dict[str, Any]) -> None:
     """Merge ``{method: {row: ...}}`` into a results file, written atomically."""
     from ember_tamp.atomic import write_text
@@ -836,6 +844,8 @@ def eval_skills(
     weights: WeightsOpt = DEFAULT_WEIGHTS,
     mpc: MpcOpt = None,
     stop: StopOpt = None,
+    heads: HeadsOpt = DEFAULT_HEADS,
+    stages: StagesOpt = False,
     out_file: OutOpt = None,
     log_file: LogOpt = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
@@ -879,11 +889,18 @@ def eval_skills(
 
         model = checkpoint.load(_weights(weights), spec.sha256)[0]
         _check_methods(model, chosen_methods)
+    grounder, grounding = None, {}
+    if model is not None and _stops_by_grounding(
+        skills, [skill] if skill else [r.split("/")[0] for r in chosen], model, mpc_update
+    ):
+        grounder = _grounder(_weights(weights), spec.sha256, heads, stages)  # the planner's, which those skills stop on
+        grounding = _grounding_context(heads, stages)
     results: dict[str, dict[str, dict[str, int]]] = {}
     with Progress(console=err, transient=True) as bar:
         job = bar.add_task("trials", total=len(chosen) * trials * len(chosen_methods))
         for method in chosen_methods:
             context = {"table": "skills", "method": method, "objects": objects, "seed": seed, "mpc": mpc_update}
+            context |= grounding if method not in REFERENCES else {}
             read = [str(s.resolve()) for s in sources]
             if skill is not None or read != [str(paths.SKILLS.resolve())]:  # the shipped skills' logs as before
                 context |= {"skill": skill, "skills": read[0] if len(read) == 1 else read}
@@ -900,6 +917,7 @@ def eval_skills(
                 mpc=mpc_update,
                 log=_trial_log(log_file, context, None if method in REFERENCES else _weights(weights)),
                 skill=skill,
+                grounder=grounder,
             )
     if out_file is not None:
         _merge_results(out_file, results)

@@ -159,6 +159,7 @@ def evaluate_skills(
     mpc: dict[str, Any] | None = None,
     log: TrialLog | None = None,
     skill: str | None = None,
+    grounder: Any = None,
 ) -> dict[str, dict[str, int]]:
     """Run each skill row ``trials`` times from seeded starts; count successes by ground truth.
 
@@ -176,10 +177,12 @@ def evaluate_skills(
     settings (e.g. ``{"fast": False}`` for the paper's). Returns ``{row: {"successes": k,
     "trials": n}}``. Trial ``i`` of row ``r`` starts from the seed ``(seed, r, i)`` (on test
     objects ``(seed, r, i, 1)``: ``trial_seed``), so a row's starts do not depend on which other
-    rows run, and every method meets the same starts.
+    rows run, and every method meets the same starts. A skill whose ``mpc.stop_by`` is
+    ``grounding`` stops when ``grounder`` (the planner's, loaded once) reads its action's effects.
     With a ``log`` each trial is recorded as it ends, and trials it already holds are not rerun.
     """
     from ember_tamp.execution.registry import LEARNED_METHODS
+    from ember_tamp.grounding.grounder import effect_literals, effects_reader
     from sim import oracle
 
     if executor not in REFERENCES and executor not in LEARNED_METHODS:
@@ -219,7 +222,10 @@ def evaluate_skills(
                     run_random(scene, max_steps, trial, keeps.get(skill or start.action, 0.0))
                 else:
                     assert skills is not None
-                    run_learned(scene, model, skills[skill or start.action], executor, max_steps, trial, mpc)
+                    spec = skills[skill or start.action]
+                    effects = effect_literals(domain.actions[spec.action], grounder.bindings) if grounder else []
+                    done = effects_reader(grounder, effects) if effects else None
+                    run_learned(scene, model, spec, executor, max_steps, trial, mpc, done=done)
                 success = judge_skill(domain, judged or start.action, start.targets, scene)
             wins += success
             if log is not None:
@@ -259,6 +265,7 @@ def run_learned(
     stop_when_believed: bool = True,
     on_step: Callable[[int, Any], None] | None = None,
     told: bool = False,
+    done: Callable[[Any], float] | None = None,
 ) -> int | None:
     """One learned skill from pixels, for up to ``max_steps``; the step of its first believed success.
 
@@ -268,6 +275,8 @@ def run_learned(
     reads the stages' beliefs there), and once more after the last step. Returns that step, or
     None if the classifier never fired. With ``told`` the skill's stages are read from the
     simulator's truth instead of its classifiers (``reward: truth``'s diagnostic; privileged).
+    ``done`` reads the skill's effects from an observation (``grounder.effects_reader``); a skill
+    whose ``mpc.stop_by`` is ``grounding`` stops on it, and needs it.
     """
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
@@ -279,7 +288,17 @@ def run_learned(
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
     told_by = stages_told(scene, spec, stages) if told else None
-    policy = EmberPolicy(model, stages, cfg, ActionSpace(), executor_seed(seed), grip=scene.gripper, told=told_by)
+    if cfg.mpc.stop_by == "grounding" and done is None:
+        raise BadInput(
+            Problem(
+                f"`{spec.name}` stops by the grounding (mpc.stop_by), and none was loaded that reads its "
+                f"action's effects (domain/grounding.yaml); `--stop paper` stops it by its classifier"
+            )
+        )
+    reader = done if cfg.mpc.stop_by == "grounding" else None
+    policy = EmberPolicy(
+        model, stages, cfg, ActionSpace(), executor_seed(seed), grip=scene.gripper, told=told_by, done=reader
+    )
     first: int | None = None
     for t in range(max_steps + 1):
         z = policy.observe(scene.render())

@@ -12,6 +12,7 @@ from catalog import DOMAIN, ROOT, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
+from ember_tamp.errors import BadInput
 from ember_tamp.execution.executive import DEFAULT_GROUND_AT, GROUND_AT, IDLE_ATTEMPTS, Executive, RunResult, replay
 from ember_tamp.execution.executors import Executor, LearnedExecutor, OracleExecutor
 from ember_tamp.execution.registry import EXECUTORS, executor_class
@@ -406,6 +407,42 @@ def test_the_executive_tells_each_skill_the_robots_gripper_command(tiny_weights:
     searched = LearnedExecutor(tiny_weights, SPEC.sha256, mpc={"L": 3, "m0": 7})  # run/eval tasks --mpc
     searched.begin(Step("place-in-cabinet", ("robot", "o1")), cabinet, None)
     assert (searched._policy.cfg.mpc.L, searched._policy.cfg.mpc.m0) == (3, 7), "the command line's over both"
+
+
+def test_a_skill_that_stops_by_the_grounding_is_done_when_it_reads_the_steps_effects(tiny_weights: Path) -> None:
+    """mpc.stop_by: grounding: the executive tells the skill how its grounding reads the step's effects."""
+    from ember_tamp.evaluation import run_learned
+    from ember_tamp.grounding.grounder import Reading
+    from ember_tamp.grounding.registry import load_registry
+
+    class Shut:  # a grounding that reads the right drawer shut, whatever it sees
+        bindings = load_registry()
+
+        def ground(self, obs: np.ndarray) -> list[Reading]:
+            return [Reading("(opened right-drawer)", 0.1, False)]
+
+    step = Step("close-right-drawer", ("robot",))
+    service = PlanningService(DOMAIN, ROOT / "goals" / "organize-desk.pddl")
+    with DeskScene() as scene:
+        reader = Executive(scene, service, SKILLS, OracleExecutor(), grounder=Shut())._effects_reader(step)  # type: ignore[arg-type]
+        assert reader is not None and reader(scene.render()) == pytest.approx(0.9), "(not (opened right-drawer))"
+        assert Executive(scene, service, SKILLS, OracleExecutor(), grounding="truth")._effects_reader(step) is None
+        obs = scene.render()
+    spec = SKILLS["close-right-drawer"]
+    learned = LearnedExecutor(tiny_weights, SPEC.sha256, mpc={"stop_by": "grounding", "stop_frames": 1})
+    learned.effects_reader(lambda obs: 0.9)
+    learned.begin(step, spec, None)
+    learned.act(obs)
+    assert learned.believes_done(), "done on the grounding's reading, not the untrained classifier"
+    learned.begin(step, spec, None)
+    assert learned._policy.done is None, "told afresh before each skill; without it, its classifier"
+    model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        samplers.sample_skill(scene, "close-right-drawer", np.random.default_rng(0), "test")
+        with pytest.raises(BadInput, match="stops by the grounding"):
+            run_learned(scene, model, spec, "ember", 3, [0], {"stop_by": "grounding"})
+        by_grounding = {"stop_by": "grounding", "stop_frames": 1}
+        assert run_learned(scene, model, spec, "ember", 3, [0], by_grounding, done=lambda o: 0.9) == 0
 
 
 def test_run_learned_shows_on_step_every_frame_it_observes(tiny_weights: Path) -> None:

@@ -109,6 +109,27 @@ def test_negated_preconditions_are_derived() -> None:
                 assert any(b.atom == atom or b.matches(atom) for b in bindings), atom
 
 
+def test_the_effects_a_skill_may_stop_on_are_those_the_registry_can_tell() -> None:
+    """mpc.stop_by: grounding reads an action's effects; a negated wildcard atom cannot be told."""
+    from ember_tamp.grounding.grounder import effect_literals, effects_reader
+
+    bindings = load_registry()
+    assert effect_literals(SPEC.actions["grasp-from-desk"], bindings) == ["(in ? robot)", "(grasped robot)"]
+    assert effect_literals(SPEC.actions["close-left-drawer"], bindings) == ["(not (opened left-drawer))"]
+    placed = effect_literals(SPEC.actions["place-in-left-drawer"], bindings)
+    assert "(at ? left-drawer)" in placed and "(not (grasped robot))" in placed
+    assert "(not (in ? robot))" not in placed, "a negated wildcard atom is never read"
+    for action in SPEC.actions.values():
+        assert effect_literals(action, bindings), f"{action.name}: the grounding reads none of its effects"
+
+    class Fixed:  # a grounder whose readings are fixed
+        def ground(self, obs: np.ndarray) -> list[Reading]:
+            return [Reading("(in ? robot)", 0.9, True), Reading("(grasped robot)", 0.6, True)]
+
+    read = effects_reader(Fixed(), ["(in ? robot)", "(grasped robot)"])  # type: ignore[arg-type]
+    assert read(np.zeros(1)) == pytest.approx(0.6), "all of them: the smallest probability"
+
+
 def test_belief_revision_on_a_drop_and_a_drawer_that_closed() -> None:
     belief = {
         "(in object1 robot)",

@@ -6,6 +6,7 @@ import copy
 import functools
 import json
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -330,6 +331,7 @@ def _scripted_policy(
     monkeypatch: pytest.MonkeyPatch,
     script: list[tuple[float, ...]],
     stages: tuple[str, ...] = ("open-cabinet/reach", "open-cabinet/opened"),
+    done: Callable[[np.ndarray], float] | None = None,
     **mpc: object,
 ) -> EmberPolicy:
     """A skill (two stages unless told) whose classifiers say, frame by frame, what ``script`` says."""
@@ -344,7 +346,8 @@ def _scripted_policy(
         return torch.tensor([frame[0][stages.index(stage)]])
 
     monkeypatch.setattr(model, "success_prob", prob)
-    return EmberPolicy(model, list(stages), TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)}), SPACE)
+    cfg = TINY.model_copy(update={"mpc": TINY.mpc.model_copy(update=mpc)})
+    return EmberPolicy(model, list(stages), cfg, SPACE, done=done)
 
 
 def _stages_worked_on(policy: EmberPolicy, frames: int) -> list[int]:
@@ -378,6 +381,38 @@ def test_a_skill_is_done_when_its_stop_rule_says_so(
         policy.observe(obs)
         done.append(policy.succeeded)
     assert done.index(True) == done_at if done_at is not None else not any(done)
+
+
+def test_a_skill_stopped_by_the_grounding_counts_its_readings_not_its_classifier(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Ours (mpc.stop_by: grounding): the stop rule counts the frames the grounding reads the effects on."""
+    script = [(0.9, 0.9), (0.9, 0.9), (0.9, 0.2), (0.9, 0.2), (0.9, 0.2)]  # the last classifier fires first
+    effects = iter([0.2, 0.2, 0.9, 0.9, 0.9])
+    policy = _scripted_policy(monkeypatch, script, done=lambda obs: next(effects), stop_frames=2)
+    obs = np.zeros((len(TINY.cameras), 64, 64, 3), np.uint8)
+    done = []
+    for _ in script:
+        policy.observe(obs)
+        done.append(policy.succeeded)
+    assert done == [False, False, False, True, True], "two frames of the effects read, whatever the classifier"
+    assert _stages_worked_on(_scripted_policy(monkeypatch, script, done=lambda obs: 0.0), 2) == [1, 1], (
+        "the stages still follow their classifiers"
+    )
+
+
+def test_the_stop_rule_names_parse_and_refuse_with_a_hint() -> None:
+    """``--stop``: paper, or n=K, in-order and grounding joined by commas; stop_rule_name inverts it."""
+    from ember_tamp.learning.config import stop_rule, stop_rule_name
+
+    rule = stop_rule("grounding,n=5")
+    assert rule == {"stop_frames": 5, "stop_in_order": False, "stop_by": "grounding"}
+    assert stop_rule_name(*rule.values()) == "grounding,n=5"
+    assert stop_rule("paper") == {"stop_frames": 1, "stop_in_order": False, "stop_by": "classifier"}
+    assert stop_rule_name(1, False) == "paper"
+    with pytest.raises(BadInput, match="unknown stop rule 'grounded'") as e:
+        stop_rule("grounded,n=2")
+    assert e.value.problems[0].hint == "grounding"
 
 
 @pytest.mark.parametrize(("frames", "moved_at"), [(1, 1), (3, 6)])

@@ -180,6 +180,15 @@ class Executive:
             return judge_skill(self.service.domain, step.action, targets, self.scene)
         return self.executor.believes_done()
 
+    def _effects_reader(self, step: Step) -> Callable[[np.ndarray], float] | None:
+        """How the grounding reads the step's effects from an observation (``mpc.stop_by: grounding``)."""
+        from ember_tamp.grounding.grounder import effect_literals, effects_reader
+
+        if self.grounding != "classifiers" or self.grounder is None:
+            return None
+        effects = effect_literals(self.service.domain.actions[step.action], self.grounder.bindings)
+        return effects_reader(self.grounder, effects) if effects else None
+
     # -- one skill ------------------------------------------------------------------------------
 
     def _act(self, action: np.ndarray, skill: str, stage: str | None) -> None:
@@ -237,6 +246,7 @@ class Executive:
                     break
                 self._act(a, f"{spec.prelude} (scripted)", None)
         self.executor.robot_gripper(self.scene.gripper)  # the robot's own last command, not the world
+        self.executor.effects_reader(self._effects_reader(step))
         self.executor.begin(step, spec, self.scene if self.executor.privileged else None)
         why = "ran out of its step budget"
         while used < budget:

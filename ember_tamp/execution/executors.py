@@ -13,6 +13,7 @@ it is first run.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -57,6 +58,15 @@ class Executor(ABC):
         That is the robot's own actuator state (the command it last sent, which a real arm
         reports too), not an observation of the world, so unprivileged executors may have it.
         Ignored unless an executor needs it.
+        """
+        return None
+
+    def effects_reader(self, read: Callable[[np.ndarray], float] | None) -> None:
+        """How the planner's grounding reads the next step's effects from an observation, told before ``begin``.
+
+        None where the run has no such grounding (``--grounding truth``) or it reads none of the
+        action's effects. Ignored unless an executor stops by it (a learned skill whose
+        ``mpc.stop_by`` is ``grounding``).
         """
         return None
 
@@ -127,9 +137,13 @@ class LearnedExecutor(Executor):
         self.mpc = mpc
         self._policy: Any = None
         self._grip: float | None = None
+        self._effects: Callable[[np.ndarray], float] | None = None
 
     def robot_gripper(self, command: float) -> None:
         self._grip = float(command)  # where mpc.gripper_keep continues from (EmberPolicy's grip)
+
+    def effects_reader(self, read: Callable[[np.ndarray], float] | None) -> None:
+        self._effects = read  # what mpc.stop_by: grounding stops on (EmberPolicy's done)
 
     def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
         from ember_tamp.learning.policy import EmberPolicy
@@ -144,15 +158,18 @@ class LearnedExecutor(Executor):
                     f"train them with `ember-tamp train --skill {spec.name}`"
                 )
             )
+        cfg = skill_config(spec, self.cfg, self.mpc)
         self._policy = EmberPolicy(
             self.model,
             stages,
-            skill_config(spec, self.cfg, self.mpc),
+            cfg,
             self.space,
             seed=self.seed,
             grip=self._grip,
+            # without the planner's grounding (run --grounding truth judges by the truth) its classifier
+            done=self._effects if cfg.mpc.stop_by == "grounding" else None,
         )
-        self._grip = None  # told afresh before each skill
+        self._grip = self._effects = None  # told afresh before each skill
         self.seed += 1
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:

@@ -34,6 +34,7 @@ from ember_tamp.triallog import file_sha256
 
 if TYPE_CHECKING:
     from ember_tamp.grounding.heads import Heads
+    from ember_tamp.planning.domain import ActionSchema
 
 Reader = Callable[[np.ndarray], np.ndarray]
 
@@ -192,6 +193,43 @@ def literal_probability(literal: str, readings: list[Reading]) -> float:
         if r.atom == atom:
             return 1.0 - r.p if negated else r.p
     raise KeyError(f"no binding grounds {atom}")
+
+
+def effect_literals(schema: ActionSchema, bindings: list[Binding], robot: str = "robot") -> list[str]:
+    """The action's effects that a reading of ``bindings`` can tell, as literals of their atoms.
+
+    The robot parameter is ``robot``; every other parameter is the bindings' wildcard ``?`` (the
+    registry reads "some item in the gripper", not which). A positive effect is read by its
+    pattern's binding; a negated one only where that binding names no wildcard, since ``(not (at ?
+    desk))`` stays false while any other item is on the desk. E.g. a grasp: ``(in ? robot)`` and
+    ``(grasped robot)``; a drawer's closing: ``(not (opened left-drawer))``.
+    """
+    robots = {v for v, t in schema.params if t == "robot"}
+    atoms = {b.atom for b in bindings}
+    out = []
+    for lit in schema.effects:
+        args = [robot if a in robots else "?" if a.startswith("?") else a for a in lit.args]
+        atom = f"({' '.join((lit.predicate, *args))})"
+        if atom in atoms and (lit.positive or "?" not in args):
+            out.append(atom if lit.positive else f"(not {atom})")
+    return out
+
+
+def effects_reader(grounder: Grounder, literals: list[str]) -> Callable[[np.ndarray], float]:
+    """The probability that an observation shows all of ``literals`` (the smallest of theirs).
+
+    What ``mpc.stop_by: grounding`` stops a skill on: the planner's own grounding seeing the
+    skill's effects. BadInput when there is nothing to read (an action whose effects no binding
+    grounds).
+    """
+    if not literals:
+        raise BadInput(Problem("the grounding reads none of this action's effects; it cannot stop the skill"))
+
+    def read(obs: np.ndarray) -> float:
+        readings = grounder.ground(obs)
+        return min(literal_probability(lit, readings) for lit in literals)
+
+    return read
 
 
 def _entry_point(b: Binding) -> Callable[[str, tuple[str, ...]], Reader]:

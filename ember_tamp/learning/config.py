@@ -69,6 +69,13 @@ class MPCConfig(BaseModel):
         description="a skill is done when its last stage's classifier has fired on this many consecutive frames "
         "(paper: 1, Algorithm 2's f_R^k > 0.5 on one frame; ours; docs/learning.md)",
     )
+    stop_by: Literal["classifier", "grounding"] = Field(
+        "classifier",
+        description="what tells a skill it is done: its last stage's classifier (Algorithm 2), or the grounding the "
+        "planner reads (the grounding heads, domain/grounding.yaml) seeing its action's effects, where a run has "
+        "that grounding loaded (eval skills, the executive; training's belief is always the classifier's); "
+        "stop_frames counts either (ours; docs/learning.md)",
+    )
     stop_in_order: bool = Field(
         False,
         description="count those frames only once the stages' classifiers have led the skill to its last stage "
@@ -160,32 +167,44 @@ def mpc_option(text: str, option: str = "--mpc") -> dict[str, Any]:
 
 
 def stop_rule(text: str, option: str = "--stop") -> dict[str, Any]:
-    """A stop rule's ``MPCConfig`` settings from its name: paper, n=K, in-order or in-order,n=K.
+    """A stop rule's ``MPCConfig`` settings from its name: paper, or parts joined by commas.
 
-    BadInput, naming ``option`` (where the name was given), for any other name.
+    The parts: ``n=K`` (on K consecutive frames), ``in-order`` (once the stages have led the skill
+    to its last) and ``grounding`` (the planner's grounding reading the action's effects, not the
+    last stage's classifier). ``paper`` is Algorithm 2's rule. BadInput, naming ``option`` (where
+    the name was given), for any other name.
     """
-    rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False}
+    rule: dict[str, Any] = {"stop_frames": 1, "stop_in_order": False, "stop_by": "classifier"}
     if text.strip() == "paper":
         return rule
     for part in (p.strip() for p in text.split(",")):
         if part == "in-order":
             rule["stop_in_order"] = True
+        elif part == "grounding":
+            rule["stop_by"] = "grounding"
         elif part.startswith("n=") and part[2:].isdigit() and int(part[2:]) >= 1:
             rule["stop_frames"] = int(part[2:])
         else:
             raise BadInput(
                 Problem(
-                    f"{option}: unknown stop rule {part!r} in {text!r}; expected paper, n=K (K >= 1), in-order "
-                    "or in-order,n=K",
-                    hint="in-order" if part.startswith("in") else "n=3" if part.startswith("n") else "paper",
+                    f"{option}: unknown stop rule {part!r} in {text!r}; expected paper, or any of n=K (K >= 1), "
+                    "in-order and grounding joined by commas",
+                    hint="in-order"
+                    if part.startswith("in")
+                    else "n=3"
+                    if part.startswith("n")
+                    else "grounding"
+                    if part.startswith("g")
+                    else "paper",
                 )
             )
     return rule
 
 
-def stop_rule_name(stop_frames: int, stop_in_order: bool) -> str:
-    """``stop_rule``'s inverse: paper, n=K, in-order or in-order,n=K."""
-    parts = (["in-order"] if stop_in_order else []) + ([f"n={stop_frames}"] if stop_frames > 1 else [])
+def stop_rule_name(stop_frames: int, stop_in_order: bool, stop_by: str = "classifier") -> str:
+    """``stop_rule``'s inverse: paper, or its parts (grounding, in-order, n=K) joined by commas."""
+    parts = (["grounding"] if stop_by == "grounding" else []) + (["in-order"] if stop_in_order else [])
+    parts += [f"n={stop_frames}"] if stop_frames > 1 else []
     return ",".join(parts) or "paper"
 
 

@@ -9,7 +9,8 @@ for stages whose conditions follow rather than include one another; a stage name
 ``mpc.skip_stages`` is passed over, its classifier moving nothing and its Q-function never
 acting. It believes itself done when its last stage's classifier fires (Algorithm 2), or, with
 ``mpc.stop_frames`` and ``mpc.stop_in_order`` (ours), when it has fired on that many consecutive
-frames, counted only once the skill has reached its last stage.
+frames, counted only once the skill has reached its last stage; with ``mpc.stop_by: grounding``
+(ours) the runner hands it the planner's grounding of its action's effects to read instead.
 """
 
 from __future__ import annotations
@@ -59,16 +60,20 @@ class EmberPolicy:
         explore: bool = False,
         grip: float | None = None,
         told: Callable[[], list[bool]] | None = None,
+        done: Callable[[np.ndarray], float] | None = None,
     ) -> None:
         """``told``, where given, says per stage whether it holds now, in place of the classifiers.
 
         It is privileged (the simulator's truth, ``reward: truth``): a diagnostic, never a skill's.
+        ``done``, where given, is the probability that an observation shows the skill done, read
+        in place of its last stage's classifier for the stop rule (``mpc.stop_by: grounding``: the
+        planner's grounding, ``grounder.effects_reader``); the stages still follow the classifiers.
         """
         if not stages:
             raise ValueError("a skill needs at least one stage")
         check_method(model, cfg.method)
         self.model, self.stages, self.cfg, self.space, self.explore = model, stages, cfg, space, explore
-        self.told = told
+        self.told, self.done = told, done
         skipped, last = set(cfg.mpc.skip_stages), len(stages) - 1
         #: the stages before the last that the skill works through (all but those in mpc.skip_stages)
         self.worked = [j for j in range(last) if stages[j].rpartition("/")[2] not in skipped]
@@ -112,7 +117,8 @@ class EmberPolicy:
             self.k = self._next(fired[-1] if fired else -1)
         else:  # on while the current stage's classifier fires (advance_frames running), never back
             self._advance(last)
-        self.believed = believed_frames(self.believed, self.probs[-1], self.k == last, self.cfg.mpc.stop_in_order)
+        p_done = self.probs[-1] if self.done is None else self.done(obs)
+        self.believed = believed_frames(self.believed, p_done, self.k == last, self.cfg.mpc.stop_in_order)
         self.succeeded = self.believed >= self.cfg.mpc.stop_frames
         return z
 
