@@ -77,7 +77,7 @@ def record(weights: Path, heads: Path, out: Path, split: str, trials: int, rows:
                 frames: list[dict[str, Any]] = []
                 with trial_world(row, i, split, seed, tuple(model.cfg.cameras)) as (scene, start, trial):
 
-                    def look(t: int, policy: Any, scene: Any = scene, start: Any = start) -> None:
+                    def look(t: int, policy: Any, scene: Any = scene, start: Any = start, frames: Any = frames) -> None:
                         readings = grounder.ground(scene.render())  # the frame the skill has just observed
                         frames.append(
                             {
