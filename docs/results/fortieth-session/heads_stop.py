@@ -2,21 +2,25 @@
 
 Run from the repository root::
 
-    python docs/results/fortieth-session/heads_stop.py record WEIGHTS HEADS OUT.jsonl [SPLIT [TRIALS [ROWS [SEED]]]]
-    python docs/results/fortieth-session/heads_stop.py rules OUT.jsonl [OUT.jsonl ...]
+    python docs/results/fortieth-session/heads_stop.py record WEIGHTS HEADS OUT.jsonl \
+        [SPLIT [TRIALS [ROWS|all [SEED [MPC_JSON]]]]]
+    python docs/results/fortieth-session/heads_stop.py rules OUT.jsonl [OUT.jsonl ...] [--skills DIR]
 
 ``record`` is ``docs/results/stop_rules.py record`` (each Table 1 row's shipped skill from
 ``eval skills``' seeded starts, never stopped, for the full 100 steps; per frame the skill's
 stage, its stage classifiers' probabilities and the simulator's verdict, the last for this
 report only) with one more field per frame: ``heads``, the grounding heads' probability of
-every atom of domain/grounding.yaml on the frame the skill has just observed. A rerun skips the
-trials its file already holds.
+every atom of domain/grounding.yaml on the frame the skill has just observed. MPC_JSON, e.g.
+'{"gripper_keep": 0.97}', sets MPC settings over the skills' own. A rerun skips the trials its
+file already holds.
 
 ``rules`` replays stop rules on the records (until a rule stops a trial, the trial is the same
 whatever the rule, so the verdict at its frame is what ``eval skills`` would score): ``own``
-(the skill's YAML rule, Table 1's), ``heads,n=N`` (the action's effects, as the heads read them,
+(the skill's YAML rule, Table 1's: its ``stop_by`` too), ``heads,n=N`` (the action's effects, as the heads read them,
 on N frames running), ``either`` (``own`` or ``heads,n=1``, whichever comes first), and the
-references ``at-100`` and ``any`` that no skill can run.
+references ``at-100`` and ``any`` that no skill can run. ``--skills DIR`` reads ``own`` from
+another skills folder (the YAML as they were before this session: ``git archive 96ee283 skills |
+tar -x -C /tmp/before``, then ``--skills /tmp/before/skills``).
 """
 
 from __future__ import annotations
@@ -63,7 +67,16 @@ def effect_literals(domain: Any, action: str) -> list[tuple[str, bool]]:
     return out
 
 
-def record(weights: Path, heads: Path, out: Path, split: str, trials: int, rows: Iterable[str], seed: int) -> None:
+def record(
+    weights: Path,
+    heads: Path,
+    out: Path,
+    split: str,
+    trials: int,
+    rows: Iterable[str],
+    seed: int,
+    mpc: dict[str, Any] | None = None,
+) -> None:
     torch.set_num_threads(1)
     model = checkpoint.load(weights)[0]
     skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
@@ -89,7 +102,7 @@ def record(weights: Path, heads: Path, out: Path, split: str, trials: int, rows:
                         )
 
                     spec = skills[start_action(row)]
-                    run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, None, False, look)
+                    run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, mpc, False, look)
                 line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
                 sink.write(json.dumps(line) + "\n")
                 sink.flush()
@@ -107,8 +120,9 @@ def heads_at(frames: list[dict[str, Any]], effects: list[tuple[str, bool]], n: i
     return None
 
 
-def rules(paths: list[Path]) -> None:
-    skills, domain = load_skills(), load_domain(Path("domain/ember.pddl"))
+def rules(paths: list[Path], skills_dir: Path | None = None) -> None:
+    skills = load_skills(skills_dir) if skills_dir is not None else load_skills()
+    domain = load_domain(Path("domain/ember.pddl"))
     trials = read(paths)
     names = ["own", *(f"heads,n={n}" for n in HEADS_N), "either", "at-100", "any"]
     print("| row | effects read | " + " | ".join(names) + " |\n|---|---|" + "---|" * len(names))
@@ -121,8 +135,12 @@ def rules(paths: list[Path]) -> None:
         mine = [t["frames"] for t in trials if t["row"] == row]
         for f in mine:
             last = len(f) - 1
-            own = believed_at(f, mpc.stop_in_order, mpc.stop_frames)
             by_heads = [heads_at(f, effects, n) for n in HEADS_N]
+            own = (
+                heads_at(f, effects, mpc.stop_frames)
+                if mpc.stop_by == "grounding"
+                else believed_at(f, mpc.stop_in_order, mpc.stop_frames)
+            )
             either = min((x for x in (own, by_heads[0]) if x is not None), default=None)
             at = [own, *by_heads, either]
             for j, x in enumerate(at):
@@ -146,8 +164,11 @@ if __name__ == "__main__":
             int(args[5]) if len(args) > 5 else 20,
             tuple(args[6].split(",")) if len(args) > 6 and args[6] != "all" else samplers.SKILL_ROWS,
             int(args[7]) if len(args) > 7 else 0,
+            json.loads(args[8]) if len(args) > 8 else None,
         )
     elif args[:1] == ["rules"]:
-        rules([Path(a) for a in args[1:]])
+        given = args[1:]
+        where = Path(given[given.index("--skills") + 1]) if "--skills" in given else None
+        rules([Path(a) for a in given if a != "--skills" and (where is None or Path(a) != where)], where)
     else:
         sys.exit(__doc__)
