@@ -276,7 +276,8 @@ def run_learned(
     None if the classifier never fired. With ``told`` the skill's stages are read from the
     simulator's truth instead of its classifiers (``reward: truth``'s diagnostic; privileged).
     ``done`` reads the skill's effects from an observation (``grounder.effects_reader``); a skill
-    whose ``mpc.stop_by`` is ``grounding`` stops on it, and needs it.
+    whose ``mpc.stop_by`` is ``grounding`` stops on it, and needs it unless it is never stopped
+    (then, without it, the belief returned is its classifier's).
     """
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.learning.policy import EmberPolicy
@@ -288,7 +289,7 @@ def run_learned(
     if missing:
         raise BadInput(Problem(f"the weights have no heads for {', '.join(missing)}: train `{spec.name}` first"))
     told_by = stages_told(scene, spec, stages) if told else None
-    if cfg.mpc.stop_by == "grounding" and done is None:
+    if cfg.mpc.stop_by == "grounding" and done is None and stop_when_believed:
         raise BadInput(
             Problem(
                 f"`{spec.name}` stops by the grounding (mpc.stop_by), and none was loaded that reads its "

@@ -443,6 +443,8 @@ def test_a_skill_that_stops_by_the_grounding_is_done_when_it_reads_the_steps_eff
             run_learned(scene, model, spec, "ember", 3, [0], {"stop_by": "grounding"})
         by_grounding = {"stop_by": "grounding", "stop_frames": 1}
         assert run_learned(scene, model, spec, "ember", 3, [0], by_grounding, done=lambda o: 0.9) == 0
+        never = run_learned(scene, model, spec, "ember", 2, [0], {"stop_by": "grounding"}, stop_when_believed=False)
+        assert never is None or 0 <= never <= 2, "recorded whole (never stopped), it needs no reader"
 
 
 def test_run_learned_shows_on_step_every_frame_it_observes(tiny_weights: Path) -> None:

@@ -102,7 +102,8 @@ def record(
                         )
 
                     spec = skills[start_action(row)]
-                    run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, mpc, False, look)
+                    never = {"stop_by": "classifier"} | (mpc or {})  # recorded whole: no stop is ever read
+                    run_learned(scene, model, spec, "ember", model.cfg.H_test, trial, never, False, look)
                 line = {"row": row, "trial": i, "split": split, "seed": seed, "frames": frames}
                 sink.write(json.dumps(line) + "\n")
                 sink.flush()
