@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ember_tamp import paths
 from ember_tamp.errors import closest
-from ember_tamp.grounding.registry import ANY, GROUNDING_YAML, Binding, load_registry
+from ember_tamp.grounding.registry import ANY, GROUNDING_YAML, Binding, effect_literals, load_registry
 from ember_tamp.planning.domain import DomainSpec, load_domain
 from ember_tamp.skillspec import SkillSources, SkillSpec, load_skills
 
@@ -38,7 +38,9 @@ def check(
     domain = load_domain(domain_path)
     bindings = load_registry(grounding_path)
     specs = load_skills(skills)
-    return domain, check_grounding(domain, bindings, specs) + check_skills(domain, specs)
+    return domain, check_grounding(domain, bindings, specs) + check_skills(domain, specs) + check_stops(
+        domain, bindings, specs
+    )
 
 
 def check_grounding(domain: DomainSpec, bindings: list[Binding], skills: dict[str, SkillSpec]) -> list[Finding]:
@@ -112,5 +114,22 @@ def check_skills(domain: DomainSpec, skills: dict[str, SkillSpec]) -> list[Findi
         if name not in executed:
             found.append(
                 Finding("skills", name, "action with no skill: add skills/<name>.yaml (docs/adding-a-skill.md)")
+            )
+    return found
+
+
+def check_stops(domain: DomainSpec, bindings: list[Binding], skills: dict[str, SkillSpec]) -> list[Finding]:
+    """A skill that stops by the grounding (``mpc.stop_by: grounding``) needs bindings that read its effects."""
+    found: list[Finding] = []
+    for spec in skills.values():
+        action = domain.actions.get(spec.action)
+        if action is not None and spec.mpc.get("stop_by") == "grounding" and not effect_literals(action, bindings):
+            found.append(
+                Finding(
+                    "skills",
+                    spec.name,
+                    f"stops by the grounding (mpc.stop_by), and no binding reads an effect of {spec.action}",
+                    "stop_by: classifier",
+                )
             )
     return found

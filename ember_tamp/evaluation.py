@@ -182,7 +182,8 @@ def evaluate_skills(
     With a ``log`` each trial is recorded as it ends, and trials it already holds are not rerun.
     """
     from ember_tamp.execution.registry import LEARNED_METHODS
-    from ember_tamp.grounding.grounder import effect_literals, effects_reader
+    from ember_tamp.grounding.grounder import effects_reader
+    from ember_tamp.grounding.registry import effect_literals
     from sim import oracle
 
     if executor not in REFERENCES and executor not in LEARNED_METHODS:

@@ -109,9 +109,28 @@ def test_negated_preconditions_are_derived() -> None:
                 assert any(b.atom == atom or b.matches(atom) for b in bindings), atom
 
 
+def test_check_refuses_a_skill_that_stops_by_a_grounding_that_cannot_read_its_effects() -> None:
+    """``mpc.stop_by: grounding`` on an action none of whose effects a binding reads is a finding."""
+    from ember_tamp.check import check_stops
+    from ember_tamp.skillspec import load_skills
+
+    skills = load_skills()
+    closing = skills["close-left-drawer"].model_copy(update={"mpc": {"stop_by": "grounding"}})
+    bindings = [b for b in load_registry() if b.atom != "(opened left-drawer)"]
+    found = check_stops(SPEC, bindings, {**skills, "close-left-drawer": closing})
+    # open-left-drawer's own YAML stops by the grounding too, on the same atom
+    assert sorted((f.name, f.hint) for f in found) == [
+        ("close-left-drawer", "stop_by: classifier"),
+        ("open-left-drawer", "stop_by: classifier"),
+    ]
+    assert any("no binding reads an effect of close-left-drawer" in f.problem for f in found)
+    assert not check_stops(SPEC, load_registry(), skills), "the shipped skills' stops can all be read"
+
+
 def test_the_effects_a_skill_may_stop_on_are_those_the_registry_can_tell() -> None:
     """mpc.stop_by: grounding reads an action's effects; a negated wildcard atom cannot be told."""
-    from ember_tamp.grounding.grounder import effect_literals, effects_reader
+    from ember_tamp.grounding.grounder import effects_reader
+    from ember_tamp.grounding.registry import effect_literals
 
     bindings = load_registry()
     assert effect_literals(SPEC.actions["grasp-from-desk"], bindings) == ["(in ? robot)", "(grasped robot)"]

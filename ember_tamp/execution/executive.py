@@ -182,7 +182,8 @@ class Executive:
 
     def _effects_reader(self, step: Step) -> Callable[[np.ndarray], float] | None:
         """How the grounding reads the step's effects from an observation (``mpc.stop_by: grounding``)."""
-        from ember_tamp.grounding.grounder import effect_literals, effects_reader
+        from ember_tamp.grounding.grounder import effects_reader
+        from ember_tamp.grounding.registry import effect_literals
 
         if self.grounding != "classifiers" or self.grounder is None:
             return None

@@ -34,7 +34,6 @@ from ember_tamp.triallog import file_sha256
 
 if TYPE_CHECKING:
     from ember_tamp.grounding.heads import Heads
-    from ember_tamp.planning.domain import ActionSchema
 
 Reader = Callable[[np.ndarray], np.ndarray]
 
@@ -193,26 +192,6 @@ def literal_probability(literal: str, readings: list[Reading]) -> float:
         if r.atom == atom:
             return 1.0 - r.p if negated else r.p
     raise KeyError(f"no binding grounds {atom}")
-
-
-def effect_literals(schema: ActionSchema, bindings: list[Binding], robot: str = "robot") -> list[str]:
-    """The action's effects that a reading of ``bindings`` can tell, as literals of their atoms.
-
-    The robot parameter is ``robot``; every other parameter is the bindings' wildcard ``?`` (the
-    registry reads "some item in the gripper", not which). A positive effect is read by its
-    pattern's binding; a negated one only where that binding names no wildcard, since ``(not (at ?
-    desk))`` stays false while any other item is on the desk. E.g. a grasp: ``(in ? robot)`` and
-    ``(grasped robot)``; a drawer's closing: ``(not (opened left-drawer))``.
-    """
-    robots = {v for v, t in schema.params if t == "robot"}
-    atoms = {b.atom for b in bindings}
-    out = []
-    for lit in schema.effects:
-        args = [robot if a in robots else "?" if a.startswith("?") else a for a in lit.args]
-        atom = f"({' '.join((lit.predicate, *args))})"
-        if atom in atoms and (lit.positive or "?" not in args):
-            out.append(atom if lit.positive else f"(not {atom})")
-    return out
 
 
 def effects_reader(grounder: Grounder, literals: list[str]) -> Callable[[np.ndarray], float]:

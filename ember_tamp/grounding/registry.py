@@ -16,12 +16,15 @@ import re
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
 from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem
+
+if TYPE_CHECKING:
+    from ember_tamp.planning.domain import ActionSchema
 
 GROUNDING_YAML = paths.ROOT / "domain" / "grounding.yaml"
 ENTRY_POINT_GROUP = "ember_tamp.grounding"
@@ -100,3 +103,23 @@ def stage_keys(bindings: list[Binding]) -> list[str]:
         for s in b.stages:
             seen.setdefault(s, None)
     return list(seen)
+
+
+def effect_literals(schema: ActionSchema, bindings: list[Binding], robot: str = "robot") -> list[str]:
+    """The action's effects that a reading of ``bindings`` can tell, as literals of their atoms.
+
+    The robot parameter is ``robot``; every other parameter is the bindings' wildcard ``?`` (the
+    registry reads "some item in the gripper", not which). A positive effect is read by its
+    pattern's binding; a negated one only where that binding names no wildcard, since ``(not (at ?
+    desk))`` stays false while any other item is on the desk. E.g. a grasp: ``(in ? robot)`` and
+    ``(grasped robot)``; a drawer's closing: ``(not (opened left-drawer))``.
+    """
+    robots = {v for v, t in schema.params if t == "robot"}
+    atoms = {b.atom for b in bindings}
+    out = []
+    for lit in schema.effects:
+        args = [robot if a in robots else ANY if a.startswith("?") else a for a in lit.args]
+        atom = f"({' '.join((lit.predicate, *args))})"
+        if atom in atoms and (lit.positive or ANY not in args):
+            out.append(atom if lit.positive else f"(not {atom})")
+    return out
