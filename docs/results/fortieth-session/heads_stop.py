@@ -5,6 +5,7 @@ Run from the repository root::
     python docs/results/fortieth-session/heads_stop.py record WEIGHTS HEADS OUT.jsonl \
         [SPLIT [TRIALS [ROWS|all [SEED [MPC_JSON]]]]]
     python docs/results/fortieth-session/heads_stop.py rules OUT.jsonl [OUT.jsonl ...] [--skills DIR]
+    python docs/results/fortieth-session/heads_stop.py thresholds OUT.jsonl [OUT.jsonl ...]
 
 ``record`` is ``docs/results/stop_rules.py record`` (each Table 1 row's shipped skill from
 ``eval skills``' seeded starts, never stopped, for the full 100 steps; per frame the skill's
@@ -154,6 +155,31 @@ def rules(paths: list[Path], skills_dir: Path | None = None) -> None:
     print("| all rows | | " + " | ".join(map(str, totals)) + " |")
 
 
+def thresholds(paths: list[Path], cuts: tuple[float, ...] = (0.5, 0.3, 0.2, 0.1)) -> None:
+    """Per grasp skill and threshold: the heads' recall of held frames, their false frames, and trials won.
+
+    The effects read (as ``heads,n=1``) at a threshold other than 0.5: frames where the item is
+    truly held (the simulator's verdict) and the heads' smallest probability passes the cut, frames
+    where it passes and nothing is held, and the trials a stop at the first such frame wins.
+    """
+    trials = read(paths)
+    print("| skill | threshold | recall of held frames | false frames | won |\n|---|---|---|---|---|")
+    for cut in cuts:
+        for skill in ("grasp-from-left-drawer", "grasp-from-right-drawer", "grasp-from-desk"):
+            mine = [t["frames"] for t in trials if start_action(t["row"]) == skill]
+            held = hit = false = won = 0
+            for f in mine:
+                p = [min(x["heads"]["(in ? robot)"], x["heads"]["(grasped robot)"]) for x in f]
+                held += sum(x["truth"] for x in f)
+                hit += sum(x["truth"] and q > cut for x, q in zip(f, p, strict=True))
+                false += sum(not x["truth"] and q > cut for x, q in zip(f, p, strict=True))
+                at = next((i for i, q in enumerate(p) if q > cut), len(f) - 1)
+                won += f[at]["truth"]
+            if mine:
+                recall = f"{hit / held:.2f} ({hit} of {held})" if held else "-"
+                print(f"| {skill} | {cut} | {recall} | {false} | {won} of {len(mine)} |")
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args[:1] == ["record"]:
@@ -167,6 +193,8 @@ if __name__ == "__main__":
             int(args[7]) if len(args) > 7 else 0,
             json.loads(args[8]) if len(args) > 8 else None,
         )
+    elif args[:1] == ["thresholds"]:
+        thresholds([Path(a) for a in args[1:]])
     elif args[:1] == ["rules"]:
         given = args[1:]
         where = Path(given[given.index("--skills") + 1]) if "--skills" in given else None
