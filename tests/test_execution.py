@@ -447,6 +447,30 @@ def test_a_skill_that_stops_by_the_grounding_is_done_when_it_reads_the_steps_eff
         assert never is None or 0 <= never <= 2, "recorded whole (never stopped), it needs no reader"
 
 
+def test_eval_skills_hands_a_grounding_stopped_skill_its_grounders_reading(tiny_weights: Path) -> None:
+    """evaluate_skills reads a grounding-stopped skill's effects through the grounder it is given."""
+    from ember_tamp.evaluation import evaluate_skills
+    from ember_tamp.grounding.grounder import Reading
+    from ember_tamp.grounding.registry import load_registry
+
+    class Shut:  # reads the right drawer shut: the skill stops on the first frame
+        bindings = load_registry()
+        calls = 0
+
+        def ground(self, obs: np.ndarray) -> list[Reading]:
+            Shut.calls += 1
+            return [Reading("(opened right-drawer)", 0.1, False)]
+
+    model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
+    spec = SKILLS["close-right-drawer"].model_copy(update={"mpc": {"stop_by": "grounding", "stop_frames": 1}})
+    skills = {**SKILLS, "close-right-drawer": spec}
+    rows = ["close-right-drawer"]
+    result = evaluate_skills(SPEC, rows, 1, "test", 0, "ember", model=model, skills=skills, grounder=Shut())
+    assert Shut.calls == 1 and result["close-right-drawer"] == {"successes": 0, "trials": 1}, "stopped, still open"
+    with pytest.raises(BadInput, match="stops by the grounding"):
+        evaluate_skills(SPEC, rows, 1, "test", 0, "ember", model=model, skills=skills)
+
+
 def test_run_learned_shows_on_step_every_frame_it_observes(tiny_weights: Path) -> None:
     """Frames 0..max_steps, each with the policy that has just read it (stop_rules.py records them)."""
     from ember_tamp.evaluation import run_learned
