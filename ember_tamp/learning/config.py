@@ -166,6 +166,10 @@ def mpc_option(text: str, option: str = "--mpc") -> dict[str, Any]:
     return {name: getattr(parsed, name) for name in update}
 
 
+#: ``stop_rule``'s hint for an unknown part: the part it starts like.
+STOP_HINTS = (("in", "in-order"), ("n", "n=3"), ("g", "grounding"))
+
+
 def stop_rule(text: str, option: str = "--stop") -> dict[str, Any]:
     """A stop rule's ``MPCConfig`` settings from its name: paper, or parts joined by commas.
 
@@ -189,13 +193,7 @@ def stop_rule(text: str, option: str = "--stop") -> dict[str, Any]:
                 Problem(
                     f"{option}: unknown stop rule {part!r} in {text!r}; expected paper, or any of n=K (K >= 1), "
                     "in-order and grounding joined by commas",
-                    hint="in-order"
-                    if part.startswith("in")
-                    else "n=3"
-                    if part.startswith("n")
-                    else "grounding"
-                    if part.startswith("g")
-                    else "paper",
+                    hint=next((name for start, name in STOP_HINTS if part.startswith(start)), "paper"),
                 )
             )
     return rule
