@@ -37,7 +37,7 @@ import torch
 
 from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_world
 from ember_tamp.grounding.grounder import Grounder
-from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
+from ember_tamp.grounding.registry import GROUNDING_YAML, effect_literals, load_registry
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import MPCConfig
 from ember_tamp.planning.domain import load_domain
@@ -52,20 +52,6 @@ _spec.loader.exec_module(_stop_rules)
 read, believed_at = _stop_rules.read, _stop_rules.believed_at
 
 HEADS_N = (1, 2, 3, 5)
-
-
-def effect_literals(domain: Any, action: str) -> list[tuple[str, bool]]:
-    """The action's effects as (binding atom, positive) that a wildcard reading can tell (the protocol)."""
-    schema = domain.actions[action]
-    robot = {v for v, t in schema.params if t == "robot"}
-    atoms = {b.atom for b in load_registry(GROUNDING_YAML)}
-    out = []
-    for lit in schema.effects:
-        args = ["robot" if a in robot else "?" if a.startswith("?") else a for a in lit.args]
-        atom = f"({' '.join((lit.predicate, *args))})"
-        if atom in atoms and (lit.positive or "?" not in args):
-            out.append((atom, lit.positive))
-    return out
 
 
 def record(
@@ -111,11 +97,14 @@ def record(
             print(f"{row}: recorded", flush=True)
 
 
-def heads_at(frames: list[dict[str, Any]], effects: list[tuple[str, bool]], n: int) -> int | None:
-    """The first frame at which the heads have read the effects on n frames running, or None."""
+def heads_at(frames: list[dict[str, Any]], effects: list[str], n: int) -> int | None:
+    """The first frame at which the heads have read the effects on n frames running, or None.
+
+    ``effects`` are ``registry.effect_literals``, read as ``grounder.effects_reader`` reads them.
+    """
     running = 0
     for t, f in enumerate(frames):
-        p = min(f["heads"][a] if positive else 1.0 - f["heads"][a] for a, positive in effects)
+        p = min(1.0 - f["heads"][lit[5:-1]] if lit.startswith("(not ") else f["heads"][lit] for lit in effects)
         running = running + 1 if p > 0.5 else 0
         if running >= n:
             return t
@@ -132,7 +121,7 @@ def rules(paths: list[Path], skills_dir: Path | None = None) -> None:
     for row in dict.fromkeys(t["row"] for t in trials):
         action = start_action(row)
         mpc = MPCConfig.model_validate(skills[action].mpc)
-        effects = effect_literals(domain, action)
+        effects = effect_literals(domain.actions[action], load_registry(GROUNDING_YAML))
         counts = [0] * len(names)
         mine = [t["frames"] for t in trials if t["row"] == row]
         for f in mine:
@@ -150,7 +139,7 @@ def rules(paths: list[Path], skills_dir: Path | None = None) -> None:
             counts[-2] += f[last]["truth"]
             counts[-1] += any(x["truth"] for x in f)
         totals = [a + b for a, b in zip(totals, counts, strict=True)]
-        read_as = ", ".join(a if positive else f"(not {a})" for a, positive in effects)
+        read_as = ", ".join(effects)
         print(f"| {row} ({len(mine)}) | {read_as} | " + " | ".join(map(str, counts)) + " |")
     print("| all rows | | " + " | ".join(map(str, totals)) + " |")
 
