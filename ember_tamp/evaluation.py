@@ -183,7 +183,6 @@ def evaluate_skills(
     """
     from ember_tamp.execution.registry import LEARNED_METHODS
     from ember_tamp.grounding.grounder import effects_reader
-    from ember_tamp.grounding.registry import effect_literals
     from sim import oracle
 
     if executor not in REFERENCES and executor not in LEARNED_METHODS:
@@ -207,7 +206,10 @@ def evaluate_skills(
     results: dict[str, dict[str, int]] = {}
     for row in rows:
         key = row if judged in (None, start_action(row)) else f"{skill}@{row}"
-        settings = skill_settings([skills[skill or start_action(row)]]) if skills is not None else None
+        spec = skills[skill or start_action(row)] if skills is not None else None
+        settings = skill_settings([spec]) if spec is not None else None
+        # the skill's effects as the grounding reads them (mpc.stop_by: grounding), once per row
+        done = effects_reader(grounder, domain.actions[spec.action]) if grounder and spec is not None else None
         wins = 0
         for i in range(trials):
             recorded = log.get(key, i, settings) if log is not None else None
@@ -222,10 +224,7 @@ def evaluate_skills(
                 elif executor == "random":
                     run_random(scene, max_steps, trial, keeps.get(skill or start.action, 0.0))
                 else:
-                    assert skills is not None
-                    spec = skills[skill or start.action]
-                    effects = effect_literals(domain.actions[spec.action], grounder.bindings) if grounder else []
-                    done = effects_reader(grounder, effects) if effects else None
+                    assert spec is not None
                     run_learned(scene, model, spec, executor, max_steps, trial, mpc, done=done)
                 success = judge_skill(domain, judged or start.action, start.targets, scene)
             wins += success

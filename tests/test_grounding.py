@@ -17,7 +17,7 @@ from ember_tamp.grounding import calibration
 from ember_tamp.grounding.belief import revise
 from ember_tamp.grounding.calibration import calibration_path
 from ember_tamp.grounding.grounder import Grounder, Reading, literal_probability
-from ember_tamp.grounding.registry import load_registry, stage_keys
+from ember_tamp.grounding.registry import Binding, load_registry, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.models import EmberModel
@@ -142,11 +142,16 @@ def test_the_effects_a_skill_may_stop_on_are_those_the_registry_can_tell() -> No
         assert effect_literals(action, bindings), f"{action.name}: the grounding reads none of its effects"
 
     class Fixed:  # a grounder whose readings are fixed
+        def __init__(self, bindings: list[Binding]) -> None:
+            self.bindings = bindings
+
         def ground(self, obs: np.ndarray) -> list[Reading]:
             return [Reading("(in ? robot)", 0.9, True), Reading("(grasped robot)", 0.6, True)]
 
-    read = effects_reader(Fixed(), ["(in ? robot)", "(grasped robot)"])  # type: ignore[arg-type]
-    assert read(np.zeros(1)) == pytest.approx(0.6), "all of them: the smallest probability"
+    read = effects_reader(Fixed(bindings), SPEC.actions["grasp-from-desk"])  # type: ignore[arg-type]
+    assert read is not None and read(np.zeros(1)) == pytest.approx(0.6), "all of them: the smallest probability"
+    unbound = [b for b in bindings if b.atom not in ("(in ? robot)", "(grasped robot)")]
+    assert effects_reader(Fixed(unbound), SPEC.actions["grasp-from-desk"]) is None, "nothing to read"  # type: ignore[arg-type]
 
 
 def test_belief_revision_on_a_drop_and_a_drawer_that_closed() -> None:

@@ -183,12 +183,10 @@ class Executive:
     def _effects_reader(self, step: Step) -> Callable[[np.ndarray], float] | None:
         """How the grounding reads the step's effects from an observation (``mpc.stop_by: grounding``)."""
         from ember_tamp.grounding.grounder import effects_reader
-        from ember_tamp.grounding.registry import effect_literals
 
         if self.grounding != "classifiers" or self.grounder is None:
             return None
-        effects = effect_literals(self.service.domain.actions[step.action], self.grounder.bindings)
-        return effects_reader(self.grounder, effects) if effects else None
+        return effects_reader(self.grounder, self.service.domain.actions[step.action])
 
     # -- one skill ------------------------------------------------------------------------------
 

@@ -27,13 +27,14 @@ import torch
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.grounding import calibration as calib
 from ember_tamp.grounding.calibration import Platt, calibration_path
-from ember_tamp.grounding.registry import Binding, stage_keys
+from ember_tamp.grounding.registry import Binding, effect_literals, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import EmberModel
 from ember_tamp.triallog import file_sha256
 
 if TYPE_CHECKING:
     from ember_tamp.grounding.heads import Heads
+    from ember_tamp.planning.domain import ActionSchema
 
 Reader = Callable[[np.ndarray], np.ndarray]
 
@@ -194,15 +195,16 @@ def literal_probability(literal: str, readings: list[Reading]) -> float:
     raise KeyError(f"no binding grounds {atom}")
 
 
-def effects_reader(grounder: Grounder, literals: list[str]) -> Callable[[np.ndarray], float]:
-    """The probability that an observation shows all of ``literals`` (the smallest of theirs).
+def effects_reader(grounder: Grounder, schema: ActionSchema) -> Callable[[np.ndarray], float] | None:
+    """The probability that an observation shows the action's effects, as ``grounder`` reads them.
 
-    What ``mpc.stop_by: grounding`` stops a skill on: the planner's own grounding seeing the
-    skill's effects. BadInput when there is nothing to read (an action whose effects no binding
-    grounds).
+    Those its bindings can tell (``registry.effect_literals``), all of them: the smallest of their
+    probabilities. What ``mpc.stop_by: grounding`` stops a skill on: the planner's own grounding
+    seeing the skill's effects. None when the bindings read none of the action's effects.
     """
+    literals = effect_literals(schema, list(grounder.bindings))
     if not literals:
-        raise BadInput(Problem("the grounding reads none of this action's effects; it cannot stop the skill"))
+        return None
 
     def read(obs: np.ndarray) -> float:
         readings = grounder.ground(obs)
