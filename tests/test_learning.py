@@ -741,6 +741,64 @@ def test_a_truth_reward_reads_the_stages_that_truly_held(tmp_path: Path) -> None
     assert "reward: truth" in " ".join(r.stderr.split()) and "must not ship" in " ".join(r.stderr.split())
 
 
+class _StubHeads:
+    """Heads that read a frame by its place in its batch: the item at the drawer on even frames, held on frame 2."""
+
+    atoms = ("(at ? right-drawer)", "(grasped robot)")
+
+    def logits(self, obs: np.ndarray) -> dict[str, np.ndarray]:
+        rows = np.arange(len(obs))
+        return {
+            "(at ? right-drawer)": np.where(rows % 2 == 0, 1.0, -1.0),
+            "(grasped robot)": np.where(rows == 2, 1.0, -1.0),
+        }
+
+
+def test_a_grounding_reward_is_the_heads_reading_of_the_last_stage(tmp_path: Path) -> None:
+    """reward: grounding: Eq. 4's reward at the last stage is the heads' reading of the action's effects, per frame."""
+    from ember_tamp.grounding import heads as heads_module
+
+    spec = _examples(tmp_path, "place-in-right-drawer")
+    first, last = (f"{spec.name}/{s.name}" for s in spec.stages)  # type: ignore[attr-defined]
+    cfg = FROZEN.model_copy(
+        update={"reward": "grounding", "head_data": "skill", "max_trajectories": 1, "min_trajectories": 1}
+    )
+    trainer = Trainer(cfg, tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    given: dict[str, list[torch.Tensor | None]] = {first: [], last: []}
+    real_target = losses.q_target
+
+    def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
+        given[args[1]].append(args[7] if len(args) > 7 else kwargs.get("r"))
+        return real_target(*args, **kwargs)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(heads_module, "load", lambda *a: _StubHeads())
+        mp.setattr(losses, "q_target", spy)
+        trainer.train([spec.name])  # type: ignore[attr-defined]
+        assert trainer._heads_for(spec.name)[1] == ["(at ? right-drawer)", "(not (grasped robot))"]  # type: ignore[attr-defined]
+    trainer.close()
+    # The earlier stage keeps its classifier's reward; the last takes the heads' (0 or 1).
+    assert given[first] and all(r is None for r in given[first])
+    assert given[last] and all(r is not None and set(r.tolist()) <= {0.0, 1.0} for r in given[last])
+    (episode,) = [e.index for e in trainer.D.entries if e.skill == spec.name and e.length > 0][-1:]
+    frames = len(trainer.D.obs(episode))
+    held = [f % 2 == 0 and f != 2 for f in range(frames)]  # at the drawer and not held, per the stub
+    assert trainer._effects_seen(episode, spec.name).tolist() == held  # type: ignore[attr-defined]
+    L = cfg.mpc.L
+    read = trainer._heads_read(spec.name, [(episode, 0), (episode, 1)], L).tolist()  # type: ignore[attr-defined]
+    assert read == held[1 : L + 1] + held[2 : L + 2]
+    assert trainer.progress[spec.name]["heads"] == [any(held)]
+    with pytest.raises(ValueError, match="head_data: skill"):
+        LearnerConfig(schedule="frozen-latent", reward="grounding")
+    # Heads that read none of the action's effects are refused, by name.
+    blind = Trainer(cfg, tmp_path / "blind", load_domain(DOMAIN), {spec.name: spec})  # type: ignore[attr-defined, dict-item]
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(heads_module, "load", lambda *a: type("H", (), {"atoms": ["(opened cabinet)"]})())
+        with pytest.raises(BadInput, match="read none of place-in-right-drawer's effects"):
+            blind._heads_for(spec.name)  # type: ignore[attr-defined]
+    blind.close()
+
+
 def test_classifier_noise_perturbs_latents_only(tmp_path: Path) -> None:
     domain = load_domain(DOMAIN)
     z = torch.zeros(4000, 8)

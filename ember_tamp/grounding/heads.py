@@ -574,6 +574,21 @@ def recalibrate(path: Path, platt: dict[str, Platt], config: dict[str, Any], **p
     _write(path, tensors, meta)
 
 
+def literals_held(heads: Heads, literals: list[str], obs: np.ndarray, batch: int = 128) -> np.ndarray:
+    """Per observation (B, n_cameras, H, W, 3), whether the heads read every literal as holding (bool, B).
+
+    A literal is an atom the heads have an output for, or ``(not ATOM)``; it holds at p > 0.5 (its
+    calibrated logit above 0, or for a negation below 0). What ``reward: grounding`` rewards.
+    """
+    signs = {lit: (lit[5:-1].strip(), -1.0) if lit.startswith("(not ") else (lit, 1.0) for lit in literals}
+    held = np.ones(len(obs), dtype=bool)
+    for i in range(0, len(obs), batch):
+        logits = heads.logits(np.asarray(obs[i : i + batch]))
+        for atom, sign in signs.values():
+            held[i : i + batch] &= sign * logits[atom] > 0.0
+    return held
+
+
 def load(path: Path, cameras: tuple[str, ...], atoms: list[str]) -> Heads:
     """The heads at ``path``, refused (exit 2, the mismatch named) for other cameras or without an atom.
 

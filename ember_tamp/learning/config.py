@@ -371,12 +371,19 @@ class LearnerConfig(BaseModel):
         description="Eq. 4's targets back each stage's reward up over this many of a window's steps at once "
         "(n-step returns; ours; 1 = the paper's one-step target; at most mpc.L; docs/learning.md)",
     )
-    reward: Literal["classifier", "truth"] = Field(
+    reward: Literal["classifier", "truth", "grounding"] = Field(
         "classifier",
         description="Eq. 4's reward and the stages a trajectory is in while collecting: the stages' classifiers "
         "(the paper), or 'truth', the simulator's check of each stage's conditions, a perfect success classifier "
-        "(privileged: a diagnostic of what the classifiers cost, never shipped; frozen-latent with head_data: "
-        "skill only; docs/learning.md)",
+        "(privileged: a diagnostic of what the classifiers cost, never shipped), or 'grounding': the last "
+        "stage's reward is 1 where the grounding heads (reward_heads) read the skill's action's effects on the "
+        "frame, the earlier stages' and the collecting policy's stages stay the classifiers' (ours; pixels "
+        "only). Either but the classifiers': frozen-latent with head_data: skill only; docs/learning.md",
+    )
+    reward_heads: str = Field(
+        "weights/grounding.safetensors",
+        description="reward: grounding's heads (`ember-tamp train-grounding`); relative to the repository root "
+        "unless absolute",
     )
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories
@@ -458,6 +465,8 @@ class LearnerConfig(BaseModel):
             raise ValueError(f"n_step {self.n_step} exceeds mpc.L {self.mpc.L}: the returns run within one window")
         if self.reward == "truth" and self.head_data != "skill":
             raise ValueError("reward: truth needs head_data: skill (D records the truth of a skill's own stages only)")
+        if self.reward == "grounding" and self.head_data != "skill":
+            raise ValueError("reward: grounding needs head_data: skill (the heads read the skill's own trajectories)")
         afters = [level.after for level in self.reset_schedule]
         if afters != sorted(set(afters)):
             raise ValueError(f"reset_schedule: each level's `after` must exceed the one before it, got {afters}")

@@ -350,6 +350,8 @@ class Trainer:
         self._labelled: dict[str, int] = {}  # how many labelled frames each stage's positives hold
         self._said: dict[str, dict[int, np.ndarray]] = {}  # per stage: episode -> frames said to hold it (bool)
         self._reached: dict[int, list[list[str]]] = {}  # reward: truth; per episode, the stages held per frame
+        self._seen: dict[int, np.ndarray] = {}  # reward: grounding; per episode, the frames the heads read done
+        self._reward_heads: Any = None  # reward: grounding; the heads and each skill's effects, loaded at first use
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
 
@@ -496,7 +498,9 @@ class Trainer:
         while not state["done"]:
             t0 = time.perf_counter()
             episode, believed, true = self._collect(spec, stages, state["trajectories"])
-            self.D.append(episode)
+            entry = self.D.append(episode)
+            if cfg.reward == "grounding":  # whether the heads read the skill done at any frame of it
+                state.setdefault("heads", []).append(bool(self._effects_seen(entry.index, spec.name).any()))
             self._read_labels(spec)
             metrics = self._update_latent(cfg.J, stages, spec.name) if self.frozen else self._update(cfg.J)
             state["trajectories"] += 1
@@ -740,7 +744,11 @@ class Trainer:
                 extra = torch.stack([self._latent(i)[0][t] for i, t in at_own])
                 frames += at_own
             said = {s: self._said_holds(s, frames) for s in stages if s in self._said}
-            rewards = {s: self._truly_holds(s, at, L) for s in stages} if cfg.reward == "truth" else None
+            rewards = None
+            if cfg.reward == "truth":
+                rewards = {s: self._truly_holds(s, at, L) for s in stages}
+            elif cfg.reward == "grounding":  # the last stage's; the earlier ones keep their classifiers
+                rewards = {stages[-1]: self._heads_read(skill, at, L)}
             heads = self._head_losses(
                 stages, z, a, lambda s: self._pick(self._z_positives[s]), extra, said, rewards, negatives
             )
@@ -759,6 +767,51 @@ class Trainer:
                 self._reached[i] = self.D.record(i)["info"]["stages"]
         held = [name in self._reached[i][u] for i, t in windows for u in range(t + 1, t + L + 1)]
         return torch.tensor(held, dtype=torch.float32)
+
+    def _heads_read(self, skill: str, windows: list[tuple[int, int]], L: int) -> torch.Tensor:
+        """``reward: grounding``: 1 where the heads read ``skill``'s effects at frames t + 1 .. t + L of each window.
+
+        In the order of ``z[:, 1:]`` flattened, as ``_truly_holds``.
+        """
+        held = [bool(self._effects_seen(i, skill)[u]) for i, t in windows for u in range(t + 1, t + L + 1)]
+        return torch.tensor(held, dtype=torch.float32)
+
+    def _effects_seen(self, index: int, skill: str) -> np.ndarray:
+        """Per frame of episode ``index`` of ``skill``, whether the grounding heads read its action's effects.
+
+        The effects are those the heads have an output for (``registry.effect_literals``), each at
+        p > 0.5 (``heads.literals_held``); read once per episode, on its pixels, as the skill saw them.
+        """
+        if index not in self._seen:
+            heads, literals = self._heads_for(skill)
+            from ember_tamp.grounding.heads import literals_held
+
+            self._seen[index] = literals_held(heads, literals, np.asarray(self.D.obs(index)))
+        return self._seen[index]
+
+    def _heads_for(self, skill: str) -> tuple[Any, list[str]]:
+        """``reward: grounding``'s heads (loaded once) and the literals of ``skill``'s effects they read.
+
+        BadInput (exit 2) for a heads file that is missing, sees other cameras, or reads none of them.
+        """
+        from ember_tamp import paths
+        from ember_tamp.grounding import heads as heads_module
+        from ember_tamp.grounding.registry import effect_literals, load_registry
+
+        path = Path(self.cfg.reward_heads)
+        path = path if path.is_absolute() else paths.ROOT / path
+        if self._reward_heads is None:
+            self._reward_heads = (heads_module.load(path, tuple(self.cfg.cameras), []), {})
+        heads, literals = self._reward_heads
+        if skill not in literals:
+            schema = self.domain.actions[self.skills[skill].action]
+            literals[skill] = effect_literals(schema, [b for b in load_registry() if b.atom in heads.atoms])
+            if not literals[skill]:
+                raise BadInput(
+                    Problem(f"reward: grounding: the heads read none of {schema.name}'s effects (they read "
+                            f"{', '.join(heads.atoms)})", path)
+                )  # fmt: skip
+        return heads, literals[skill]
 
     def _said_holds(self, stage: str, frames: list[tuple[int, int]]) -> torch.Tensor:
         """Which of these (episode, frame) a person said hold ``stage``: its positives, so not its negatives."""
@@ -821,7 +874,7 @@ class Trainer:
             cls = cls + losses.classifier_loss(
                 model, s, z_pos, self._noisy(neg), prior, cfg.classifier_mixup, self.generator
             )
-            r = rewards[s] if rewards is not None else None
+            r = rewards.get(s) if rewards is not None else None
             y = losses.q_target(
                 model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r,
                 n_step=cfg.n_step, window=a.shape[1],
