@@ -583,7 +583,7 @@ def literals_held(heads: Heads, literals: list[str], obs: np.ndarray, batch: int
     signs = {lit: (lit[5:-1].strip(), -1.0) if lit.startswith("(not ") else (lit, 1.0) for lit in literals}
     held = np.ones(len(obs), dtype=bool)
     for i in range(0, len(obs), batch):
-        logits = heads.logits(np.asarray(obs[i : i + batch]))
+        logits = heads.logits(np.array(obs[i : i + batch]))  # a copy: D's frames are read-only memory maps
         for atom, sign in signs.values():
             held[i : i + batch] &= sign * logits[atom] > 0.0
     return held

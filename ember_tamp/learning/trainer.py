@@ -786,7 +786,7 @@ class Trainer:
             heads, literals = self._heads_for(skill)
             from ember_tamp.grounding.heads import literals_held
 
-            self._seen[index] = literals_held(heads, literals, np.asarray(self.D.obs(index)))
+            self._seen[index] = literals_held(heads, literals, self.D.obs(index))
         return self._seen[index]
 
     def _heads_for(self, skill: str) -> tuple[Any, list[str]]:
