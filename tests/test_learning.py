@@ -795,7 +795,8 @@ def test_a_grounding_reward_is_the_heads_reading_of_the_last_stage(tmp_path: Pat
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(heads_module, "load", lambda *a: type("H", (), {"atoms": ["(opened cabinet)"]})())
         with pytest.raises(BadInput, match="read none of place-in-right-drawer's effects"):
-            blind._heads_for(spec.name)  # type: ignore[attr-defined]
+            blind.train([spec.name])  # type: ignore[attr-defined]
+    assert not blind.D.entries, "refused before collecting anything"
     blind.close()
 
 

@@ -360,6 +360,9 @@ class Trainer:
     def train(self, names: list[str], on_event: Callable[[Event], None] | None = None) -> dict[str, dict[str, Any]]:
         """Learn the named skills in order (skipping any already done); return their progress."""
         emit = on_event or (lambda e: None)
+        if self.cfg.reward == "grounding":  # refused now, not after the pretraining's collection
+            for name in names:
+                self._heads_for(name)
         if self.cfg.schedule == "frozen-latent":
             self._pretrain([self.skills[n] for n in names], emit)
         for name in names:
