@@ -1,0 +1,82 @@
+"""The grounding audit on the robot's own frames: the shipped grounding read on training runs' D.
+
+Run from the repository root::
+
+    python docs/results/forty-first-session/audit_on_d.py OUT.md RUN:SKILL [RUN:SKILL ...]
+
+The audit of docs/results.md ("The grounding audit", `ember-tamp eval grounding`) reads held-out
+states of scripted runs (the start, middle and end of each row's solution, and task starts). Here
+the same grounder (the shipped weights' classifiers and the shipped grounding heads, as the
+planner loads them) and the same per-atom count (`audit.audit`: an atom judged where the cameras
+can see what decides it) read every fourth frame of SKILL's own trajectories in RUN's D (the
+random-action ones and the MPC ones), where the robot's own exploration put the world, against
+D's record of the true atoms (the simulator's, read for this report only). OUT gets a table per
+run and one pooled; an atom neither true nor read on any frame of a run is left out of its table.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ember_tamp.grounding import audit
+from ember_tamp.grounding.grounder import Grounder
+from ember_tamp.grounding.registry import load_registry
+from ember_tamp.learning.dataset import EpisodeStore
+from ember_tamp.planning.domain import load_domain
+
+EVERY = 4
+
+
+def states(run: Path, skill: str) -> list[tuple[np.ndarray, frozenset[str], str]]:
+    D = EpisodeStore(run / "data", readonly=True)
+    out = []
+    for e in (e for e in D.entries if e.skill == skill and e.length > 0):
+        obs, truth = D.obs(e.index), D.record(e.index)["truth"]
+        out += [
+            (np.array(obs[t]), frozenset(truth[t]), f"{run.name}#{e.index}:{t}") for t in range(0, len(truth), EVERY)
+        ]
+    return out
+
+
+def table(result: dict[str, Any], title: str) -> list[str]:
+    """Per atom judged: positives, the frames it was missed on and read on falsely, and F1 (None: neither)."""
+    lines = [
+        f"**{title}** ({result['states']} frames)",
+        "",
+        "| atom | positives / judged | missed | false alarms | F1 (P / R) |",
+    ]
+    lines.append("|---|---|---|---|---|")
+    for atom, a in result["atoms"].items():
+        missed = sum(1 for e in result["errors"] if e["atom"] == atom and e["truth"])
+        false = sum(1 for e in result["errors"] if e["atom"] == atom and not e["truth"])
+        if not a["judged"] or not (a["positives"] or false):
+            continue
+        f1 = f"{a['f1']:.2f} ({a['precision']:.2f} / {a['recall']:.2f})" if a["positives"] else "—"
+        lines.append(f"| `{atom}` | {a['positives']}/{a['judged']} | {missed} | {false} | {f1} |")
+    return [*lines, ""]
+
+
+def main(out: Path, specs: list[str]) -> None:
+    torch.set_num_threads(1)
+    domain = load_domain(Path("domain/ember.pddl"))
+    grounder = Grounder.from_checkpoint(
+        Path("weights/ember.safetensors"), domain.sha256, load_registry(), heads=Path("weights/grounding.safetensors")
+    )
+    lines, pooled = [], []
+    for spec in specs:
+        run, skill = spec.split(":")
+        s = states(Path(run), skill)
+        pooled += s
+        lines += table(audit.audit(grounder, s), f"{skill}, {run}")
+    lines = table(audit.audit(grounder, pooled), "all the runs' frames together") + lines
+    out.write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]), sys.argv[2:])
