@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python docs/results/forty-first-session/audit_on_d.py OUT.md RUN:SKILL [RUN:SKILL ...]
+    python docs/results/forty-first-session/audit_on_d.py OUT.md [--heads HEADS] RUN:SKILL [RUN:SKILL ...]
 
 The audit of docs/results.md ("The grounding audit", `ember-tamp eval grounding`) reads held-out
 states of scripted runs (the start, middle and end of each row's solution, and task starts). Here
@@ -12,6 +12,7 @@ can see what decides it) read every fourth frame of SKILL's own trajectories in 
 random-action ones and the MPC ones), where the robot's own exploration put the world, against
 D's record of the true atoms (the simulator's, read for this report only). OUT gets a table per
 run and one pooled; an atom neither true nor read on any frame of a run is left out of its table.
+HEADS: other grounding heads than the shipped ones (``refit_on_d.py``'s).
 """
 
 from __future__ import annotations
@@ -61,12 +62,10 @@ def table(result: dict[str, Any], title: str) -> list[str]:
     return [*lines, ""]
 
 
-def main(out: Path, specs: list[str]) -> None:
+def main(out: Path, specs: list[str], heads: Path) -> None:
     torch.set_num_threads(1)
     domain = load_domain(Path("domain/ember.pddl"))
-    grounder = Grounder.from_checkpoint(
-        Path("weights/ember.safetensors"), domain.sha256, load_registry(), heads=Path("weights/grounding.safetensors")
-    )
+    grounder = Grounder.from_checkpoint(Path("weights/ember.safetensors"), domain.sha256, load_registry(), heads=heads)
     lines, pooled = [], []
     for spec in specs:
         run, skill = spec.split(":")
@@ -79,4 +78,8 @@ def main(out: Path, specs: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]), sys.argv[2:])
+    args = sys.argv[2:]
+    heads = Path("weights/grounding.safetensors")
+    if args[:1] == ["--heads"]:
+        heads, args = Path(args[1]), args[2:]
+    main(Path(sys.argv[1]), args, heads)
