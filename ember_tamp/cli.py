@@ -1029,18 +1029,37 @@ def eval_grounding(
     ] = False,
     heads: HeadsOpt = DEFAULT_HEADS,
     stages: StagesOpt = False,
+    run: Annotated[
+        Path | None,
+        typer.Option(
+            "--run",
+            help="Read a training run's own frames (its D, with the simulator's record of the truth) instead of "
+            "scripted held-out states; --objects, --seed and --trials then do not apply.",
+        ),
+    ] = None,
+    skill: Annotated[str | None, typer.Option("--skill", help="With --run: only this skill's trajectories.")] = None,
+    every: Annotated[int, typer.Option("--every", help="With --run: every this many frames.", min=1)] = 4,
     as_json: JsonOpt = False,
 ) -> None:
     """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
     from ember_tamp.grounding import calibration
-    from ember_tamp.grounding.audit import audit, collect
+    from ember_tamp.grounding.audit import audit, collect, from_run
     from ember_tamp.planning.domain import load_domain
 
     _check_split(objects)
+    if skill is not None and run is None:
+        raise BadInput(Problem("--skill names a skill of a training run's frames; give the run with --run"))
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
     grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages, calibrated=not uncalibrated)
-    report = audit(grounder, collect(grounder.cameras, objects, seed, trials), errors)
+    if run is None:
+        states, read_on = collect(grounder.cameras, objects, seed, trials), f"{objects} states"
+    else:
+        states = from_run(paths.resolve(run), grounder.cameras, skill, every)
+        read_on = f"frames of {run}'s own trajectories" + (f" ({skill})" if skill else "")
+    report = audit(grounder, states, errors)
+    if run is not None:
+        report |= {"run": str(run), "skill": skill, "every": every}
     report["calibration"] = calibration.to_json(grounder.calibration) or None
     report["heads"] = None if grounder.heads is None else str(heads)
     report["read_by"] = {b.atom: by for b, by in zip(grounder.bindings, grounder.sources, strict=True)}
@@ -1049,9 +1068,7 @@ def eval_grounding(
         return
     from rich.table import Table
 
-    table = Table(
-        title=f"grounding on {report['states']} {objects} states; misread frames in {errors}", title_justify="left"
-    )
+    table = Table(title=f"grounding on {report['states']} {read_on}; misread frames in {errors}", title_justify="left")
     for col in ("atom", "read by", "precision", "recall", "F1", "positives", "judged"):
         table.add_column(col)
     for atom, r in report["atoms"].items():

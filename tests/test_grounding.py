@@ -302,6 +302,38 @@ def test_eval_grounding_runs(weights: Path, tmp_path: Path) -> None:
         assert Path(e["frame"]).exists()
 
 
+def test_eval_grounding_reads_a_training_runs_own_frames(weights: Path, tmp_path: Path) -> None:
+    """--run audits the frames in a run's D against its record of the truth, every --every-th, --skill's only."""
+    from ember_tamp.learning.dataset import Episode, EpisodeStore
+
+    D = EpisodeStore(tmp_path / "run" / "data")
+    frames = np.zeros((6, len(TINY.cameras), 64, 64, 3), np.uint8)
+    opened = [[] for _ in range(3)] + [["(opened left-drawer)"] for _ in range(3)]
+    for skill, truth in (("open-left-drawer", opened), ("close-cabinet", [["(opened cabinet)"]] * 6)):
+        D.append(Episode(skill, frames, np.zeros((5, 5), np.float32), np.zeros(6, np.int16), truth))
+    args = ["eval", "grounding", "--weights", str(weights), "--stages", "--errors", str(tmp_path / "e"), "--json"]
+    code, stdout, stderr = invoke(*args, "--run", str(tmp_path / "run"), "--every", "1")
+    assert code == 0, stderr
+    report = json.loads(stdout)
+    assert report["states"] == 12 and report["run"] == str(tmp_path / "run")
+    assert report["atoms"]["(opened left-drawer)"]["positives"] == 3
+    assert report["atoms"]["(opened cabinet)"]["positives"] == 6
+    assert all(e["state"].startswith("run/") for e in report["errors"])
+    code, stdout, _ = invoke(*args, "--run", str(tmp_path / "run"), "--skill", "open-left-drawer", "--every", "2")
+    report = json.loads(stdout)
+    assert code == 0 and report["states"] == 3  # frames 0, 2 and 4 of the one trajectory
+    assert (
+        report["atoms"]["(opened left-drawer)"]["positives"] == 1
+        and report["atoms"]["(opened cabinet)"]["positives"] == 0
+    )
+    code, _, stderr = invoke(*args, "--run", str(tmp_path / "run"), "--skill", "open-left-drawr")
+    assert code == 2 and "did you mean 'open-left-drawer'" in " ".join(stderr.split())
+    code, _, stderr = invoke(*args, "--run", str(tmp_path / "nothing"))
+    assert code == 2 and "no dataset here" in " ".join(stderr.split())
+    code, _, stderr = invoke(*args, "--skill", "open-left-drawer")
+    assert code == 2 and "--run" in stderr
+
+
 def test_platt_scaling_recovers_a_known_map_and_only_rescales() -> None:
     rng = np.random.default_rng(0)
     logits = rng.normal(0.0, 20.0, 20_000)  # an overconfident classifier: its true log-odds are 0.25 l - 1

@@ -6,7 +6,8 @@ cameras can see it: ``(at ? X)`` for a drawer or the cabinet only while it is op
 ``(inserted ?)`` only while the left drawer (the holder's) is open. Per atom: precision, recall
 and F1 of "holds", and the frames where the classifiers err, saved for a person to look at.
 The same states of the validation objects, with their truth, fit the atoms' calibration
-(``calibrate``).
+(``calibrate``). ``from_run`` gives the audit a training run's own frames instead, the states the
+robot's exploration made (``eval grounding --run``).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.grounding import calibration
 from ember_tamp.grounding.belief import visible
 from ember_tamp.grounding.calibration import Platt
@@ -51,6 +53,38 @@ def collect(
             for i in range(trials):
                 samplers.sample_task(scene, task, np.random.default_rng([seed, 2000 + t, i]), split)
                 states.append((scene.render(), truth.ground_truth(scene), f"{task} #{i} start"))
+    return states
+
+
+def from_run(
+    run: Path, cameras: tuple[str, ...], skill: str | None = None, every: int = 4
+) -> list[tuple[np.ndarray, frozenset[str], str]]:
+    """(observation, true atoms, where) for every ``every``-th frame of a training run's own trajectories.
+
+    The frames the robot's own exploration made (``skill``'s only, if named), with D's record of
+    the true atoms (the simulator's, which the learner never reads): the audit of the states the
+    scripted runs of ``collect`` never reach. BadInput (exit 2) for a folder with no dataset, a
+    skill it holds no trajectory of (the closest named) or frames of other cameras.
+    """
+    from ember_tamp.learning.dataset import EpisodeStore
+
+    if not (run / "data" / "manifest.jsonl").exists():
+        raise BadInput(Problem("no dataset here: a training run's folder holds data/manifest.jsonl", run))
+    D = EpisodeStore(run / "data", readonly=True)
+    held = sorted({e.skill for e in D.entries if e.length > 0})
+    if skill is not None and skill not in held:
+        seen = f"no trajectory of {skill!r} in this run; it holds {', '.join(held) or 'none'}"
+        raise BadInput(Problem(seen, run, hint=closest(skill, held)))
+    states: list[tuple[np.ndarray, frozenset[str], str]] = []
+    for e in D.entries:
+        if e.length == 0 or skill not in (None, e.skill):
+            continue
+        obs, truth = D.obs(e.index), D.record(e.index)["truth"]
+        if obs.shape[1] != len(cameras):
+            seen = f"the run's frames hold {obs.shape[1]} cameras; the grounding reads {len(cameras)}"
+            raise BadInput(Problem(seen, run))
+        where = f"{run.name}/{e.skill}#{e.index}"
+        states += [(np.array(obs[t]), frozenset(truth[t]), f"{where}:{t}") for t in range(0, len(truth), every)]
     return states
 
 
