@@ -83,8 +83,8 @@ def from_run(
         if obs.shape[1] != len(cameras):
             seen = f"the run's frames hold {obs.shape[1]} cameras; the grounding reads {len(cameras)}"
             raise BadInput(Problem(seen, run))
-        where = f"{run.name}/{e.skill}#{e.index}"
-        states += [(np.array(obs[t]), frozenset(truth[t]), f"{where}:{t}") for t in range(0, len(truth), every)]
+        where = f"{run.name}/{e.skill}#{e.index}"  # the frames stay views of D's memory maps, paged in as read
+        states += [(obs[t], frozenset(truth[t]), f"{where}:{t}") for t in range(0, len(truth), every)]
     return states
 
 
