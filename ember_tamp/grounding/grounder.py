@@ -27,7 +27,7 @@ import torch
 from ember_tamp.errors import BadInput, Problem
 from ember_tamp.grounding import calibration as calib
 from ember_tamp.grounding.calibration import Platt, calibration_path
-from ember_tamp.grounding.registry import Binding, effect_literals, stage_keys
+from ember_tamp.grounding.registry import Binding, effect_literals, literal_atom, stage_keys
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import EmberModel
 from ember_tamp.triallog import file_sha256
@@ -187,11 +187,10 @@ def literal_probability(literal: str, readings: list[Reading]) -> float:
     This is how the paper derives a precondition such as "drawer is not open" from the
     post-condition classifier "drawer is open", with no classifier of its own.
     """
-    negated = literal.startswith("(not ")
-    atom = literal[5:-1].strip() if negated else literal
+    atom, positive = literal_atom(literal)
     for r in readings:
         if r.atom == atom:
-            return 1.0 - r.p if negated else r.p
+            return r.p if positive else 1.0 - r.p
     raise KeyError(f"no binding grounds {atom}")
 
 

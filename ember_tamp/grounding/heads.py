@@ -37,7 +37,7 @@ from ember_tamp import paths
 from ember_tamp.atomic import write_via
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.grounding.calibration import Platt, fit_platt
-from ember_tamp.grounding.registry import Binding
+from ember_tamp.grounding.registry import Binding, literal_atom
 from ember_tamp.yamlmodel import load_model
 
 KIND = "ember-tamp grounding heads"
@@ -580,12 +580,12 @@ def literals_held(heads: Heads, literals: list[str], obs: np.ndarray, batch: int
     A literal is an atom the heads have an output for, or ``(not ATOM)``; it holds at p > 0.5 (its
     calibrated logit above 0, or for a negation below 0). What ``reward: grounding`` rewards.
     """
-    signs = {lit: (lit[5:-1].strip(), -1.0) if lit.startswith("(not ") else (lit, 1.0) for lit in literals}
+    read = [literal_atom(lit) for lit in literals]
     held = np.ones(len(obs), dtype=bool)
     for i in range(0, len(obs), batch):
         logits = heads.logits(np.array(obs[i : i + batch]))  # a copy: D's frames are read-only memory maps
-        for atom, sign in signs.values():
-            held[i : i + batch] &= sign * logits[atom] > 0.0
+        for atom, positive in read:
+            held[i : i + batch] &= (logits[atom] > 0.0) == positive
     return held
 
 

@@ -105,6 +105,13 @@ def stage_keys(bindings: list[Binding]) -> list[str]:
     return list(seen)
 
 
+def literal_atom(literal: str) -> tuple[str, bool]:
+    """A literal's atom and whether it is positive: ``(not (opened cabinet))`` is ``("(opened cabinet)", False)``."""
+    if literal.startswith("(not "):
+        return literal[5:-1].strip(), False
+    return literal, True
+
+
 def effect_literals(schema: ActionSchema, bindings: list[Binding], robot: str = "robot") -> list[str]:
     """The action's effects that a reading of ``bindings`` can tell, as literals of their atoms.
 

@@ -382,8 +382,8 @@ class LearnerConfig(BaseModel):
     )
     reward_heads: str = Field(
         "weights/grounding.safetensors",
-        description="reward: grounding's heads (`ember-tamp train-grounding`); relative to the repository root "
-        "unless absolute",
+        description="reward: grounding's heads (`ember-tamp train-grounding`); a relative path is read from the "
+        "working directory, else from the repository root, as every path the CLI takes",
     )
     # The shared model's schedule (ours; docs/learning.md): "joint" trains the VAE and f_T with
     # every update, as the paper does; "frozen-latent" first collects random-action trajectories

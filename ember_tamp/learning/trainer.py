@@ -801,8 +801,7 @@ class Trainer:
         from ember_tamp.grounding import heads as heads_module
         from ember_tamp.grounding.registry import effect_literals, load_registry
 
-        path = Path(self.cfg.reward_heads)
-        path = path if path.is_absolute() else paths.ROOT / path
+        path = paths.resolve(Path(self.cfg.reward_heads))
         if self._reward_heads is None:
             self._reward_heads = (heads_module.load(path, tuple(self.cfg.cameras), []), {})
         heads, literals = self._reward_heads

@@ -8,7 +8,8 @@ The audit of docs/results.md ("The grounding audit", `ember-tamp eval grounding`
 states of scripted runs (the start, middle and end of each row's solution, and task starts). Here
 the same grounder (the shipped weights' classifiers and the shipped grounding heads, as the
 planner loads them) and the same per-atom count (`audit.audit`: an atom judged where the cameras
-can see what decides it) read every fourth frame of SKILL's own trajectories in RUN's D (the
+can see what decides it) read every fourth frame of SKILL's own trajectories in RUN's D
+(`audit.from_run`, as `ember-tamp eval grounding --run RUN --skill SKILL` reads one run; the
 random-action ones and the MPC ones), where the robot's own exploration put the world, against
 D's record of the true atoms (the simulator's, read for this report only). OUT gets a table per
 run and one pooled; an atom neither true nor read on any frame of a run is left out of its table.
@@ -21,27 +22,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 
 from ember_tamp.grounding import audit
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import load_registry
-from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.planning.domain import load_domain
 
 EVERY = 4
-
-
-def states(run: Path, skill: str) -> list[tuple[np.ndarray, frozenset[str], str]]:
-    D = EpisodeStore(run / "data", readonly=True)
-    out = []
-    for e in (e for e in D.entries if e.skill == skill and e.length > 0):
-        obs, truth = D.obs(e.index), D.record(e.index)["truth"]
-        out += [
-            (np.array(obs[t]), frozenset(truth[t]), f"{run.name}#{e.index}:{t}") for t in range(0, len(truth), EVERY)
-        ]
-    return out
 
 
 def table(result: dict[str, Any], title: str) -> list[str]:
@@ -69,7 +57,7 @@ def main(out: Path, specs: list[str], heads: Path) -> None:
     lines, pooled = [], []
     for spec in specs:
         run, skill = spec.split(":")
-        s = states(Path(run), skill)
+        s = audit.from_run(Path(run), grounder.cameras, skill, EVERY)
         pooled += s
         lines += table(audit.audit(grounder, s), f"{skill}, {run}")
     lines = table(audit.audit(grounder, pooled), "all the runs' frames together") + lines

@@ -22,24 +22,18 @@ import numpy as np
 import torch
 from torch import nn
 
+from ember_tamp.grounding import audit
 from ember_tamp.grounding import heads as heads_module
 from ember_tamp.grounding.calibration import Platt
 from ember_tamp.grounding.registry import load_registry
-from ember_tamp.learning.dataset import EpisodeStore
 
 SHIPPED = Path("weights/grounding.safetensors")
 
 
-def frames(specs: list[str], every: int = 2) -> tuple[np.ndarray, list[frozenset[str]]]:
-    obs, labels = [], []
-    for spec in specs:
-        run, skill = spec.split(":")
-        D = EpisodeStore(Path(run) / "data", readonly=True)
-        for e in (e for e in D.entries if e.skill == skill and e.length > 0):
-            o, truth = D.obs(e.index), D.record(e.index)["truth"]
-            obs.append(np.array(o[::every]))
-            labels += [frozenset(t) for t in truth[::every]]
-    return np.concatenate(obs), labels
+def frames(specs: list[str], cameras: tuple[str, ...], every: int = 2) -> tuple[np.ndarray, list[frozenset[str]]]:
+    """Every ``every``-th frame of each RUN:SKILL's own trajectories, with its true atoms (``audit.from_run``)."""
+    states = [s for spec in specs for s in audit.from_run(Path(spec.split(":")[0]), cameras, spec.split(":")[1], every)]
+    return np.stack([obs for obs, _, _ in states]), [truth for _, truth, _ in states]
 
 
 def main(out: Path, steps: int, specs: list[str]) -> None:
@@ -47,7 +41,7 @@ def main(out: Path, steps: int, specs: list[str]) -> None:
     net, meta = heads_module.read(SHIPPED)
     atoms = list(meta["atoms"])
     by_atom = {b.atom: b for b in load_registry()}
-    obs, labels = frames(specs)
+    obs, labels = frames(specs, tuple(meta["cameras"]))
     y, m = heads_module.targets(labels, [by_atom[a] for a in atoms])
     print(f"{len(obs)} frames; positives per atom: {dict(zip(atoms, y.mul(m).sum(0).int().tolist(), strict=True))}")
     net.train()
