@@ -37,7 +37,7 @@ import torch
 
 from ember_tamp.evaluation import judge_skill, run_learned, start_action, trial_world
 from ember_tamp.grounding.grounder import Grounder
-from ember_tamp.grounding.registry import GROUNDING_YAML, effect_literals, load_registry
+from ember_tamp.grounding.registry import GROUNDING_YAML, effect_literals, literal_atom, load_registry
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.config import MPCConfig
 from ember_tamp.planning.domain import load_domain
@@ -104,7 +104,9 @@ def heads_at(frames: list[dict[str, Any]], effects: list[str], n: int) -> int | 
     """
     running = 0
     for t, f in enumerate(frames):
-        p = min(1.0 - f["heads"][lit[5:-1]] if lit.startswith("(not ") else f["heads"][lit] for lit in effects)
+        p = min(
+            f["heads"][atom] if positive else 1.0 - f["heads"][atom] for atom, positive in map(literal_atom, effects)
+        )
         running = running + 1 if p > 0.5 else 0
         if running >= n:
             return t
