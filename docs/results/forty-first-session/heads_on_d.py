@@ -22,6 +22,7 @@ import torch
 from ember_tamp.evaluation import skill_success
 from ember_tamp.grounding import heads as heads_module
 from ember_tamp.grounding.registry import effect_literals, load_registry
+from ember_tamp.learning.config import LearnerConfig
 from ember_tamp.learning.dataset import EpisodeStore
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import find_skill
@@ -31,7 +32,7 @@ def main(run: Path, skill: str, heads_path: Path) -> None:
     torch.set_num_threads(1)
     domain = load_domain(Path("domain/ember.pddl"))
     action = find_skill(skill).action
-    heads = heads_module.load(heads_path, ("wrist", "left-shoulder", "right-shoulder", "left-waist"), [])
+    heads = heads_module.load(heads_path, LearnerConfig().cameras, [])  # the cameras every run here used
     literals = effect_literals(domain.actions[action], [b for b in load_registry() if b.atom in heads.atoms])
     D = EpisodeStore(run / "data", readonly=True)
     frames = {"true": 0, "read": 0, "both": 0, "all": 0}
