@@ -1046,7 +1046,8 @@ def eval_grounding(
     from ember_tamp.grounding.audit import audit, collect, from_run
     from ember_tamp.planning.domain import load_domain
 
-    _check_split(objects)
+    if run is None:
+        _check_split(objects)  # with --run the frames are the run's own: no split applies
     if skill is not None and run is None:
         raise BadInput(Problem("--skill names a skill of a training run's frames; give the run with --run"))
     domain_path = paths.resolve(domain)

@@ -14,6 +14,9 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
 - ``shut LOC``: the drawer pushed all the way in, or the door down (not merely ajar).
 - ``past LOC Q``: the drawer pulled out further than Q metres, or the door lifted past Q
   radians (a stage on the way to open: ``past left-drawer 0.06``).
+- ``below LOC Q``: the drawer pushed in further than Q metres (out less than Q), or the door
+  lowered under Q radians (a stage on the way to shut: ``below cabinet 1.35``, the lid tipped
+  forward of where it stays open).
 
 This module serves ``ember-tamp examples`` alone: it is how the simulator stands in for the
 person who photographs successes. Nothing learned reads it.
@@ -28,9 +31,9 @@ import numpy as np
 from sim import oracle, truth
 from sim.scene import DeskScene
 
-CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut", "past")
+CONDITIONS = ("holds", "not", "near-handle", "holding-handle", "around-item", "over", "lifted", "shut", "past", "below")
 NEAR = 0.03  # m: ``near-handle LOC`` without a radius
-#: The locations with a joint (a drawer's slide, the door's hinge), which ``past`` reads.
+#: The locations with a joint (a drawer's slide, the door's hinge), which ``past`` and ``below`` read.
 JOINTED = ("left-drawer", "right-drawer", "cabinet")
 
 
@@ -48,10 +51,11 @@ def check_when(line: str) -> str | None:
                 f"expected 'near-handle LOCATION [CM]' with LOCATION one of {', '.join(JOINTED)} and CM a "
                 f"number of centimetres, got {line!r}"
             )
-    if head == "past":
-        where, _, q = line.removeprefix("past ").partition(" ")
+    if head in {"past", "below"}:
+        where, _, q = line.removeprefix(f"{head} ").partition(" ")
         if where not in JOINTED or not re.fullmatch(r"\d+(\.\d+)?", q):
-            return f"expected 'past LOCATION Q' with LOCATION one of {', '.join(JOINTED)} and Q a number, got {line!r}"
+            where_one_of = f"LOCATION one of {', '.join(JOINTED)}"
+            return f"expected '{head} LOCATION Q' with {where_one_of} and Q a number, got {line!r}"
     return None
 
 
@@ -73,9 +77,9 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
         return scene.grasp is None and float(np.linalg.norm(ee - oracle.handle_point(scene, where))) < radius
     if head == "shut":
         return truth.shut(scene, arg)
-    if head == "past":
+    if head in {"past", "below"}:
         where, _, q = arg.partition(" ")
-        return scene.location_q(where) > float(q)
+        return scene.location_q(where) > float(q) if head == "past" else scene.location_q(where) < float(q)
     if head == "holding-handle":
         return scene.grasp is not None and scene.grasp.handle == arg
     if head == "around-item":

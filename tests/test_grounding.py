@@ -319,7 +319,9 @@ def test_eval_grounding_reads_a_training_runs_own_frames(weights: Path, tmp_path
     assert report["atoms"]["(opened left-drawer)"]["positives"] == 3
     assert report["atoms"]["(opened cabinet)"]["positives"] == 6
     assert all(e["state"].startswith("run/") for e in report["errors"])
-    code, stdout, _ = invoke(*args, "--run", str(tmp_path / "run"), "--skill", "open-left-drawer", "--every", "2")
+    # --objects does not apply to a run's own frames, so even a misspelt split is not read.
+    run_args = ["--run", str(tmp_path / "run"), "--skill", "open-left-drawer", "--every", "2", "--objects", "tset"]
+    code, stdout, _ = invoke(*args, *run_args)
     report = json.loads(stdout)
     assert code == 0 and report["states"] == 3  # frames 0, 2 and 4 of the one trajectory
     assert (

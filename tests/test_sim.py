@@ -370,6 +370,19 @@ def test_a_stage_part_way_open_reads_the_joint(scene: DeskScene) -> None:
     assert not stages.holds(scene, "past right-drawer 0.06")
 
 
+def test_a_stage_on_the_way_to_shut_reads_the_joint_below_its_value(scene: DeskScene) -> None:
+    from sim import stages
+
+    scene.reset_world()
+    assert stages.check_when("below cabinet 1.35") is None
+    assert "'below LOCATION Q'" in (stages.check_when("below desk 1.35") or "")
+    scene.set_location("cabinet", scene.cfg.cabinet.door.max_angle)  # open, leaning on its stop
+    assert not stages.holds(scene, "below cabinet 1.35") and stages.holds(scene, "past cabinet 1.35")
+    scene.set_location("cabinet", 1.2)  # tipped forward: not open, not yet shut
+    assert stages.holds(scene, "below cabinet 1.35") and not truth.shut(scene, "cabinet")
+    assert not truth.opened(scene, "cabinet")
+
+
 def test_a_reaching_stage_is_the_hand_within_its_radius_of_the_handle(scene: DeskScene) -> None:
     from sim import oracle, stages
 

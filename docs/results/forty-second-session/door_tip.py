@@ -1,4 +1,4 @@
-"""Where the cabinet's lid tips: set at an angle, left alone (the hand at home, still), where does it go?
+"""Where the cabinet's lid tips, set at an angle and left alone (the hand at home, still).
 
 Run from the repository root: ``python docs/results/forty-second-session/door_tip.py``. Per start
 angle: the angle after 10 control steps and the step the door is first shut (below
@@ -17,4 +17,5 @@ with DeskScene(low_poly=True) as scene:
             scene.step([0, 0, 0, 0, 0])
             angles.append(scene.location_q("cabinet"))
         shut = next((i + 1 for i, q in enumerate(angles) if q < scene.cfg.cabinet.door.shut_below), None)
-        print(f"start {start:.2f} rad: {angles[9]:.3f} after 10 steps, {angles[-1]:.3f} after 60; shut at step {shut or '-'}")
+        after = f"{angles[9]:.3f} after 10 steps, {angles[-1]:.3f} after 60"
+        print(f"start {start:.2f} rad: {after}; shut at step {shut or '-'}")
