@@ -69,7 +69,10 @@ def main(trials: int) -> None:
     for m in MOMENTS:
         if seen[m]:
             med = np.median(np.array(seen[m]), axis=0)
-            print(f"  {m:>13} ({len(seen[m])} trials): " + ", ".join(f"{c} {v:.0f}" for c, v in zip(scene.cameras, med)))
+            print(
+                f"  {m:>13} ({len(seen[m])} trials): "
+                + ", ".join(f"{c} {v:.0f}" for c, v in zip(scene.cameras, med, strict=True))
+            )
 
 
 if __name__ == "__main__":

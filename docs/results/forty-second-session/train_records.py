@@ -5,7 +5,8 @@ Per run, over the skill phase's trajectories (``progress.json``): how many the t
 their end, how many the classifier believed shut, how many pushed the door forward of the
 opened line at some frame (a frame of D's truth record without ``(opened cabinet)``), for each
 stage the trajectories in which the simulator's stage conditions held at some frame (D's
-``info.stages``), and, under ``reward: grounding``, how many the heads read done.
+``info.stages``; the reaching stage split into trajectories in which it held at the first frame, begun at
+the site, and those that reached it later), and, under ``reward: grounding``, how many the heads read done.
 D's record of the truth is for diagnosis only; the learner never reads it.
 """
 
@@ -32,10 +33,16 @@ def main(runs: list[Path]) -> None:
         for r in records:
             for name in {s for frame in r["info"]["stages"] for s in frame}:
                 reached[str(name)] = reached.get(str(name), 0) + 1
+        # The reaching stage held at the first frame: begun at the site; held later only: reached from farther.
+        at_start = sum("reach" in r["info"]["stages"][0] for r in records)
+        later = sum(
+            "reach" not in r["info"]["stages"][0] and any("reach" in f for f in r["info"]["stages"]) for r in records
+        )
         line = (
             f"{run.name}: {n} trajectories; shut (truth) {sum(progress['truth'])}, believed "
             f"{sum(progress['classifier'])}, pushed forward of the opened line {pushed}; "
-            f"stages held at some frame {dict(sorted(reached.items())) or '{}'}"
+            f"stages held at some frame {dict(sorted(reached.items())) or '{}'}; reach held at the first frame "
+            f"{at_start}, first held later {later}"
         )
         if "heads" in progress:
             line += f"; the heads' reward fired in {sum(progress['heads'])}"
