@@ -14,9 +14,9 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
 - ``shut LOC``: the drawer pushed all the way in, or the door down (not merely ajar).
 - ``past LOC Q``: the drawer pulled out further than Q metres, or the door lifted past Q
   radians (a stage on the way to open: ``past left-drawer 0.06``).
-- ``below LOC Q``: the drawer pushed in further than Q metres (out less than Q), or the door
-  lowered under Q radians (a stage on the way to shut: ``below cabinet 1.35``, the lid tipped
-  forward of where it stays open).
+- ``below LOC Q``: the drawer out less than Q metres, or the door lowered under Q radians (a
+  stage on the way to shut: ``below cabinet 1.35``, the lid tipped forward of where it stays
+  open).
 
 This module serves ``ember-tamp examples`` alone: it is how the simulator stands in for the
 person who photographs successes. Nothing learned reads it.
