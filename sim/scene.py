@@ -19,6 +19,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pybullet as p
@@ -631,19 +632,38 @@ class DeskScene:
         cfg = self.cfg.cameras
         out = np.empty((len(names), cfg.height, cfg.width, 3), dtype=np.uint8)
         for i, name in enumerate(names):
-            view = self._wrist_view() if name == "wrist" else self._views[name]
-            img = p.getCameraImage(
-                cfg.width,
-                cfg.height,
-                view,
-                self._proj,
-                renderer=p.ER_TINY_RENDERER,
-                shadow=0,
-                flags=p.ER_NO_SEGMENTATION_MASK,
-                physicsClientId=self.client,
-            )
+            img = self._camera_image(name, p.ER_NO_SEGMENTATION_MASK)
             out[i] = np.asarray(img[2], dtype=np.uint8).reshape(cfg.height, cfg.width, 4)[..., :3]
         return out
+
+    def segmentation(self, cameras: Sequence[str] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Per pixel of each camera's view, the body and its link it shows (-1: none; the base link -1).
+
+        Two int arrays of shape (n_cameras, H, W), from PyBullet's segmentation mask with the very
+        view and projection of :meth:`render`. Privileged, for measuring the scene (how many pixels
+        of a camera show the door or an item); never shown to a learned skill.
+        """
+        names = self.cameras if cameras is None else tuple(cameras)
+        cfg = self.cfg.cameras
+        masks = [self._camera_image(name, p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX)[4] for name in names]
+        seg = np.asarray(masks).reshape(len(names), cfg.height, cfg.width)
+        shown = seg >= 0
+        return np.where(shown, seg & ((1 << 24) - 1), -1), np.where(shown, (seg >> 24) - 1, -1)
+
+    def _camera_image(self, name: str, flags: int) -> tuple[Any, ...]:
+        """PyBullet's image tuple for one of the five cameras (the wrist's view follows the hand)."""
+        cfg = self.cfg.cameras
+        image: tuple[Any, ...] = p.getCameraImage(
+            cfg.width,
+            cfg.height,
+            self._wrist_view() if name == "wrist" else self._views[name],
+            self._proj,
+            renderer=p.ER_TINY_RENDERER,
+            shadow=0,
+            flags=flags,
+            physicsClientId=self.client,
+        )
+        return image
 
     def render_view(self) -> np.ndarray:
         """A larger view of the whole scene, for people (videos, ``render --view``)."""

@@ -79,7 +79,8 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
         return truth.shut(scene, arg)
     if head in {"past", "below"}:
         where, _, q = arg.partition(" ")
-        return scene.location_q(where) > float(q) if head == "past" else scene.location_q(where) < float(q)
+        joint = scene.location_q(where)
+        return joint > float(q) if head == "past" else joint < float(q)
     if head == "holding-handle":
         return scene.grasp is not None and scene.grasp.handle == arg
     if head == "around-item":

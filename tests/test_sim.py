@@ -192,6 +192,21 @@ def test_pixels_only_observation(scene: DeskScene) -> None:
     assert scene.cameras == ("wrist", "left-shoulder", "right-shoulder", "left-waist")
 
 
+def test_the_segmentation_names_what_each_camera_shows(scene: DeskScene) -> None:
+    """Privileged, for measuring the scene: body and link per pixel, in the observation's very views."""
+    scene.reset_world()
+    scene.set_location("cabinet", scene.cfg.cabinet.door.max_angle)
+    bodies, links = scene.segmentation()
+    assert bodies.shape == links.shape == (len(scene.cameras), 64, 64)
+    assert np.all(links[bodies < 0] == -1)  # nothing shown, no link
+    door = (bodies == scene.furniture) & (links == scene.links["cabinet"])
+    shoulder = scene.cameras.index("left-shoulder")
+    assert door[shoulder].sum() > 100  # the open lid, seen from the left shoulder
+    assert np.any(bodies == scene.robot)  # the arm, in some view
+    only, _ = scene.segmentation(("left-shoulder",))
+    assert np.array_equal(only[0], bodies[shoulder])
+
+
 def test_splits_are_disjoint() -> None:
     splits = {s: set(samplers.object_models(s)) for s in samplers.SPLITS}
     assert (

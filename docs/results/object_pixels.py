@@ -16,7 +16,6 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-import pybullet as p
 
 from sim import samplers
 from sim.scene import DeskScene
@@ -31,14 +30,7 @@ CAMERAS = ("wrist", "left-shoulder", "right-shoulder", "left-waist", "right-wais
 
 def bodies_seen(scene: DeskScene, name: str) -> np.ndarray:
     """The body each pixel of camera ``name`` shows (-1 for none), by the segmentation mask."""
-    cfg = scene.cfg.cameras
-    view = scene._wrist_view() if name == "wrist" else scene._views[name]
-    img = p.getCameraImage(
-        cfg.width, cfg.height, view, scene._proj, renderer=p.ER_TINY_RENDERER, shadow=0,
-        physicsClientId=scene.client,
-    )  # fmt: skip
-    seg = np.asarray(img[4]).reshape(cfg.height, cfg.width)
-    return np.where(seg >= 0, seg & ((1 << 24) - 1), -1)
+    return scene.segmentation((name,))[0][0]
 
 
 def item_pixels(scene: DeskScene) -> dict[str, int]:

@@ -4,8 +4,8 @@ Run from the repository root: ``python docs/results/forty-second-session/occlusi
 oracle's close-cabinet runs from seeded validation starts (``eval skills``' seeds, seed 0); at its
 start, when the hand first comes within 10 cm of the bar (the reaching stage), when it holds the
 bar, and when the door is first under 1.35 rad (the tipped stage), each of the four cameras counts
-the pixels of the door and its bar (PyBullet's segmentation mask, read for this report only; the
-learner sees RGB alone). The simulator's truth; nothing learned runs.
+the pixels of the door and its bar (PyBullet's segmentation mask, ``DeskScene.segmentation``,
+read for this report only; the learner sees RGB alone). The simulator's truth; nothing learned runs.
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-import pybullet as p
 
 from ember_tamp.evaluation import trial_seed
 from sim import oracle, samplers, stages
@@ -24,23 +23,9 @@ MOMENTS = ("start", "within 10 cm", "bar held", "tipped")
 
 def door_pixels(scene: DeskScene) -> list[int]:
     """Per camera, the pixels showing the door or its bar."""
-    cfg, links = scene.cfg.cameras, {scene.links["cabinet"], scene.links["cabinet-handle"]}
-    counts = []
-    for name in scene.cameras:
-        view = scene._wrist_view() if name == "wrist" else scene._views[name]
-        seg = p.getCameraImage(
-            cfg.width,
-            cfg.height,
-            view,
-            scene._proj,
-            renderer=p.ER_TINY_RENDERER,
-            flags=p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX,
-            physicsClientId=scene.client,
-        )[4]
-        seg = np.asarray(seg).reshape(cfg.height, cfg.width)
-        body, link = seg & ((1 << 24) - 1), (seg >> 24) - 1
-        counts.append(int(np.sum((body == scene.furniture) & np.isin(link, list(links)))))
-    return counts
+    bodies, links = scene.segmentation()
+    door = (bodies == scene.furniture) & np.isin(links, [scene.links["cabinet"], scene.links["cabinet-handle"]])
+    return [int(n) for n in door.sum(axis=(1, 2))]
 
 
 def main(trials: int) -> None:
