@@ -1289,6 +1289,15 @@ def train(
     config: Annotated[
         Path | None, typer.Option("--config", "-c", help="LearnerConfig YAML (defaults: the paper's).")
     ] = None,
+    settings: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--set",
+            help="NAME=VALUE[,NAME=VALUE...]: the configuration's settings over the YAML's (draw=1 for another "
+            "draw of the same recipe, max_trajectories=300); recorded in the run as the YAML's are, so a "
+            "resumed run takes the same; repeatable.",
+        ),
+    ] = None,
     run_dir: Annotated[Path, typer.Option("--run", help="Run directory: dataset, weights, progress, log.")] = Path(
         "runs/ember"
     ),
@@ -1338,7 +1347,7 @@ def train(
     _check_split(objects)
     if (skill is None) == (not all_skills):
         raise BadInput(Problem("say which skills: --skill NAME or --all"))
-    cfg = LearnerConfig.load(config)
+    cfg = LearnerConfig.load(config).with_settings(settings or [])
     sources = _skills(skills_dir)
     skills = load_skills(sources)
     names = list(skills) if all_skills else [find_skill(skill or "", sources).name]

@@ -94,6 +94,11 @@ def test_adding_a_skill_end_to_end(tmp_path: Path) -> None:
     assert r.exit_code == 0, r.stdout + r.stderr
     summary = json.loads(r.stdout)["skills"]["nudge-left-drawer"]
     assert summary["trajectories"] >= 1 and summary["done"]
+    # Another draw of the same recipe is `--set draw=1` in a run of its own: this run refuses it.
+    again = ["train", "--skill", "nudge-left-drawer", "--config", str(config), "--run", str(tmp_path / "run"),
+             "--skills", str(skills), "--domain", str(domain), "--set", "draw=1"]  # fmt: skip
+    r = runner.invoke(app, again)
+    assert r.exit_code == 2 and "differs in draw" in r.stderr and "--set" in r.stderr, r.stderr
     # ... and evaluate it from its row's starts, judged by its own action's effects.
     weights = tmp_path / "run" / "model.safetensors"
     r = runner.invoke(

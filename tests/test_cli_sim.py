@@ -225,6 +225,25 @@ def test_bench_sim_runs() -> None:
     assert report["control_steps_per_s"] > 0 and report["naive_control_steps_per_s"] > 0
 
 
+def test_train_set_overrides_the_yaml_and_names_a_bad_setting(tmp_path: Path) -> None:
+    """`train --set NAME=VALUE` is the YAML's line on a command line; a misspelt or nested one exits 2, nothing run."""
+    from ember_tamp.learning.config import LearnerConfig
+
+    base, drawn = tmp_path / "base.yaml", tmp_path / "drawn.yaml"
+    base.write_text("hidden: 32\nmax_trajectories: 120\n")
+    drawn.write_text("hidden: 32\nmax_trajectories: 300\ndraw: 1\n")
+    over = LearnerConfig.load(base).with_settings(["draw=1", "max_trajectories=200,max_trajectories=300"])
+    assert over == LearnerConfig.load(drawn), "the later setting wins, each parsed as the YAML's"
+    run = str(tmp_path / "r")
+    code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "drw=1")
+    assert code == 2 and "'drw' is not a setting" in stderr and "did you mean 'draw'?" in stderr
+    code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "mpc=fast")
+    assert code == 2 and "YAML" in stderr
+    code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "draw=-1")
+    assert code == 2 and "draw='-1'" in stderr and "greater than or equal to 0" in " ".join(stderr.split())
+    assert not (tmp_path / "r").exists(), "refused before the run was made"
+
+
 def test_train_dataset_bad_input(tmp_path: Path) -> None:
     """`train --dataset` refuses, with exit 2, a method without networks of its own and a missing dataset."""
     no_vae, bee = tmp_path / "no-vae.yaml", tmp_path / "bee.yaml"

@@ -9,7 +9,7 @@ given in the paper and are ours; each says so.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal, NamedTuple
+from typing import Any, Literal, NamedTuple, get_origin
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -204,6 +204,11 @@ def stop_rule_name(stop_frames: int, stop_in_order: bool, stop_by: str = "classi
     parts = (["grounding"] if stop_by == "grounding" else []) + (["in-order"] if stop_in_order else [])
     parts += [f"n={stop_frames}"] if stop_frames > 1 else []
     return ",".join(parts) or "paper"
+
+
+def _is_scalar(annotation: Any) -> bool:
+    """Whether a configuration field holds one value a command line can give (a number, a flag, a name)."""
+    return annotation in (int, float, bool, str) or get_origin(annotation) is Literal
 
 
 class Start(NamedTuple):
@@ -436,6 +441,47 @@ class LearnerConfig(BaseModel):
         from ember_tamp.yamlmodel import load_model
 
         return load_model(cls, path, "no such configuration file", "expected a mapping of LearnerConfig fields")
+
+    def with_settings(self, texts: list[str], option: str = "--set") -> LearnerConfig:
+        """The configuration with ``name=value`` settings of a command line over it (``train --set``).
+
+        Each text holds one or more, comma-separated (``draw=1,max_trajectories=300``); later ones
+        win. Only the top-level scalar settings: a nested one or a list (``mpc``, ``reset_schedule``,
+        ``cameras``) is set in the YAML. The result is checked as a whole, as a YAML file is. BadInput, naming
+        ``option``, for an unknown or nested setting or a value the configuration refuses.
+        """
+        fields = type(self).model_fields
+        nested = {n for n, f in fields.items() if not _is_scalar(f.annotation)}
+        update: dict[str, str] = {}
+        for text in texts:
+            for part in (p.strip() for p in text.split(",") if p.strip()):
+                name, is_setting, value = (s.strip() for s in part.partition("="))
+                if not is_setting:
+                    example = "draw=1, max_trajectories=300"
+                    raise BadInput(Problem(f"{option}: expected NAME=VALUE, got {part!r} ({example})"))
+                if name not in fields or name in nested:
+                    known = [n for n in fields if n not in nested]
+                    why = "is not a setting"
+                    if name in nested:
+                        why = "is not a single value: set it in the configuration's YAML"
+                    raise BadInput(
+                        Problem(
+                            f"{option}: {name!r} {why}; settings are {', '.join(known)}",
+                            hint=None if name in nested else closest(name.split(".")[-1], known),
+                        )
+                    )
+                update[name] = value
+        if not update:
+            return self
+        try:  # pydantic parses the values ("1" an int, "true" a bool) and checks them, and the whole
+            return type(self).model_validate({**self.model_dump(), **update})
+        except ValidationError as e:
+            first = e.errors()[0]
+            where = ".".join(str(x) for x in first["loc"])
+            said = f"{where}={update.get(where)!r}: " if where in update else ""
+            raise BadInput(Problem(f"{option}: {said}{first['msg']}")) from None
+        except ValueError as e:  # model_post_init's checks of settings together
+            raise BadInput(Problem(f"{option}: {e}")) from None
 
     def model_post_init(self, _: object) -> None:
         for stage, prior in self.classifier_priors.items():

@@ -326,7 +326,7 @@ class Trainer:
                 raise BadInput(
                     Problem(
                         f"the run was started with another configuration (differs in {', '.join(changed)}); "
-                        "use --fresh or the same --config (only the stopping rule, and the starts of the "
+                        "use --fresh or the same --config and --set (only the stopping rule, and the starts of the "
                         "trajectories still to come, may change on resume)",
                         self.weights,
                     )

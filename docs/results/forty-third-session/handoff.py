@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ember_tamp.evaluation import executor_seed, judge_skill, start_action, trial_seed
+from ember_tamp.evaluation import executor_seed, judge_skill, trial_seed
 from ember_tamp.learning import checkpoint
 from ember_tamp.learning.models import ActionSpace
 from ember_tamp.learning.policy import EmberPolicy
@@ -85,9 +85,9 @@ def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int) -> 
             first_b = next((t for t, x in enumerate(on_b) if x), "-")
             tipped = next((t for t, q in enumerate(angles) if q < TIPPED), "-")
             print(
-                f"#{i}: {sum(on_b)} steps on B (first {first_b}), {100 - sum(on_b)} on A; B's last classifier first "
-                f"fired at {fired if fired is not None else '-'}; door least {min(angles):.2f}, {angles[-1]:.2f} at the "
-                f"end, under {TIPPED} at {tipped}; success {ok}",
+                f"#{i}: {sum(on_b)} steps on B (first {first_b}), {100 - sum(on_b)} on A; B's last classifier "
+                f"first fired at {fired if fired is not None else '-'}; door least {min(angles):.2f}, "
+                f"{angles[-1]:.2f} at the end, under {TIPPED} at {tipped}; success {ok}",
                 flush=True,
             )
     print(f"{ROW} (home, val, {rule}): {wins}/{trials}")
