@@ -3,7 +3,8 @@
 # named arm: ARM (runs/s36/ARM.safetensors), `shipped` (weights/ember.safetensors), or
 # NAME=PATH for weights elsewhere. Run from the repository root:
 #   bash docs/results/thirty-fourth-session/val.sh ROW "SEEDS" ARM...
-# Each (arm, seed) writes runs/s36/val-NAME-ROW-sSEED.json and its trials' log (.jsonl).
+# Each (arm, seed) writes runs/s36/val-NAME-ROW-sSEED.json and its trials' log (.jsonl); a
+# grasp's row (grasp-from-desk/single) is named with a dash there (grasp-from-desk-single).
 # VAL_RUNS names another folder for the arms and the records (the thirty-fifth session's runs/s37);
 # VAL_METHOD another method than ember, VAL_ARGS more options for `eval skills` (the thirty-eighth
 # session's `--mpc stage_rule=recheck`), each named in the arm's records by VAL_TAG.
@@ -16,7 +17,7 @@ for arm in "$@"; do
     [ "$arm" = shipped ] && w=weights/ember.safetensors
     [ "$name" != "$arm" ] && w=${arm#*=}
     for s in $seeds; do
-        out=$runs/val-$name${VAL_TAG:-}-$row-s$s
+        out=$runs/val-$name${VAL_TAG:-}-${row//\//-}-s$s  # a grasp's row/kind as row-kind
         [ -f "$out.json" ] && continue
         ember-tamp --threads 1 eval skills --methods "${VAL_METHOD:-ember}" ${VAL_ARGS:-} --rows "$row" --trials 20 --objects val --seed "$s" \
             -w "$w" --log "$out.jsonl" --json > "$out.tmp" 2> "$out.err"
