@@ -26,3 +26,4 @@ stages:
 mpc:
   stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
   skip_stages: [at-handle, handle-grasped]
+  L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/results.md, "A forty-third session")
