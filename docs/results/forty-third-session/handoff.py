@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    python docs/results/forty-third-session/handoff.py A_WEIGHTS A_SKILLS B_WEIGHTS B_SKILLS truth|pixels [TRIALS]
+    python docs/results/forty-third-session/handoff.py A_WEIGHTS A_SKILLS B_WEIGHTS B_SKILLS truth|pixels [TRIALS [home|site]]
 
 Two policies read one latent (both weights were trained --pretrained-from the shipped ones, so
 their encoders agree; checked) and draw Eq. 5's candidates from one stream (so A = B is the draw's
@@ -12,7 +12,8 @@ The stage is read every frame: ``pixels``, the closing stage once A's reach clas
 (> 0.5), else the reach stage; ``truth``, the closing stage while the hand is within 10 cm of
 the bar (privileged: the hand-over's ceiling, a diagnostic only). A_SKILLS and B_SKILLS are the
 skill files each draw was trained with. Validation objects, `eval skills`' seeded starts (seed
-0) from home, the full 100 steps never stopped; per trial the steps on each policy, the first
+0) from home (or, with ``site``, from where the skill's training starts leave the arm, as
+``door_trace.py ... site``), the full 100 steps never stopped; per trial the steps on each policy, the first
 step on B, the first frame B's last classifier fired, the door's angle (least, and at the end),
 the step it first went under 1.45 rad and the simulator's verdict at step 100. The hand and the
 door are read from the simulator for this report only; the policies see pixels.
@@ -33,7 +34,7 @@ from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.learning.trainer import skill_config, skill_stages
 from ember_tamp.planning.domain import load_domain
 from ember_tamp.skillspec import load_skills
-from sim import oracle, samplers
+from sim import oracle, resets, samplers
 from sim.scene import DeskScene
 
 ROW = "close-cabinet"
@@ -47,7 +48,7 @@ def policy(weights: Path, skills: Path, seed: list[int], grip: float) -> EmberPo
     return EmberPolicy(model, skill_stages(spec, cfg), cfg, ActionSpace(), executor_seed(seed), grip=grip)
 
 
-def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int) -> None:
+def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int, where: str) -> None:
     torch.set_num_threads(1)
     domain = load_domain(Path("domain/ember.pddl"))
     index = samplers.SKILL_ROWS.index(ROW)
@@ -55,8 +56,11 @@ def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int) -> 
     with DeskScene(cameras=tuple(checkpoint.load(a[0])[0].cfg.cameras)) as scene:
         for i in range(trials):
             seed = trial_seed(0, index, i, "val")
-            start = samplers.sample_skill(scene, ROW, np.random.default_rng(seed), "val")
+            rng = np.random.default_rng(seed)
+            start = samplers.sample_skill(scene, ROW, rng, "val")
             assert start.action is not None
+            if where == "site":
+                oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
             pa, pb = policy(*a, seed, scene.gripper), policy(*b, seed, scene.gripper)
             mine, theirs = pa.model.f_enc.state_dict(), pb.model.f_enc.state_dict()
             assert all(torch.allclose(v, theirs[k], atol=1e-3) for k, v in mine.items()), "two encoders"
@@ -90,9 +94,10 @@ def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int) -> 
                 f"{angles[-1]:.2f} at the end, under {TIPPED} at {tipped}; success {ok}",
                 flush=True,
             )
-    print(f"{ROW} (home, val, {rule}): {wins}/{trials}")
+    print(f"{ROW} ({where}, val, {rule}): {wins}/{trials}")
 
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    main((Path(args[0]), Path(args[1])), (Path(args[2]), Path(args[3])), args[4], int(args[5]) if len(args) > 5 else 10)
+    a, b = (Path(args[0]), Path(args[1])), (Path(args[2]), Path(args[3]))
+    main(a, b, args[4], int(args[5]) if len(args) > 5 else 10, args[6] if len(args) > 6 else "home")
