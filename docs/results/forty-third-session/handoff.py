@@ -2,7 +2,9 @@
 
 Run from the repository root::
 
-    python docs/results/forty-third-session/handoff.py A_WEIGHTS A_SKILLS B_WEIGHTS B_SKILLS truth|pixels [TRIALS [home|site]]
+    python docs/results/forty-third-session/handoff.py A_WEIGHTS A_SKILLS B_WEIGHTS B_SKILLS RULE [TRIALS [START]]
+
+RULE is truth or pixels, START home (the default) or site.
 
 Two policies read one latent (both weights were trained --pretrained-from the shipped ones, so
 their encoders agree; checked) and draw Eq. 5's candidates from one stream (so A = B is the draw's
