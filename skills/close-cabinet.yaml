@@ -4,16 +4,25 @@ action: close-cabinet
 description: Lower the cabinet's open door shut.
 rows:
 - close-cabinet
-# Two stages (since the twenty-second session): reach the open door's bar, the hand within
-# 10 cm of it, where half of the training starts leave the arm; then shut the door. With one
-# stage the skill shut the door from near the bar but never found its way there from home; a
-# first stage at the handle itself (3 cm) never fired on the robot's own frames in the fourth
-# training (docs/results.md, "A fourth training" and "A twenty-second session").
+# Three stages (since the forty-third session): reach the open door's bar, the hand within 10 cm
+# of it; tip the door forward under 1.35 rad, past where it stays open (it stays at 1.48 and
+# above and falls shut by its own weight from 1.45 and below); then shut. The reaching stage came
+# in the twenty-second session: with one stage the skill shut the door from near the bar but
+# never found its way there from home, and a first stage at the handle itself (3 cm) never fired
+# on the robot's own frames in the fourth training. The networks are the forty-second session's
+# draw CR1 (configs/ember-cpu-reach-draw1.yaml: 70 % of the training starts stopped anywhere
+# along the reset's approach from home), chosen on validation with a three-step search below
+# (docs/results.md, "A fourth training", "A twenty-second session", "A forty-second session"
+# and "A forty-third session").
 stages:
 - name: reach
   description: the open hand within 10 cm of the open door's bar
   when:
   - near-handle cabinet 10
+- name: tipped
+  description: the door tipped forward, under 1.35 rad, past where it stays open
+  when:
+  - below cabinet 1.35
 - name: closed
   description: the cabinet's door shut
   when:
@@ -26,3 +35,4 @@ stages:
 mpc:
   stop_frames: 5
   stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/results.md, "A forty-third session")
