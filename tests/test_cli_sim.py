@@ -237,8 +237,9 @@ def test_train_set_overrides_the_yaml_and_names_a_bad_setting(tmp_path: Path) ->
     run = str(tmp_path / "r")
     code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "drw=1")
     assert code == 2 and "'drw' is not a setting" in stderr and "did you mean 'draw'?" in stderr
-    code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "mpc=fast")
-    assert code == 2 and "YAML" in stderr
+    for nested in ("mpc=fast", "mpc.L=2"):
+        code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", nested)
+        assert code == 2 and "'mpc' is a group of settings" in stderr and "YAML" in stderr
     code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "draw=-1")
     assert code == 2 and "draw='-1'" in stderr and "greater than or equal to 0" in " ".join(stderr.split())
     assert not (tmp_path / "r").exists(), "refused before the run was made"

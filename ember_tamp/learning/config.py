@@ -446,42 +446,44 @@ class LearnerConfig(BaseModel):
         """The configuration with ``name=value`` settings of a command line over it (``train --set``).
 
         Each text holds one or more, comma-separated (``draw=1,max_trajectories=300``); later ones
-        win. Only the top-level scalar settings: a nested one or a list (``mpc``, ``reset_schedule``,
-        ``cameras``) is set in the YAML. The result is checked as a whole, as a YAML file is. BadInput, naming
-        ``option``, for an unknown or nested setting or a value the configuration refuses.
+        win. Only single-valued top-level settings: one inside another (``mpc.L``) or a list
+        (``cameras``, ``reset_schedule``) is set in the YAML. The result is checked as a whole, as
+        a YAML file is. BadInput, naming ``option``, for an unknown or nested setting or a value
+        the configuration refuses.
         """
         fields = type(self).model_fields
         nested = {n for n, f in fields.items() if not _is_scalar(f.annotation)}
+        known = [n for n in fields if n not in nested]
         update: dict[str, str] = {}
         for text in texts:
             for part in (p.strip() for p in text.split(",") if p.strip()):
                 name, is_setting, value = (s.strip() for s in part.partition("="))
                 if not is_setting:
-                    example = "draw=1, max_trajectories=300"
-                    raise BadInput(Problem(f"{option}: expected NAME=VALUE, got {part!r} ({example})"))
-                if name not in fields or name in nested:
-                    known = [n for n in fields if n not in nested]
-                    why = "is not a setting"
-                    if name in nested:
-                        why = "is not a single value: set it in the configuration's YAML"
+                    raise BadInput(
+                        Problem(f"{option}: expected NAME=VALUE, got {part!r} (draw=1, max_trajectories=300)")
+                    )
+                group = name.partition(".")[0]
+                if group in nested:
+                    raise BadInput(
+                        Problem(f"{option}: {group!r} is a group of settings or a list: set {name!r} in the YAML")
+                    )
+                if name not in known:
                     raise BadInput(
                         Problem(
-                            f"{option}: {name!r} {why}; settings are {', '.join(known)}",
-                            hint=None if name in nested else closest(name.split(".")[-1], known),
+                            f"{option}: {name!r} is not a setting; settings are {', '.join(known)}",
+                            hint=closest(name, known),
                         )
                     )
                 update[name] = value
         if not update:
             return self
-        try:  # pydantic parses the values ("1" an int, "true" a bool) and checks them, and the whole
+        try:  # pydantic parses each value ("1" an int, "true" a bool) and checks the whole, as for a YAML file
             return type(self).model_validate({**self.model_dump(), **update})
         except ValidationError as e:
             first = e.errors()[0]
             where = ".".join(str(x) for x in first["loc"])
             said = f"{where}={update.get(where)!r}: " if where in update else ""
             raise BadInput(Problem(f"{option}: {said}{first['msg']}")) from None
-        except ValueError as e:  # model_post_init's checks of settings together
-            raise BadInput(Problem(f"{option}: {e}")) from None
 
     def model_post_init(self, _: object) -> None:
         for stage, prior in self.classifier_priors.items():
