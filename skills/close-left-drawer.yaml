@@ -19,3 +19,4 @@ stages:
 # the target success rate.
 mpc:
   stop_frames: 5
+  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A forty-third session")
