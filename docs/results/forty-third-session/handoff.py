@@ -43,19 +43,29 @@ ROW = "close-cabinet"
 TIPPED = 1.45  # rad: the lid falls shut from here on (forty-second session, door-tip.txt)
 
 
-def policy(weights: Path, skills: Path, seed: list[int], grip: float) -> EmberPolicy:
-    model = checkpoint.load(weights)[0]
-    spec = load_skills(skills)[ROW]
-    cfg = skill_config(spec, model.cfg.model_copy(update={"method": "ember"}))
-    return EmberPolicy(model, skill_stages(spec, cfg), cfg, ActionSpace(), executor_seed(seed), grip=grip)
+class Draw:
+    """One draw's close-cabinet, loaded once: its weights and its skill file's stages and settings."""
+
+    def __init__(self, weights: Path, skills: Path) -> None:
+        self.model = checkpoint.load(weights)[0]
+        spec = load_skills(skills)[ROW]
+        self.cfg = skill_config(spec, self.model.cfg.model_copy(update={"method": "ember"}))
+        self.stages = skill_stages(spec, self.cfg)
+
+    def policy(self, seed: list[int], grip: float) -> EmberPolicy:
+        """The draw's policy for one trial, seeded as `eval skills` seeds it."""
+        return EmberPolicy(self.model, self.stages, self.cfg, ActionSpace(), executor_seed(seed), grip=grip)
 
 
 def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int, where: str) -> None:
     torch.set_num_threads(1)
     domain = load_domain(Path("domain/ember.pddl"))
     index = samplers.SKILL_ROWS.index(ROW)
+    da, db = Draw(*a), Draw(*b)
+    mine, theirs = da.model.f_enc.state_dict(), db.model.f_enc.state_dict()
+    assert all(torch.allclose(v, theirs[k], atol=1e-3) for k, v in mine.items()), "two encoders"
     wins = 0
-    with DeskScene(cameras=tuple(checkpoint.load(a[0])[0].cfg.cameras)) as scene:
+    with DeskScene(cameras=tuple(da.model.cfg.cameras)) as scene:
         for i in range(trials):
             seed = trial_seed(0, index, i, "val")
             rng = np.random.default_rng(seed)
@@ -63,9 +73,7 @@ def main(a: tuple[Path, Path], b: tuple[Path, Path], rule: str, trials: int, whe
             assert start.action is not None
             if where == "site":
                 oracle.run(scene, resets.approach(scene, start.action, start.targets, rng), 80)
-            pa, pb = policy(*a, seed, scene.gripper), policy(*b, seed, scene.gripper)
-            mine, theirs = pa.model.f_enc.state_dict(), pb.model.f_enc.state_dict()
-            assert all(torch.allclose(v, theirs[k], atol=1e-3) for k, v in mine.items()), "two encoders"
+            pa, pb = da.policy(seed, scene.gripper), db.policy(seed, scene.gripper)
             pb.generator = pa.generator  # one stream of Eq. 5's draws, as one composed skill has
             angles, on_b, fired = [scene.location_q("cabinet")], [], None
             for t in range(101):
