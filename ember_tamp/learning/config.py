@@ -159,11 +159,20 @@ def mpc_option(text: str, option: str = "--mpc") -> dict[str, Any]:
     try:  # pydantic parses the values ("2" an int, "true" a bool) and checks their bounds
         parsed = MPCConfig.model_validate(update)
     except ValidationError as e:
-        first = e.errors()[0]
-        where = ".".join(str(x) for x in first["loc"])  # empty where settings conflict (a model-level check)
-        said = f"{where}={update.get(where)!r}: " if where else ""
-        raise BadInput(Problem(f"{option}: {said}{first['msg']} (in {text!r})")) from None
+        raise refused(e, update, option, f" (in {text!r})") from None
     return {name: getattr(parsed, name) for name in update}
+
+
+def refused(e: ValidationError, update: dict[str, Any], option: str, context: str = "") -> BadInput:
+    """A command line's settings that a configuration refused, as BadInput naming the option and the setting.
+
+    The first of pydantic's errors, with the value given for it; none is named where settings
+    conflict (a model-level check: pydantic's location is empty).
+    """
+    first = e.errors()[0]
+    where = ".".join(str(x) for x in first["loc"])
+    said = f"{where}={update.get(where)!r}: " if where in update else ""
+    return BadInput(Problem(f"{option}: {said}{first['msg']}{context}"))
 
 
 #: ``stop_rule``'s hint for an unknown part: the part it starts like.
@@ -480,10 +489,7 @@ class LearnerConfig(BaseModel):
         try:  # pydantic parses each value ("1" an int, "true" a bool) and checks the whole, as for a YAML file
             return type(self).model_validate({**self.model_dump(), **update})
         except ValidationError as e:
-            first = e.errors()[0]
-            where = ".".join(str(x) for x in first["loc"])
-            said = f"{where}={update.get(where)!r}: " if where in update else ""
-            raise BadInput(Problem(f"{option}: {said}{first['msg']}")) from None
+            raise refused(e, update, option) from None
 
     def model_post_init(self, _: object) -> None:
         for stage, prior in self.classifier_priors.items():
