@@ -1294,8 +1294,8 @@ def train(
         typer.Option(
             "--set",
             help="NAME=VALUE[,NAME=VALUE...]: the configuration's settings over the YAML's (draw=1 for another "
-            "draw of the same recipe, max_trajectories=300); recorded in the run as the YAML's are, so a "
-            "resumed run takes the same; repeatable.",
+            "draw of the same recipe, max_trajectories=300); recorded in the run as the YAML's are, so "
+            "resuming it asks for the same; repeatable.",
         ),
     ] = None,
     run_dir: Annotated[Path, typer.Option("--run", help="Run directory: dataset, weights, progress, log.")] = Path(
