@@ -27,3 +27,4 @@ mpc:
   stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
   skip_stages: [at-handle, handle-grasped]
   L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/results.md, "A forty-third session")
+  m0: 500  # Eq. 5 draws 500 candidate sequences, not 150 (docs/results.md, "A forty-fourth session")
