@@ -22,3 +22,4 @@ mpc:
   # `grasped` classifier fires: on validation it held its item for a few frames and dropped it
   # before that classifier believed it (docs/results.md, "A fortieth session")
   stop_by: grounding
+  L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/results.md, "A forty-fourth session")
