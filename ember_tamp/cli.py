@@ -1647,7 +1647,7 @@ def report(
 @bench_app.command("mpc")
 @handles_errors
 def bench_mpc(as_json: JsonOpt = False) -> None:
-    """One MPC step at the paper's settings and in the fast mode; VAE updates per second."""
+    """One MPC step at the paper's settings, in the fast mode and at each search the skills ask for; VAE updates/s."""
     from ember_tamp.bench.mpc import run
 
     report = run()

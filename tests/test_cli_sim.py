@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import imageio.v3 as iio
+import yaml
 from typer.testing import CliRunner
 
 from ember_tamp import paths
@@ -223,6 +224,20 @@ def test_bench_sim_runs() -> None:
     assert code == 0, stderr
     report = json.loads(stdout)
     assert report["control_steps_per_s"] > 0 and report["naive_control_steps_per_s"] > 0
+
+
+def test_bench_mpc_times_each_search_the_skills_ask_for(tmp_path: Path) -> None:
+    """`bench mpc` times the fast step at every (m0, L) the skills' YAML set, as a run merges them."""
+    from ember_tamp.bench.mpc import shipped_searches
+    from ember_tamp.learning.config import LearnerConfig
+
+    cfg = LearnerConfig()
+    assert (150, 5) in shipped_searches(cfg)  # the paper's search: close-right-drawer sets neither
+    spec = yaml.safe_load((paths.SKILLS / "close-right-drawer.yaml").read_text())
+    spec["mpc"] = {**spec.get("mpc", {}), "m0": 64, "L": 4}
+    mine = tmp_path / "close-right-drawer.yaml"
+    mine.write_text(yaml.safe_dump(spec))
+    assert (64, 4) in shipped_searches(cfg, mine) and (64, 4) not in shipped_searches(cfg)
 
 
 def test_train_set_overrides_the_yaml_and_names_a_bad_setting(tmp_path: Path) -> None:

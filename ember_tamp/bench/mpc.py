@@ -3,8 +3,11 @@
 Both include encoding the observation. The naive figure scores the m0 sequences one at a time
 (a Python loop, as a direct transcription of Eq. 5 would); the paper figure batches all
 m0 × m1 Q evaluations into one call; the fast mode scores each predicted z_{t+L} with the
-distilled value head V^k (m0 evaluations). VAE updates per second (Eqs. 1-2, on batches of
-64 frames) are timed for ours and for a naive 4-million-parameter conv VAE.
+distilled value head V^k (m0 evaluations). The fast step is also timed at each search the
+shipped skills' YAML ask for (``skills/<name>.yaml``'s m0 and L, as ``trainer.skill_config``
+merges them), beside the paper's m0 = 150, L = 5 in the fast mode. VAE updates per second
+(Eqs. 1-2, on batches of 64 frames) are timed for ours and for a naive 4-million-parameter conv
+VAE.
 """
 
 from __future__ import annotations
@@ -14,11 +17,14 @@ from typing import Any
 
 import torch
 
+from ember_tamp import paths
 from ember_tamp.bench import median_ms
 from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.losses import vae_dynamics_loss
 from ember_tamp.learning.models import ActionSpace, EmberModel
 from ember_tamp.learning.mpc import select_action
+from ember_tamp.learning.trainer import skill_config
+from ember_tamp.skillspec import SkillSources, load_skills
 
 
 @torch.no_grad()
@@ -54,6 +60,11 @@ def _updates_per_s(model: EmberModel, frames: int, seconds: float = 6.0) -> floa
     return steps / (time.perf_counter() - t0)
 
 
+def shipped_searches(cfg: LearnerConfig, sources: SkillSources = paths.SKILLS) -> list[tuple[int, int]]:
+    """Each distinct (m0, L) that a skill's YAML asks for over ``cfg``, as ``trainer.skill_config`` merges them."""
+    return sorted({(c.mpc.m0, c.mpc.L) for c in (skill_config(s, cfg) for s in load_skills(sources).values())})
+
+
 def run(repeats: int = 10) -> dict[str, Any]:
     cfg = LearnerConfig()
     model = EmberModel(cfg).eval()
@@ -68,6 +79,10 @@ def run(repeats: int = 10) -> dict[str, Any]:
 
     paper_ms = median_ms(step(paper), repeats)
     fast_ms = median_ms(step(fast), repeats)
+    shipped = {
+        f"fast_step_ms_m0_{m0}_L{L}": round(median_ms(step(fast.model_copy(update={"m0": m0, "L": L})), repeats), 2)
+        for m0, L in shipped_searches(cfg)
+    }
     naive_ms = median_ms(lambda: _naive_step(model, obs, stage, paper, space), max(2, repeats // 4))
     ours = _updates_per_s(EmberModel(cfg), 64)
     big = EmberModel(cfg.model_copy(update={"channels": (48, 96, 192, 352)}))
@@ -77,6 +92,7 @@ def run(repeats: int = 10) -> dict[str, Any]:
     return {
         "paper_step_ms": round(paper_ms, 1),
         "fast_step_ms": round(fast_ms, 2),
+        **shipped,
         "naive_paper_step_ms": round(naive_ms, 1),
         "speedup_paper_vs_naive": round(naive_ms / paper_ms, 1),
         "q_evaluations_paper": paper.m0 * paper.m1,
