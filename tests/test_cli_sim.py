@@ -1,4 +1,4 @@
-"""`ember-tamp render`, `examples`, `eval skills` and `bench sim`, through typer's CliRunner."""
+"""`ember-tamp render`, `examples`, `eval skills`, `bench sim` and `bench mpc`'s searches, through typer's CliRunner."""
 
 from __future__ import annotations
 
@@ -227,7 +227,7 @@ def test_bench_sim_runs() -> None:
 
 
 def test_bench_mpc_times_each_search_the_skills_ask_for(tmp_path: Path) -> None:
-    """`bench mpc` times the fast step at every (m0, L) the skills' YAML set, as a run merges them."""
+    """The searches `bench mpc` times the fast step at: every (m0, L) the skills' YAML set, as a run merges them."""
     from ember_tamp.bench.mpc import shipped_searches
     from ember_tamp.learning.config import LearnerConfig
 
