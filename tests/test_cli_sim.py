@@ -257,6 +257,10 @@ def test_train_set_overrides_the_yaml_and_names_a_bad_setting(tmp_path: Path) ->
         assert code == 2 and "'mpc' is a group of settings" in stderr and "YAML" in stderr
     code, _, stderr = invoke("train", "--skill", "close-left-drawer", "--run", run, "--set", "draw=-1")
     assert code == 2 and "draw='-1'" in stderr and "greater than or equal to 0" in " ".join(stderr.split())
+    code, _, stderr = invoke(
+        "train", "--skill", "close-left-drawer", "--run", run, "--set", "cue=rare-colour,schedule=joint"
+    )
+    assert code == 2 and "cue needs schedule: frozen-latent" in " ".join(stderr.split()), "settings checked together"
     assert not (tmp_path / "r").exists(), "refused before the run was made"
 
 

@@ -79,8 +79,13 @@ def run(repeats: int = 10) -> dict[str, Any]:
 
     paper_ms = median_ms(step(paper), repeats)
     fast_ms = median_ms(step(fast), repeats)
-    shipped = {
-        f"fast_step_ms_m0_{m0}_L{L}": round(median_ms(step(fast.model_copy(update={"m0": m0, "L": L})), repeats), 2)
+    shipped = {  # the paper's m0 and L in the fast mode is the step just timed
+        f"fast_step_ms_m0_{m0}_L{L}": round(
+            fast_ms
+            if (m0, L) == (fast.m0, fast.L)
+            else median_ms(step(fast.model_copy(update={"m0": m0, "L": L})), repeats),
+            2,
+        )
         for m0, L in shipped_searches(cfg)
     }
     naive_ms = median_ms(lambda: _naive_step(model, obs, stage, paper, space), max(2, repeats // 4))
