@@ -26,3 +26,9 @@ reset_schedule:
 - {after: 120, start: 1.0, jitter_cm: 2.0, height_cm: 3.0}
 - {after: 180, start: 1.0, jitter_cm: 4.0, height_cm: 6.0}
 - {after: 240, start: 0.5, jitter_cm: 4.0, height_cm: 8.0}
+
+# Its draws (`--set draw=N`: 1, 2, 3; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-curriculum-drawN.yaml).
+# Draw 1: the twentieth session's arm Q5, 2 and 3 its arm Q6 (docs/results/twentieth-session/protocol.md): another draw of the skill phase on the same pretraining (is the validation score a draw?):
+#   ember-tamp train --skill grasp-from-desk --skills docs/results/nineteenth-session/skills-keep \
+#       --config configs/ember-cpu-curriculum.yaml --set draw=1 --run runs/s21/desk-curriculum-draw1 --pretrained-from runs/s20/desk-cue   # draw2, draw3 likewise

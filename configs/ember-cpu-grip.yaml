@@ -17,3 +17,14 @@ max_trajectories: 120
 reset_start: 0.5
 head_data: skill
 grip_memory: true
+
+# Its draws (`--set draw=N`: 1, 2, 3; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-grip-drawN.yaml).
+# Draw 1: the thirty-sixth session's arms GP1, GR1 and GLD1; 2 and 3 the thirty-seventh session's measure 6
+# (docs/results/thirty-seventh-session/protocol.md, addendum 9). The shipped place-in-right-drawer is draw 1's
+# GR1 (docs/results.md, "A thirty-sixth session", 6):
+#   ember-tamp examples --skill place-in-right-drawer --count 100
+#   ember-tamp train --skill place-in-right-drawer --config configs/ember-cpu-grip.yaml --set draw=1 --run runs/s38/GR1 \
+#       --pretrained-from weights/ember.safetensors
+#   ember-tamp export --run weights/ember.safetensors --skills-from runs/s38/GR1:place-in-right-drawer --out W
+#   ember-tamp calibrate --weights W

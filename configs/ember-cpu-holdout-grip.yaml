@@ -18,3 +18,7 @@ reset_start: 0.5
 head_data: skill
 grip_memory: true
 reward_holdout: true
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-holdout-grip-drawN.yaml).
+# Draw 1: the thirty-sixth session's arm HG1 (addendum 5).

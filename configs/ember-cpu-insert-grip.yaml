@@ -27,3 +27,7 @@ reset_schedule:
 - {after: 60, start: 1.0, jitter_cm: 1.5, height_cm: 8.0}
 - {after: 120, start: 0.75, jitter_cm: 3.0, height_cm: 8.0}
 - {after: 180, start: 0.5, jitter_cm: 4.0, height_cm: 8.0}
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-insert-grip-drawN.yaml).
+# Draw 1: the forty-first session's arm IG1 (docs/results/forty-first-session/protocol.md).

@@ -1,4 +1,4 @@
-# The forty-first session's arms IH0 (IH1: -draw1): configs/ember-cpu-insert-grip.yaml with the last stage's
+# The forty-first session's arms IH0 (IH1: `--set draw=1`): configs/ember-cpu-insert-grip.yaml with the last stage's
 # reward read by the grounding heads (`reward: grounding`; ours; docs/learning.md).
 schedule: frozen-latent
 pretrain_trajectories: 16
@@ -21,3 +21,7 @@ reset_schedule:
 - {after: 120, start: 0.75, jitter_cm: 3.0, height_cm: 8.0}
 - {after: 180, start: 0.5, jitter_cm: 4.0, height_cm: 8.0}
 reward: grounding
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-insert-heads-drawN.yaml).
+# Draw 1: the forty-first session's arm IH1.

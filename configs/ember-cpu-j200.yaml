@@ -23,3 +23,13 @@ min_trajectories: 20
 max_trajectories: 120
 reset_start: 0.5
 head_data: skill
+
+# Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-j200-drawN.yaml).
+# Draw 1: the thirty-ninth session's arm J1 (addendum 3), 2 its arm J2 (addendum 6): the recipe drawn again in
+# the scene of that session, on the shipped weights' shared model
+# (docs/results/thirty-ninth-session/protocol.md):
+#   ember-tamp examples --skill open-right-drawer --count 100 --staged 70 --wander 30
+#   ember-tamp train --skill open-right-drawer --config configs/ember-cpu-j200.yaml --set draw=1 --run runs/s41/J1 \
+#       --pretrained-from weights/ember.safetensors \
+#       --skills docs/results/thirty-ninth-session/open-right-drawer-advance.yaml

@@ -20,3 +20,7 @@ max_trajectories: 120
 reset_start: 0.5
 head_data: skill
 label_queries: 1
+
+# Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-labels-drawN.yaml).
+# Draw 1: the twenty-fourth session's addendum 3, 2 its addendum 5 (docs/results/twenty-fourth-session/protocol.md).

@@ -19,3 +19,7 @@ reset_start: 0.5
 head_data: skill
 label_queries: 5
 grip_memory: true
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-labels5-grip-drawN.yaml).
+# Draw 1: the thirty-sixth session's arm GL1 (addendum 3).

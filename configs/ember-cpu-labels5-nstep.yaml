@@ -18,3 +18,8 @@ reset_start: 0.5
 head_data: skill
 label_queries: 5
 n_step: 5
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-labels5-nstep-drawN.yaml).
+# Draw 1: the thirty-fifth session's arm LN1 (docs/results.md, "A thirty-fifth session"):
+#   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet LN1 configs/ember-cpu-labels5-nstep.yaml 1

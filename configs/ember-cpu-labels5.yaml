@@ -14,3 +14,7 @@ max_trajectories: 120
 reset_start: 0.5
 head_data: skill
 label_queries: 5
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-labels5-drawN.yaml).
+# Draw 1: the twenty-fourth session's addendum 6, and the thirty-fifth session's control.

@@ -24,3 +24,11 @@ reset_jitter_cm: 1.0
 reset_height_cm: 1.0
 head_data: skill
 cue: rare-colour
+
+# Its budget raised (`--set max_trajectories=300`; until the forty-fifth session a copy of this file,
+# ember-cpu-low-300.yaml): the twentieth session's Q1 arm (docs/results/twentieth-session/protocol.md),
+# the nineteenth session's low3-keep run resumed on a copy at its 120th trajectory (only the stopping
+# rule differs, so it resumes):
+#   cp -r runs/s20/desk-low3-keep runs/s21/desk-low3-keep-300
+#   ember-tamp train --skill grasp-from-desk --skills docs/results/nineteenth-session/skills-keep \
+#       --config configs/ember-cpu-low.yaml --set max_trajectories=300 --run runs/s21/desk-low3-keep-300

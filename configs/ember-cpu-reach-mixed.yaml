@@ -23,3 +23,7 @@ max_trajectories: 120
 reset_start: 0.8
 reset_path: 0.4
 head_data: skill
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-reach-mixed-drawN.yaml).
+# Draw 1: the forty-second session's arm CM1 (addendum 5).

@@ -23,3 +23,10 @@ cue: rare-colour
 classifier_priors:
   grasp-from-desk/around-object: 0.02
   grasp-from-desk/grasped: 0.02
+
+# Its budget raised (`--set max_trajectories=300`; until the forty-fifth session a copy of this file,
+# ember-cpu-sites-pu-300.yaml): the nineteenth session's addendum-2 arm "sites-pu to 300", resumed on a
+# copy of that run at its 120th trajectory (docs/results/nineteenth-session/protocol.md; not shipped):
+#   cp -r runs/s20/desk-sites-pu runs/s20/desk-sites-pu-300
+#   ember-tamp train --skill grasp-from-desk --config configs/ember-cpu-sites-pu.yaml --set max_trajectories=300 \
+#       --run runs/s20/desk-sites-pu-300

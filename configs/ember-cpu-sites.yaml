@@ -20,3 +20,10 @@ reset_start: 1.0
 grasp_items: 4
 head_data: skill
 cue: rare-colour
+
+# Its budget raised (`--set max_trajectories=300`; until the forty-fifth session a copy of this file,
+# ember-cpu-sites-300.yaml): the nineteenth session's addendum-5 arm, the true-stages run resumed on a
+# copy at its 120th trajectory (docs/results/nineteenth-session/protocol.md; a diagnosis, not shipped):
+#   cp -r runs/s20/desk-true-stages runs/s20/desk-true-stages-300
+#   python docs/results/true_stages.py runs/s20/desk-cue runs/s20/desk-true-stages-300 grasp-from-desk \
+#       configs/ember-cpu-sites.yaml --set max_trajectories=300

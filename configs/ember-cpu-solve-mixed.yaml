@@ -6,7 +6,7 @@
 # quarters of the starts; the other quarter begins at home:
 #   ember-tamp train --skill open-cabinet --skills docs/results/twenty-third-session/open-cabinet.yaml \
 #       --config configs/ember-cpu-solve-mixed.yaml --run runs/s24/O3 --pretrained-from weights/ember.safetensors
-# O4 is the same with draw: 1 (configs/ember-cpu-solve-mixed-draw1.yaml, --run runs/s24/O4).
+# O4 is the same with draw: 1 (configs/ember-cpu-solve-mixed.yaml --set draw=1, --run runs/s24/O4).
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
@@ -22,3 +22,7 @@ max_trajectories: 240
 reset_start: 0.75
 reset_solve: 0.95
 head_data: skill
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-solve-mixed-drawN.yaml).
+# Draw 1: the twenty-third session's arm O4 (and O6, on O4's run).

@@ -29,3 +29,7 @@ reset_schedule:
 - {after: 60, start: 1.0, jitter_cm: 4.0, height_cm: 8.0, solve: 0.7}
 - {after: 120, start: 0.75, jitter_cm: 4.0, height_cm: 8.0, solve: 0.4}
 - {after: 180, start: 0.5, jitter_cm: 4.0, height_cm: 8.0, solve: 0.0}
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-solve-drawN.yaml).
+# Draw 1: the twenty-third session's arm O2 (docs/results/twenty-third-session/protocol.md).

@@ -15,3 +15,7 @@ max_trajectories: 120
 reset_start: 0.5
 head_data: skill
 reward: grounding
+
+# Its draws (`--set draw=N`: 1, 2, 3; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-staged-heads-drawN.yaml).
+# Draw 1: the forty-first session's arms OLH1, OLH2 and OLH3 (draws 1-3), and the forty-second's CH1.

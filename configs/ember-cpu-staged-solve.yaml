@@ -6,7 +6,7 @@
 # where it tips (1.45 rad); the other quarter at home.
 #   ember-tamp train --skill close-cabinet --skills docs/results/forty-second-session/close-cabinet-tipped.yaml \
 #       --config configs/ember-cpu-staged-solve.yaml --run runs/s44/CS0 --pretrained-from weights/ember.safetensors
-# CS1 is the same with draw: 1 (configs/ember-cpu-staged-solve-draw1.yaml).
+# CS1 is the same with draw: 1 (configs/ember-cpu-staged-solve.yaml --set draw=1).
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
@@ -22,3 +22,7 @@ max_trajectories: 120
 reset_start: 0.75
 reset_solve: 0.5
 head_data: skill
+
+# Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-staged-solve-drawN.yaml).
+# Draw 1: the forty-second session's arm CS1 (addendum 2).

@@ -42,7 +42,7 @@
 #   ember-tamp export --run weights/ember.safetensors --skills-from runs/s35/CL0:close-left-drawer --out W
 #   ember-tamp calibrate --weights W
 # place-in-right-drawer was drawn again with the gripper memory (`grip_memory: true`) and replaced the
-# sixteenth session's draw: configs/ember-cpu-grip-draw1.yaml says how ("A thirty-sixth session").
+# sixteenth session's draw: configs/ember-cpu-grip.yaml --set draw=1 says how ("A thirty-sixth session").
 schedule: frozen-latent
 pretrain_trajectories: 16
 pretrain_updates: 1500
@@ -57,3 +57,24 @@ min_trajectories: 20
 max_trajectories: 120
 reset_start: 0.5
 head_data: skill
+
+# Its draws (`--set draw=N`: 1, 2, 3, 4; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-staged-drawN.yaml).
+# Draw 1: the twenty-second session's arms R2-draw1, the ladder's second draw and R3-draw1
+# (docs/results/twenty-second-session/protocol.md); 2, R2-draw2; 3 and 4, R2-draw3 and R2-draw4
+# (addendum 11), each on the same pretraining (is a validation score a draw?):
+#   ember-tamp train --skill close-cabinet --config configs/ember-cpu-staged.yaml --set draw=1 \
+#       --run runs/s23/reach-draw1 --pretrained-from runs/s23/reach
+# (--skills runs/s23/skills-ladder, --run runs/s23/ladder-draw1; --skills runs/s23/skills-reach6, --run
+# runs/s23/reach6-draw1). Later sessions' controls drew it again likewise (docs/results.md names them).
+
+# Its budget raised (`--set max_trajectories=240`; until the forty-fifth session two copies of this
+# file, ember-cpu-staged-longer.yaml and ember-cpu-staged-240.yaml): "A longer close-right-drawer" of
+# docs/results.md, close-right-drawer resumed on a copy of the fourth training's run after its 14
+# skills had stopped at 120 (stopped by hand at 213 trajectories), and the twenty-second session's
+# resumed arms (docs/results/twenty-second-session/protocol.md, addendum 9):
+#   cp -r runs/ember-staged runs/ember-fifth
+#   ember-tamp train --skill close-right-drawer --config configs/ember-cpu-staged.yaml --set max_trajectories=240 \
+#       --run runs/ember-fifth
+#   cp -r runs/s23/RUN runs/s23/RUN-240 && ember-tamp train --skill close-cabinet --config configs/ember-cpu-staged.yaml \
+#       --set max_trajectories=240 --run runs/s23/RUN-240

@@ -20,3 +20,8 @@ max_trajectories: 120
 reset_start: 0.5
 head_data: skill
 reward: truth
+
+# Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
+# file with `draw: N` added, ember-cpu-truth-drawN.yaml).
+# Draw 1: the thirty-fifth session's arms TP1-1 and TP1-2, with 2 (docs/results.md, "A thirty-fifth session"):
+#   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet TP1-1 configs/ember-cpu-truth.yaml 1

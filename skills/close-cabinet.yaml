@@ -10,7 +10,7 @@ rows:
 # in the twenty-second session: with one stage the skill shut the door from near the bar but
 # never found its way there from home, and a first stage at the handle itself (3 cm) never fired
 # on the robot's own frames in the fourth training. The networks are the forty-second session's
-# draw CR1 (configs/ember-cpu-reach-draw1.yaml: 70 % of the training starts stopped anywhere
+# draw CR1 (configs/ember-cpu-reach.yaml --set draw=1: 70 % of the training starts stopped anywhere
 # along the reset's approach from home), chosen on validation with a three-step search below
 # (docs/results.md, "A fourth training", "A twenty-second session", "A forty-second session"
 # and "A forty-third session").

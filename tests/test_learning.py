@@ -1017,9 +1017,30 @@ def test_every_configuration_shipped_in_configs_loads() -> None:
     from ember_tamp import paths
 
     files = sorted((paths.ROOT / "configs").glob("*.yaml"))
-    assert len(files) > 50
+    assert len(files) > 40
     for f in files:
         LearnerConfig.load(f)
+
+
+def test_every_configuration_the_docs_name_is_in_configs_and_none_is_a_copy() -> None:
+    """A command in the docs finds its recipe; another draw or budget of one is `--set`, never a copy of it."""
+    import re
+
+    from ember_tamp import paths
+
+    root = paths.ROOT
+    texts = [root / "README.md", *root.glob("docs/**/*.md"), *root.glob("docs/**/*.sh"), *root.glob("skills/*.yaml")]
+    named = {m for t in texts for m in re.findall(r"configs/[\w.-]+\.yaml", t.read_text())}
+    assert "configs/ember-cpu-staged.yaml" in named
+    assert sorted(n for n in named if not (root / n).exists()) == []
+    recipes: dict[str, str] = {}
+    for f in sorted((root / "configs").glob("*.yaml")):
+        cfg = LearnerConfig.load(f).model_dump(mode="json")
+        for setting in ("draw", "max_trajectories"):
+            cfg.pop(setting)
+        key = json.dumps(cfg, sort_keys=True)
+        assert key not in recipes, f"{f.name} is {recipes.get(key)} but for --set draw=N,max_trajectories=N"
+        recipes[key] = f.name
 
 
 def test_n_step_returns_back_a_windows_later_rewards_up_at_once() -> None:

@@ -2,7 +2,7 @@
 
 Run from the repository root, on a frozen-latent run that has finished its pretraining::
 
-    python docs/results/true_stages.py SOURCE_RUN OUT_RUN SKILL CONFIG [SKILLS_DIR]
+    python docs/results/true_stages.py SOURCE_RUN OUT_RUN SKILL CONFIG [SKILLS_DIR] [--set NAME=VALUE]
 
 ``true_reward.py`` (the fourth training's diagnosis) rewards a skill's final stage alone by the
 truth; this one keeps every stage. (The learner option ``reward: truth``, of the twenty-sixth
@@ -13,7 +13,8 @@ stage's classifier is fitted to, and Eq. 4's target rewarded by, whether that st
 held at each frame, as D records it (``info["stages"]``, from ``sim/stages.py``'s conditions;
 runs since the nineteenth session). So the stage the policy is in, and the reward it chases,
 are the truth's. It is a diagnosis of the learner, never a way to train shipped weights.
-SKILLS_DIR's ``*.yaml`` replace the repository's skills of the same name (other stages).
+SKILLS_DIR's ``*.yaml`` replace the repository's skills of the same name (other stages);
+``--set`` sets CONFIG's single-valued settings, as ``ember-tamp train --set`` does.
 
 Evaluate the run as any other: ``ember-tamp eval skills --methods ember --rows ROWS --weights
 OUT_RUN/model.safetensors``; its own frames with ``own_frames.py OUT_RUN SKILL 1``.
@@ -99,11 +100,11 @@ class TrueStagesTrainer(Trainer):
         return {k: round(val, 4) for k, val in totals.items()}
 
 
-def main(source: Path, run: Path, name: str, config: Path, skills_dir: Path | None) -> None:
+def main(source: Path, run: Path, name: str, config: Path, skills_dir: Path | None, settings: list[str]) -> None:
     torch.set_num_threads(1)
     domain = load_domain(resolve(Path("domain/ember.pddl")))
     skills = load_skills() | (load_skills(skills_dir) if skills_dir else {})
-    cfg = LearnerConfig.load(config)
+    cfg = LearnerConfig.load(config).with_settings(settings)
     if not (run / "progress.json").exists():
         adopt_pretraining(source, run, cfg, domain)
     train_and_report(TrueStagesTrainer(cfg, run, domain, skills), name)
@@ -124,5 +125,9 @@ def train_and_report(trainer: Trainer, name: str) -> None:
 
 
 if __name__ == "__main__":
-    a = sys.argv[1:]
-    main(Path(a[0]), Path(a[1]), a[2], Path(a[3]), Path(a[4]) if len(a) > 4 else None)
+    a, settings = sys.argv[1:], []
+    while "--set" in a:
+        i = a.index("--set")
+        settings.append(a[i + 1])
+        del a[i : i + 2]
+    main(Path(a[0]), Path(a[1]), a[2], Path(a[3]), Path(a[4]) if len(a) > 4 else None, settings)

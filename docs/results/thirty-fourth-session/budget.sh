@@ -4,20 +4,18 @@
 # Run from the repository root:
 #   bash docs/results/thirty-fourth-session/budget.sh SKILL SRC ARM
 # e.g. open-left-drawer runs/s34 OLN0. An arm whose name ends in 1 is the recipe's draw 1
-# (configs/ember-cpu-staged-draw1.yaml), any other draw 0 (configs/ember-cpu-staged.yaml).
+# (configs/ember-cpu-staged.yaml --set draw=1), any other draw 0. Each budget is the same
+# configuration with `--set max_trajectories=N` (the stopping rule, which may change on resume).
 set -euo pipefail
 skill=$1 src=$2 arm=$3
-base=configs/ember-cpu-staged.yaml
-[ "${arm: -1}" = 1 ] && base=configs/ember-cpu-staged-draw1.yaml
+draw=0
+[ "${arm: -1}" = 1 ] && draw=1
 out=runs/s36
-mkdir -p "$out/cfg"
 [ -d "$out/$arm" ] || cp -r "$src/$arm" "$out/$arm"
 [ -f "$out/$arm-120.safetensors" ] || cp "$src/$arm.safetensors" "$out/$arm-120.safetensors"
 for n in 180 240 300; do
-    cfg="$out/cfg/$arm-$n.yaml"
-    sed "s/^max_trajectories: 120$/max_trajectories: $n/" "$base" > "$cfg"
-    grep -q "^max_trajectories: $n$" "$cfg"
-    ember-tamp --threads 1 train --skill "$skill" --config "$cfg" --run "$out/$arm" > "$out/train-$arm-$n.log" 2>&1
+    ember-tamp --threads 1 train --skill "$skill" --config configs/ember-cpu-staged.yaml \
+        --set draw=$draw,max_trajectories=$n --run "$out/$arm" > "$out/train-$arm-$n.log" 2>&1
     ember-tamp export --run weights/ember.safetensors --skills-from "$out/$arm:$skill" \
         --out "$out/$arm-$n.safetensors" >> "$out/train-$arm-$n.log" 2>&1
 done
