@@ -79,15 +79,11 @@ def run(repeats: int = 10) -> dict[str, Any]:
 
     paper_ms = median_ms(step(paper), repeats)
     fast_ms = median_ms(step(fast), repeats)
-    shipped = {  # the paper's m0 and L in the fast mode is the step just timed
-        f"fast_step_ms_m0_{m0}_L{L}": round(
-            fast_ms
-            if (m0, L) == (fast.m0, fast.L)
-            else median_ms(step(fast.model_copy(update={"m0": m0, "L": L})), repeats),
-            2,
-        )
-        for m0, L in shipped_searches(cfg)
-    }
+    shipped: dict[str, float] = {}
+    for m0, L in shipped_searches(cfg):
+        same = (m0, L) == (fast.m0, fast.L)  # the paper's m0 and L in the fast mode: the step just timed
+        ms = fast_ms if same else median_ms(step(fast.model_copy(update={"m0": m0, "L": L})), repeats)
+        shipped[f"fast_step_ms_m0_{m0}_L{L}"] = round(ms, 2)
     naive_ms = median_ms(lambda: _naive_step(model, obs, stage, paper, space), max(2, repeats // 4))
     ours = _updates_per_s(EmberModel(cfg), 64)
     big = EmberModel(cfg.model_copy(update={"channels": (48, 96, 192, 352)}))
