@@ -22,5 +22,5 @@ n_step: 5
 
 # Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
 # file with `draw: N` added, ember-cpu-truth-nstep-drawN.yaml).
-# Draw 1: the thirty-fifth session's arms TP5-1 and TP5-2, with 2:
+# Draw 1: the thirty-fifth session's arm TP5-1, draw 2 its TP5-2:
 #   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet TP5-1 configs/ember-cpu-truth-nstep.yaml 1

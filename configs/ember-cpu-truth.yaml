@@ -23,5 +23,5 @@ reward: truth
 
 # Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
 # file with `draw: N` added, ember-cpu-truth-drawN.yaml).
-# Draw 1: the thirty-fifth session's arms TP1-1 and TP1-2, with 2 (docs/results.md, "A thirty-fifth session"):
+# Draw 1: the thirty-fifth session's arm TP1-1, draw 2 its TP1-2 (docs/results.md, "A thirty-fifth session"):
 #   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet TP1-1 configs/ember-cpu-truth.yaml 1

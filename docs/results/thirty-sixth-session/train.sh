@@ -5,8 +5,8 @@
 #   bash docs/results/thirty-sixth-session/train.sh SKILL ARM CONFIG [SKILL_FILE]
 # (addendum 1: GP0 configs/ember-cpu-grip.yaml, GP1 the same with TRAIN_DRAW=1, TG0
 # -truth-grip.yaml, TG1 the same with TRAIN_DRAW=1). TRAIN_DRAW is the configuration's draw
-# (`--set draw=N`; the file's own unless given). TRAIN_RUNS names another folder for the runs (the thirty-seventh
-# session's runs/s39).
+# (`--set draw=N`; the file's own unless given). TRAIN_RUNS names another folder for the runs
+# (the thirty-seventh session's runs/s39).
 set -euo pipefail
 skill=$1 arm=$2 cfg=$3 file=${4:-}  # SKILL_FILE: the skill's YAML in place of skills/'s (--skills)
 out=${TRAIN_RUNS:-runs/s38}
