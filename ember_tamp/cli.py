@@ -23,7 +23,7 @@ import typer
 from rich.console import Console
 
 from ember_tamp import paths
-from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvable
+from ember_tamp.errors import BadInput, EmberError, ExitCode, Problem, Unsolvable, nearest_file
 
 if TYPE_CHECKING:  # the learner imports torch: only where a command needs it
     from ember_tamp.learning.config import LearnerConfig
@@ -301,7 +301,8 @@ def _weights(path: Path) -> Path:
             Problem(
                 f"no trained weights at {path}: train them with `ember-tamp train --all --config "
                 "configs/ember-cpu.yaml` (they land in runs/ember/model.safetensors) and pass --weights, "
-                "or ship them to weights/ember.safetensors with `ember-tamp export`"
+                "or ship them to weights/ember.safetensors with `ember-tamp export`",
+                hint=nearest_file(path, paths.ROOT / "weights"),
             )
         )
     return resolved
@@ -968,7 +969,7 @@ def eval_tasks(
     )
     for g in goal_files:
         if not g.exists():
-            raise BadInput(Problem("no such goal file", g))
+            raise BadInput(Problem("no such goal file", g, hint=nearest_file(g, paths.GOALS)))
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
     grounder = model = None
@@ -1579,7 +1580,13 @@ def _run_weights(run_dir: Path) -> Path:
     """A run directory's weights; exported weights (``_is_weights``) are their own."""
     if _is_weights(run_dir):
         if not run_dir.is_file():
-            raise BadInput(Problem("no such weights file; name a run directory or exported weights", run_dir))
+            raise BadInput(
+                Problem(
+                    "no such weights file; name a run directory or exported weights",
+                    run_dir,
+                    hint=nearest_file(run_dir, paths.ROOT / "weights"),
+                )
+            )
         return run_dir
     source = run_dir / "model.safetensors"
     if not source.exists():

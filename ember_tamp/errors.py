@@ -30,6 +30,41 @@ def closest(word: str, choices: Iterable[str]) -> str | None:
     return found[0] if found else None
 
 
+def nearest_file(path: Path, *folders: Path) -> str | None:
+    """The existing file nearest in name to a missing ``path``, looked for beside it and in ``folders``.
+
+    Files with ``path``'s suffix (any suffix when it has none) are compared by stem, so
+    ``organize-desk`` and ``goals/organise-desk.pddl`` both find ``goals/organize-desk.pddl``;
+    failing that, a file of the same stem with another suffix (``ember.safetensor``). The
+    answer is written as the folder was given, or relative to the working directory.
+    """
+    alike: dict[str, str] = {}
+    same_stem: list[str] = []
+    for folder in (path.parent, *folders):
+        if not folder.is_dir():
+            continue
+        shown = _shown(folder)
+        for f in sorted(folder.iterdir()):
+            if not (f.is_file() and f.suffix):
+                continue
+            if not path.suffix or f.suffix == path.suffix:
+                alike.setdefault(f.stem, str(shown / f.name))
+            elif f.stem == path.stem:
+                same_stem.append(str(shown / f.name))
+    stem = closest(path.stem, alike)
+    if stem is not None:
+        return alike[stem]
+    return same_stem[0] if same_stem else None
+
+
+def _shown(folder: Path) -> Path:
+    """``folder`` relative to the working directory when it lies under it."""
+    try:
+        return folder.resolve().relative_to(Path.cwd().resolve()) if folder.is_absolute() else folder
+    except ValueError:
+        return folder
+
+
 @dataclass(frozen=True)
 class Problem:
     """One thing wrong with an input: where, what, and what would have been valid."""

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ember_tamp.atomic import write_via
-from ember_tamp.errors import BadInput, Problem
+from ember_tamp.errors import BadInput, Problem, nearest_file
 
 
 def tile(obs: np.ndarray) -> np.ndarray:
@@ -45,7 +45,7 @@ def read_frame(path: Path, n_cameras: int, size: int = 64) -> tuple[np.ndarray, 
     from PIL import Image, UnidentifiedImageError
 
     if not path.exists():
-        raise BadInput(Problem("no such image file", path))
+        raise BadInput(Problem("no such image file", path, hint=nearest_file(path)))
     if path.is_dir() or path.stat().st_size == 0:
         raise BadInput(
             Problem(

@@ -8,7 +8,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from ember_tamp.errors import BadInput, Problem, closest
+from ember_tamp.errors import BadInput, Problem, closest, nearest_file
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -17,11 +17,12 @@ def load_model(cls: type[M], file: Path, missing: str, expected: str, empty_ok: 
     """``cls`` validated from the mapping in ``file`` (and ``extra``).
 
     ``missing`` is the message for a file that is not there, ``expected`` for one that is not a
-    mapping (an empty file reads as ``{}`` when ``empty_ok``). A YAML error names its line; a
+    mapping (an empty file reads as ``{}`` when ``empty_ok``); a missing file's message names the
+    nearest file beside it. A YAML error names its line; a
     field error its dotted location, and an unknown key the closest field.
     """
     if not file.exists():
-        raise BadInput(Problem(missing, file))
+        raise BadInput(Problem(missing, file, hint=nearest_file(file)))
     try:
         doc = yaml.safe_load(file.read_text())
     except yaml.YAMLError as e:

@@ -13,6 +13,7 @@ from catalog import DOMAIN, ROOT, UNSOLVABLE, Case, big_problem, problem
 from typer.testing import CliRunner
 
 from ember_tamp.cli import app
+from ember_tamp.errors import nearest_file
 
 runner = CliRunner()
 
@@ -198,6 +199,22 @@ def test_missing_files(tmp_path: Path) -> None:
     assert code == 2 and "no such domain file" in stderr
     code, _, stderr = plan("--goal", str(tmp_path))
     assert code == 2 and "found a directory" in stderr
+
+
+def test_a_missing_file_names_the_nearest_one(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+    for goal in ("organize-desk", "goals/organise-desk.pddl"):
+        code, _, stderr = plan("--goal", goal)
+        assert code == 2 and "did you mean 'goals/organize-desk.pddl'" in " ".join(stderr.split()), stderr
+    code, _, stderr = plan("--goal", "goals/rearrange.pddl", "--domain", "domain/embr.pddl")
+    assert code == 2 and "did you mean 'domain/ember.pddl'" in " ".join(stderr.split()), stderr
+    # Nothing near: no hint, rather than a wrong one.
+    code, _, stderr = plan("--goal", str(tmp_path / "nope.pddl"))
+    assert code == 2 and "did you mean" not in stderr
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "model.safetensors").write_bytes(b"")
+    assert nearest_file(tmp_path / "run" / "model.safetensor") == str(tmp_path / "run" / "model.safetensors")
+    assert nearest_file(tmp_path / "run" / "weights.safetensors") is None
 
 
 def test_unknown_planner() -> None:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
+from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning import sexpr
 from ember_tamp.planning.sexpr import Atom, SExpr, SList
@@ -125,7 +126,7 @@ def _literals(expr: SExpr, path: Path | None, what: str) -> list[tuple[Literal, 
 
 def load_domain(path: Path) -> DomainSpec:
     """Read a domain file; raise BadInput listing every inconsistency found in it."""
-    text = sexpr.read_text(path, "domain")
+    text = sexpr.read_text(path, "domain", paths.DOMAIN.parent)
     tree = sexpr.parse(text, path)
     problems: list[Problem] = []
     if tree.head != "define" or len(tree.items) < 2:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ember_tamp import paths
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.planning import sexpr
 from ember_tamp.planning.domain import DomainSpec, Literal
@@ -29,7 +30,7 @@ class ProblemSpec:
 
 def load_problem(path: Path, domain: DomainSpec) -> ProblemSpec:
     """Read and check a problem file; raise BadInput naming every problem in it."""
-    tree = sexpr.read(path, "problem")
+    tree = sexpr.read(path, "problem", paths.GOALS)
     problems: list[Problem] = []
     if tree.head != "define" or len(tree.items) < 2:
         raise BadInput(Problem("expected (define (problem NAME) ...)", path, tree.line))

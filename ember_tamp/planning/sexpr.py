@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ember_tamp.errors import BadInput, Problem
+from ember_tamp.errors import BadInput, Problem, nearest_file
 
 
 @dataclass(frozen=True)
@@ -44,10 +44,13 @@ class SList:
 SExpr = Atom | SList
 
 
-def read_text(path: Path, what: str) -> str:
-    """The text of a PDDL file, or BadInput saying why it is missing, empty or not text."""
+def read_text(path: Path, what: str, *near: Path) -> str:
+    """The text of a PDDL file, or BadInput saying why it is missing, empty or not text.
+
+    A missing file's message names the nearest file beside it or in the folders ``near``.
+    """
     if not path.exists():
-        raise BadInput(Problem(f"no such {what} file", path))
+        raise BadInput(Problem(f"no such {what} file", path, hint=nearest_file(path, *near)))
     if path.is_dir():
         raise BadInput(Problem(f"expected a {what} file, found a directory", path))
     data = path.read_bytes()
@@ -105,9 +108,9 @@ def parse(text: str, path: Path | None = None) -> SList:
     return top[0]
 
 
-def read(path: Path, what: str) -> SList:
-    """Read and parse a PDDL file."""
-    return parse(read_text(path, what), path)
+def read(path: Path, what: str, *near: Path) -> SList:
+    """Read and parse a PDDL file (``near``: as in ``read_text``)."""
+    return parse(read_text(path, what, *near), path)
 
 
 def typed_list(items: tuple[SExpr, ...], path: Path | None) -> list[tuple[Atom, str]]:
