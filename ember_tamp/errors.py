@@ -58,7 +58,7 @@ def nearest_file(path: Path, *folders: Path) -> str | None:
 
 
 def _shown(folder: Path) -> Path:
-    """``folder`` relative to the working directory when it lies under it."""
+    """``folder`` as given if relative; if absolute, relative to the working directory when under it."""
     try:
         return folder.resolve().relative_to(Path.cwd().resolve()) if folder.is_absolute() else folder
     except ValueError:
