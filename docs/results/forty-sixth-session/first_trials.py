@@ -30,7 +30,8 @@ def main(logs: str, results: str, first: int) -> None:
         same = was is not None and was["trials"] == first and was["successes"] == now and len(outcomes) == first
         differ += not same
         shown = "-" if was is None else f"{was['successes']}/{was['trials']}"
-        print(f"{method:20s} {row:32s} first {len(outcomes):2d}: {now:2d}   carried {shown:6s} {'' if same else '  DIFFERS'}")
+        flag = "" if same else "  DIFFERS"
+        print(f"{method:20s} {row:32s} first {len(outcomes):2d}: {now:2d}   carried {shown:6s} {flag}")
     print(f"{len(ok)} rows, {differ} differ")
 
 

@@ -1,6 +1,6 @@
-"""Table 2's logs summed up: per method and goal, successes, goals believed reached, steps, and how runs ended.
+"""Table 2's logs summed up: per method and goal, successes, goals believed reached, steps, how runs ended.
 
-    python docs/results/forty-sixth-session/task_summary.py docs/results/forty-sixth-session/tasks-*.jsonl
+Usage: ``python docs/results/forty-sixth-session/task_summary.py docs/results/forty-sixth-session/tasks-*.jsonl``
 """
 
 from __future__ import annotations
@@ -8,15 +8,25 @@ from __future__ import annotations
 import json
 import sys
 from collections import Counter, defaultdict
+from pathlib import Path
 
 
 def main(logs: list[str]) -> None:
     runs: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for log in logs:
-        for line in open(log):
+        for line in Path(log).read_text().splitlines():
             r = json.loads(line)
             runs[r["context"]["method"], r["row"].split("@")[0]].append(r["result"])
-    print("| method | goal | successes | believed reached | steps, median (range) | ended stuck | a location left ajar |")
+    head = (
+        "method",
+        "goal",
+        "successes",
+        "believed reached",
+        "steps, median (range)",
+        "ended stuck",
+        "a location left ajar",
+    )
+    print("| " + " | ".join(head) + " |")
     print("|---|---|---|---|---|---|---|")
     for (method, goal), results in sorted(runs.items()):
         steps = sorted(r["steps"] for r in results)
