@@ -1,6 +1,6 @@
 """Each row's first N trials in a log against the figure a results file carries (this session's check).
 
-    python docs/results/forty-sixth-session/first_trials.py LOG.jsonl[,LOG2...] docs/results/skills.json N
+    python docs/results/forty-sixth-session/first_trials.py LOG.jsonl[,LOG2...] RESULTS.json N
 
 A trial's start and outcome depend on its seed alone, so the first N trials of a row measured at
 20 are the N trials the table carried, on the same weights and in the same world: their
