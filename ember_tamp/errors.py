@@ -59,10 +59,8 @@ def nearest_file(path: Path, *folders: Path) -> str | None:
 
 def _shown(folder: Path) -> Path:
     """``folder`` as given if relative; if absolute, relative to the working directory when under it."""
-    try:
-        return folder.resolve().relative_to(Path.cwd().resolve()) if folder.is_absolute() else folder
-    except ValueError:
-        return folder
+    cwd, resolved = Path.cwd().resolve(), folder.resolve()
+    return resolved.relative_to(cwd) if folder.is_absolute() and resolved.is_relative_to(cwd) else folder
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ def load_model(cls: type[M], file: Path, missing: str, expected: str, empty_ok: 
 
     ``missing`` is the message for a file that is not there, ``expected`` for one that is not a
     mapping (an empty file reads as ``{}`` when ``empty_ok``); a missing file's message names the
-    nearest file beside it. A YAML error names its line; a
-    field error its dotted location, and an unknown key the closest field.
+    nearest file beside it. A YAML error names its line; a field error its dotted location, and
+    an unknown key the closest field.
     """
     if not file.exists():
         raise BadInput(Problem(missing, file, hint=nearest_file(file)))
