@@ -1,4 +1,4 @@
-# The eighteenth session's second arm (docs/results.md, "An eighteenth session"; not shipped):
+# The eighteenth session's second arm (docs/journal.md, "An eighteenth session"; not shipped):
 # configs/ember-cpu-cue.yaml with ten times the updates per trajectory (J = 200, as
 # configs/ember-cpu-j200.yaml gives the shipped configuration), on that run's pretraining:
 #   ember-tamp train --skill grasp-from-desk --config configs/ember-cpu-cue-j200.yaml \

@@ -1,4 +1,4 @@
-# The eighteenth session's third arm (docs/results.md, "An eighteenth session"; not shipped):
+# The eighteenth session's third arm (docs/journal.md, "An eighteenth session"; not shipped):
 # configs/ember-cpu-cue.yaml with the grasp's two stages reading D as unlabelled (nnPU,
 # `classifier_priors`, about the share of the cue run's frames with an item held), on that
 # run's pretraining:

@@ -1,4 +1,4 @@
-# The eighteenth session's pilot (docs/results.md, "An eighteenth session"; not shipped): the
+# The eighteenth session's pilot (docs/journal.md, "An eighteenth session"; not shipped): the
 # shipped configuration (configs/ember-cpu-staged.yaml) with the colour cue appended to the
 # latent (`cue: rare-colour`, models.ColourCue): where each camera's rarely seen colours are
 # among its moving pixels, which Eq. 1's latent does not keep. On the shipped weights' f_enc and

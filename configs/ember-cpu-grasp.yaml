@@ -1,5 +1,5 @@
 # The shipped configuration (configs/ember-cpu-staged.yaml) with the paper's training reset for the grasps:
-# a clutter of up to six training objects at the site (docs/results.md, "A ninth session").
+# a clutter of up to six training objects at the site (docs/journal.md, "A ninth session").
 # Not shipped. The arms of that section, each a new run on the shipped run's pretraining, e.g. (G):
 #   ember-tamp examples --skill grasp-from-left-drawer --count 400 --staged 400 --seed 2 --out A   # A/grasped
 #   ember-tamp examples --skill grasp-from-left-drawer --count 100 --staged 70 --wander 30 --out B  # B/around-object

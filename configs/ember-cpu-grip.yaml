@@ -22,7 +22,7 @@ grip_memory: true
 # file with `draw: N` added, ember-cpu-grip-drawN.yaml).
 # Draw 1: the thirty-sixth session's arms GP1, GR1 and GLD1; 2 and 3 the thirty-seventh session's measure 6
 # (docs/results/thirty-seventh-session/protocol.md, addendum 9). The shipped place-in-right-drawer is draw 1's
-# GR1 (docs/results.md, "A thirty-sixth session", 6):
+# GR1 (docs/journal.md, "A thirty-sixth session", 6):
 #   ember-tamp examples --skill place-in-right-drawer --count 100
 #   ember-tamp train --skill place-in-right-drawer --config configs/ember-cpu-grip.yaml --set draw=1 --run runs/s38/GR1 \
 #       --pretrained-from weights/ember.safetensors

@@ -1,6 +1,6 @@
 # configs/ember-cpu-staged.yaml (the shipped recipe) with Eq. 4's reward read on frames its
 # classifier never trained against (`reward_holdout`, docs/learning.md) and the issue's budget of
-# 300 trajectories: the thirty-fourth session's arm HO0 (docs/results.md, "A thirty-fourth
+# 300 trajectories: the thirty-fourth session's arm HO0 (docs/journal.md, "A thirty-fourth
 # session"); `--set draw=1`, HO1.
 #   ember-tamp train --skill close-left-drawer --config configs/ember-cpu-holdout.yaml --run runs/s36/HO0 \
 #       --pretrained-from runs/s35/CL0      # that run's pretraining: the one CL0 trained on

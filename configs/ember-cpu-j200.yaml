@@ -1,5 +1,5 @@
 # configs/ember-cpu-staged.yaml with ten times the updates per trajectory (J = 200 instead of 20):
-# the configuration that retrained open-right-drawer in the shipped weights (docs/results.md,
+# the configuration that retrained open-right-drawer in the shipped weights (docs/journal.md,
 # "A thirteenth session"). On the shipped latent, its random-action episodes collected afresh:
 #   ember-tamp examples --skill open-right-drawer --count 100 --staged 70 --wander 30
 #   ember-tamp train --skill open-right-drawer --config configs/ember-cpu-j200.yaml --run runs/s14/or-j200 \

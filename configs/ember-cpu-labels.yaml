@@ -2,7 +2,7 @@
 # skill-phase trajectory a person is shown its last frame and says which of the skill's stages
 # hold there; frames said to hold a stage join that stage's Eq. 3 positives beside its example
 # images (`label_queries`, ours, after VICE-RAQ; docs/learning.md). The twenty-fourth session of
-# docs/results.md trains with it:
+# docs/journal.md trains with it:
 #   ember-tamp train --skill place-in-cabinet --config configs/ember-cpu-labels.yaml --run runs/s25/P1 \
 #       --pretrained-from runs/s25/P0
 schedule: frozen-latent

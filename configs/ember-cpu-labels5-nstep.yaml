@@ -1,6 +1,6 @@
 # configs/ember-cpu-labels5.yaml (a person answers five queries per trajectory, `label_queries: 5`,
 # the twenty-fourth session's lever) with Eq. 4's targets backed up over five of a window's steps
-# (`n_step: 5`): the thirty-fifth session's arm LN0 (docs/results.md, "A thirty-fifth session").
+# (`n_step: 5`): the thirty-fifth session's arm LN0 (docs/journal.md, "A thirty-fifth session").
 #   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet LN0 configs/ember-cpu-labels5-nstep.yaml
 schedule: frozen-latent
 pretrain_trajectories: 16
@@ -21,5 +21,5 @@ n_step: 5
 
 # Its draws (`--set draw=N`: 1; until the forty-fifth session each was a copy of this
 # file with `draw: N` added, ember-cpu-labels5-nstep-drawN.yaml).
-# Draw 1: the thirty-fifth session's arm LN1 (docs/results.md, "A thirty-fifth session"):
+# Draw 1: the thirty-fifth session's arm LN1 (docs/journal.md, "A thirty-fifth session"):
 #   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet LN1 configs/ember-cpu-labels5-nstep.yaml 1

@@ -1,4 +1,4 @@
-# The second training of 2026-12-14 (docs/results.md, "A second training"): configs/ember-cpu.yaml
+# The second training of 2026-12-14 (docs/journal.md, "A second training"): configs/ember-cpu.yaml
 # plus two changes against Eq. 3 memorising its 100 examples (docs/learning.md):
 # skill_negatives, half of each stage's negatives from its own skill's trajectories, and
 # classifier_noise, Gaussian noise on both sides' latents while the classifiers train. Its

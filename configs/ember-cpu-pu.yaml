@@ -1,4 +1,4 @@
-# The third training of 2026-12-14 (docs/results.md, "A third training"): configs/ember-cpu.yaml
+# The third training of 2026-12-14 (docs/journal.md, "A third training"): configs/ember-cpu.yaml
 # with two changes aimed at the success classifiers, both from the diagnosis of that section:
 # - examples photographed where the robot goes: `ember-tamp examples --skill NAME --count 100
 #   --wander 30 --scatter 50` (`--scatter 100` for the three close skills), so that half of each

@@ -1,4 +1,4 @@
-# The twenty-sixth session's arms (docs/results.md, "A twenty-sixth session"): the shipped recipe,
+# The twenty-sixth session's arms (docs/journal.md, "A twenty-sixth session"): the shipped recipe,
 # configs/ember-cpu-staged.yaml, with one change: the maximum over actions in Eq. 4's targets and
 # in the value head's targets is taken over 64 uniformly drawn actions instead of 8.
 #   ember-tamp train --skill NAME --config configs/ember-cpu-qa64.yaml --run runs/s27/NAME \

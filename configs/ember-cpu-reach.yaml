@@ -1,4 +1,4 @@
-# The twenty-second session's arm R1 (docs/results.md, "A twenty-second session"): close-cabinet
+# The twenty-second session's arm R1 (docs/journal.md, "A twenty-second session"): close-cabinet
 # with a reaching first stage (docs/results/twenty-second-session/skills/close-cabinet.yaml), its
 # training starts spread along the way from home to the door. The shipped recipe
 # (configs/ember-cpu-staged.yaml) but for the starts: 70 % stop the reset's approach after a
@@ -26,7 +26,7 @@ head_data: skill
 # file with `draw: N` added, ember-cpu-reach-drawN.yaml).
 # Draw 1: the forty-second session's arms CP1 and CR1 (docs/results/forty-second-session/protocol.md,
 # addendum 4). The shipped close-cabinet is CR1, with that session's skill file where the door tips
-# (docs/results.md, "A forty-third session"):
+# (docs/journal.md, "A forty-third session"):
 #   ember-tamp train --skill close-cabinet --skills docs/results/forty-second-session/close-cabinet-tipped.yaml \
 #       --config configs/ember-cpu-reach.yaml --set draw=1 --run runs/s44/CR1 --pretrained-from weights/ember.safetensors
 

@@ -1,4 +1,4 @@
-# The configuration that trained weights/ember.safetensors: the fourth training of docs/results.md
+# The configuration that trained weights/ember.safetensors: the fourth training of docs/journal.md
 # ("A fourth training"), the first training's configuration
 # (configs/ember-cpu.yaml) with the heads learning on each skill's own trajectories, as the
 # paper trains them, and, outside this file, 70 of the open and close skills' 100 final-stage
@@ -10,7 +10,7 @@
 # Skills were then trained again with this same file on that run's pretraining, one new run
 # each (the first skill of a run decides its draws), and chosen on validation objects (20
 # trials; replaced when more successes than the shipped skill, unless the classifier it brings
-# grounds an atom worse by more than 0.05 F1 on validation states: docs/results.md, "A seventh
+# grounds an atom worse by more than 0.05 F1 on validation states: docs/journal.md, "A seventh
 # session" and "An eighth session"); the chosen skills' heads and f_T replace the fourth training's:
 #   ember-tamp train --skill open-left-drawer --config configs/ember-cpu-staged.yaml --run runs/open-control \
 #       --pretrained-from runs/ember-staged
@@ -23,7 +23,7 @@
 #       --out weights/ember.safetensors
 #   ember-tamp calibrate --weights weights/ember.safetensors     # weights/ember.calibration.json
 # open-right-drawer was later retrained with ten times the updates per trajectory and grafted
-# into those weights: configs/ember-cpu-j200.yaml says how (docs/results.md, "A thirteenth session").
+# into those weights: configs/ember-cpu-j200.yaml says how (docs/journal.md, "A thirteenth session").
 # Since "A sixteenth session" three place skills' YAML set a persistent gripper (`mpc:
 # gripper_keep`), which applies in training and at test: place-in-left-drawer 0.97 (its shipped
 # networks were trained before it did; this file with today's skills/ trains it with the
@@ -34,7 +34,7 @@
 #   ember-tamp train --skill NAME --config configs/ember-cpu-staged.yaml --run runs/s17/NAME \
 #       --pretrained-from weights/ember.safetensors
 #   ember-tamp export --run weights/ember.safetensors --skills-from runs/s17/NAME:NAME --out W
-# close-left-drawer was trained again with this file in the ramped scene (docs/results.md, "A
+# close-left-drawer was trained again with this file in the ramped scene (docs/journal.md, "A
 # thirty-third session"; shipped in "A thirty-fourth session", chosen on validation):
 #   ember-tamp examples --skill close-left-drawer --count 100 --staged 70 --wander 30
 #   ember-tamp train --skill close-left-drawer --config configs/ember-cpu-staged.yaml --run runs/s35/CL0 \
@@ -66,11 +66,11 @@ head_data: skill
 #   ember-tamp train --skill close-cabinet --config configs/ember-cpu-staged.yaml --set draw=1 \
 #       --run runs/s23/reach-draw1 --pretrained-from runs/s23/reach
 # (--skills runs/s23/skills-ladder, --run runs/s23/ladder-draw1; --skills runs/s23/skills-reach6, --run
-# runs/s23/reach6-draw1). Later sessions' controls drew it again likewise (docs/results.md names them).
+# runs/s23/reach6-draw1). Later sessions' controls drew it again likewise (docs/journal.md names them).
 
 # Its budget raised (`--set max_trajectories=240`; until the forty-fifth session two copies of this
 # file, ember-cpu-staged-longer.yaml and ember-cpu-staged-240.yaml): "A longer close-right-drawer" of
-# docs/results.md, close-right-drawer resumed on a copy of the fourth training's run after its 14
+# docs/journal.md, close-right-drawer resumed on a copy of the fourth training's run after its 14
 # skills had stopped at 120 (stopped by hand at 213 trajectories), and the twenty-second session's
 # resumed arms (docs/results/twenty-second-session/protocol.md, addendum 9):
 #   cp -r runs/ember-staged runs/ember-fifth

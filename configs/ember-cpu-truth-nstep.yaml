@@ -1,6 +1,6 @@
 # configs/ember-cpu-truth.yaml (the twenty-sixth session's diagnostic: a perfect success classifier,
 # `reward: truth`, privileged, never shipped) with Eq. 4's targets backed up over five of a window's
-# steps (`n_step: 5`): the thirty-fifth session's arm TP5 (docs/results.md, "A thirty-fifth session").
+# steps (`n_step: 5`): the thirty-fifth session's arm TP5 (docs/journal.md, "A thirty-fifth session").
 #   ember-tamp train --skill place-in-cabinet --config configs/ember-cpu-truth-nstep.yaml --run runs/s37/TP5 \
 #       --pretrained-from weights/ember.safetensors
 schedule: frozen-latent

@@ -1,7 +1,7 @@
 # The twenty-sixth session's second diagnostic arm, T-PC-S: configs/ember-cpu-truth.yaml with the
 # starts at the site (half of them, as shipped) run part of the way through the scripted solution
 # (reset_solve: up to 0.9 of it), so that the last stage meets its reward more often.
-# The first diagnostic (docs/results.md, "A twenty-sixth session"): the shipped recipe,
+# The first diagnostic (docs/journal.md, "A twenty-sixth session"): the shipped recipe,
 # configs/ember-cpu-staged.yaml, with a perfect success classifier in the learner's place: Eq. 4's
 # reward, and the stage the collecting policy is in, are the simulator's check of each stage's
 # conditions (`reward: truth`, privileged; never shipped). It asks what the classifiers cost.

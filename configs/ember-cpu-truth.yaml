@@ -1,4 +1,4 @@
-# The twenty-sixth session's diagnostic (docs/results.md, "A twenty-sixth session"): the shipped recipe,
+# The twenty-sixth session's diagnostic (docs/journal.md, "A twenty-sixth session"): the shipped recipe,
 # configs/ember-cpu-staged.yaml, with a perfect success classifier in the learner's place: Eq. 4's
 # reward, and the stage the collecting policy is in, are the simulator's check of each stage's
 # conditions (`reward: truth`, privileged; never shipped). It asks what the classifiers cost.
@@ -23,5 +23,5 @@ reward: truth
 
 # Its draws (`--set draw=N`: 1, 2; until the forty-fifth session each was a copy of this
 # file with `draw: N` added, ember-cpu-truth-drawN.yaml).
-# Draw 1: the thirty-fifth session's arm TP1-1, draw 2 its TP1-2 (docs/results.md, "A thirty-fifth session"):
+# Draw 1: the thirty-fifth session's arm TP1-1, draw 2 its TP1-2 (docs/journal.md, "A thirty-fifth session"):
 #   bash docs/results/thirty-fifth-session/train.sh place-in-cabinet TP1-1 configs/ember-cpu-truth.yaml 1

@@ -1,4 +1,4 @@
-# The first training of docs/results.md (shipped until the fourth; configs/ember-cpu-staged.yaml trained the shipped weights).
+# The first training of docs/journal.md (shipped until the fourth; configs/ember-cpu-staged.yaml trained the shipped weights).
 # Paper values kept: H = 50 / 100, m0 = 150, m1 = 200, L = 5, gamma = 0.98, four cameras,
 # five-layer heads. Ours, for the CPU budget: the frozen-latent schedule, the fast MPC mode
 # while collecting, narrower heads (192), and a trajectory budget well under the paper's.

@@ -1,4 +1,4 @@
-# The refit's control (docs/results.md, "A sixth session", 4): the heads and f_T refitted on the shipped
+# The refit's control (docs/journal.md, "A sixth session", 4): the heads and f_T refitted on the shipped
 # run's D on the shipped latent (no VAE updates, the shipped beta), the three close skills only:
 #   ember-tamp train --skill close-left-drawer --config configs/ember-refit-heads.yaml --run runs/ember-heads --dataset runs/ember-staged
 #   (then close-right-drawer and close-cabinet, the same way)

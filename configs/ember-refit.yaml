@@ -1,4 +1,4 @@
-# EMBER refitted on the dataset D that the shipped weights' run collected (docs/results.md,
+# EMBER refitted on the dataset D that the shipped weights' run collected (docs/journal.md,
 # "A sixth session"; docs/learning.md, "Refitting EMBER on its own D"): the shipped
 # configuration (configs/ember-cpu-staged.yaml), then, collecting nothing,
 #   1. the VAE refitted on frames of all of D (2 400 updates of 64 frames, from the run's VAE),

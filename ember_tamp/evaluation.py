@@ -84,7 +84,7 @@ def trial_seed(seed: int, row_index: int, trial: int, split: str) -> list[int]:
     A test trial's seed carries the split as well. The open and close rows' starts hold no
     objects, so without it their validation and test trials were the same runs, action for
     action, and a skill chosen on validation objects was chosen on its test trials
-    (docs/results.md, "A twenty-second session"). Training and validation objects keep
+    (docs/journal.md, "A twenty-second session"). Training and validation objects keep
     ``(seed, row, trial)``, the seeds every validation figure of this project was measured with.
     """
     return [seed, row_index, trial, *((TEST_SALT,) if split == "test" else ())]

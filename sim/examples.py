@@ -11,7 +11,7 @@ the robot's action box (the gripper kept as the oracle left it), and every frame
 final stage still holds (the drawer still shut, the object still held) is a candidate for that
 stage as well. Intermediate stages are about where the gripper is, so they keep the oracle's
 frames only. The shipped weights were trained on examples without it (``wander`` = 0); the
-second training of docs/results.md used 30.
+second training of docs/journal.md used 30.
 
 With ``scatter`` > 0, up to that many of the final stage's examples are photographed in the
 states the robot itself visits while it learns rather than at the end of a skill: each comes
@@ -34,7 +34,7 @@ be inside the furniture (source ``staged``). Where a stage is an item held (the 
 final stage, or a middle one), the person hands one of the start's items into the robot's
 fingers where the arm is, and photographs it for each such stage that then holds (source
 ``staged``). The oracle's frames fill what is left. Of the generated example sets this is the
-one drawn like the robot's own frames of the skill (docs/results.md, "A fourth training").
+one drawn like the robot's own frames of the skill (docs/journal.md, "A fourth training").
 
 Frames are the camera observation tiled side by side, as ``ember-tamp render`` writes it, so a
 folder of a user's own photographs in that layout is read the same way.

@@ -374,7 +374,7 @@ class DeskScene:
         The lid and the cabinet's walls are links of the furniture's one multibody, which does not
         collide with itself, so only the hinge's limit holds the lid; PyBullet's limit stops motion
         from rest but does not undo a violation. A hand pressing on the shut lid pushed it 0.5 rad
-        into the cabinet, where it stayed (docs/results.md, "A thirty-third session"); a real lid
+        into the cabinet, where it stayed (docs/journal.md, "A thirty-third session"); a real lid
         rests on the walls, and an open one on a stop behind the cabinet. Only the arm's steps hold
         it: the set-up's settling steps (resets, samplers, ``oracle.settle_physics``) never press it.
         """

@@ -12,7 +12,7 @@ rows:
 # on the robot's own frames in the fourth training. The networks are the forty-second session's
 # draw CR1 (configs/ember-cpu-reach.yaml --set draw=1: 70 % of the training starts stopped anywhere
 # along the reset's approach from home), chosen on validation with a three-step search below
-# (docs/results.md, "A fourth training", "A twenty-second session", "A forty-second session"
+# (docs/journal.md, "A fourth training", "A twenty-second session", "A forty-second session"
 # and "A forty-third session").
 stages:
 - name: reach
@@ -29,10 +29,10 @@ stages:
   - shut cabinet
 # Done when the last stage's classifier fires on 5 frames running, not on one (ours; the paper
 # stops at the first): it fired a few frames before the door or drawer was shut and fell back.
-# Suggested by the test trials, then checked on validation trials nothing had seen (docs/results.md,
+# Suggested by the test trials, then checked on validation trials nothing had seen (docs/journal.md,
 # "A twenty-fifth session"); in training it also decides the trajectory's believed success, and so
 # the target success rate.
 mpc:
   stop_frames: 5
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
-  L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/results.md, "A forty-third session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")
+  L: 3  # Eq. 5 scores V three predicted steps ahead, not five (docs/journal.md, "A forty-third session")

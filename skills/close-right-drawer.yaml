@@ -6,7 +6,7 @@ rows:
 - close-right-drawer
 # One stage (ours): with an "at-handle" (or "handle-grasped") stage first, its classifier never
 # fired on the robot's own frames in the fourth training and the skill never left it; the final
-# stage's own Q-function closed the drawer from the same data (docs/results.md, "A fourth training").
+# stage's own Q-function closed the drawer from the same data (docs/journal.md, "A fourth training").
 stages:
 - name: closed
   description: the right drawer shut
@@ -14,7 +14,7 @@ stages:
   - shut right-drawer
 # Done when the last stage's classifier fires on 5 frames running, not on one (ours; the paper
 # stops at the first): it fired a few frames before the door or drawer was shut and fell back.
-# Suggested by the test trials, then checked on validation trials nothing had seen (docs/results.md,
+# Suggested by the test trials, then checked on validation trials nothing had seen (docs/journal.md,
 # "A twenty-fifth session"); in training it also decides the trajectory's believed success, and so
 # the target success rate.
 mpc:

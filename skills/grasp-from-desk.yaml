@@ -1,5 +1,5 @@
 # grasp-from-desk: stages and examples (see docs/sim.md). The middle stage and the kept gripper
-# command are the twentieth session's (docs/results.md, "A twentieth session"): the shipped
+# command are the twentieth session's (docs/journal.md, "A twentieth session"): the shipped
 # networks were trained with them, on the shipped encoder with a colour cue of their own.
 name: grasp-from-desk
 action: grasp-from-desk
@@ -23,5 +23,5 @@ stages:
   - holds (in ? robot)
   - lifted
 mpc:
-  gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session" and "A twentieth session")
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  gripper_keep: 0.97  # the robot's gripper command persists (docs/journal.md, "A sixteenth session" and "A twentieth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

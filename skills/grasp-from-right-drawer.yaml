@@ -17,8 +17,8 @@ stages:
   - holds (in ? robot)
   - lifted
 mpc:
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")
   # done when the planner's grounding (the grounding heads) reads an item held, not when the
   # `grasped` classifier fires: it held its item for a few frames and dropped it before that
-  # classifier believed it (docs/results.md, "A fortieth session")
+  # classifier believed it (docs/journal.md, "A fortieth session")
   stop_by: grounding

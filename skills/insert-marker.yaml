@@ -17,4 +17,4 @@ stages:
 # The paper scripts the marker's re-orientation and runs it right before this skill.
 prelude: reorient-marker
 mpc:
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

@@ -18,4 +18,4 @@ stages:
   when:
   - holds (opened cabinet)
 mpc:
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

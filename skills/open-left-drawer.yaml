@@ -18,10 +18,10 @@ stages:
   when:
   - holds (opened left-drawer)
 mpc:
-  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A twenty-seventh session")
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/journal.md, "A twenty-seventh session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")
   # done when the planner's grounding (the grounding heads) has read the drawer open on two frames
   # running, not when the `opened` classifier fires: that classifier misses most of the robot's
-  # own opened frames, and the skill pushed on past an opening (docs/results.md, "A fortieth session")
+  # own opened frames, and the skill pushed on past an opening (docs/journal.md, "A fortieth session")
   stop_by: grounding
   stop_frames: 2

@@ -15,6 +15,6 @@ stages:
   - holds (at ? cabinet)
   - not (grasped robot)
 mpc:
-  gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
-  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/results.md, "A twenty-seventh session")
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  gripper_keep: 0.97  # the robot's gripper command persists (docs/journal.md, "A sixteenth session")
+  L: 2  # Eq. 5 scores V two predicted steps ahead, not five (docs/journal.md, "A twenty-seventh session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

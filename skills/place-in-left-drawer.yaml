@@ -15,6 +15,6 @@ stages:
   - holds (at ? left-drawer)
   - not (grasped robot)
 mpc:
-  gripper_keep: 0.97  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
-  stop_frames: 3  # believed done on three frames running (docs/results.md, "A thirty-seventh session")
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  gripper_keep: 0.97  # the robot's gripper command persists (docs/journal.md, "A sixteenth session")
+  stop_frames: 3  # believed done on three frames running (docs/journal.md, "A thirty-seventh session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

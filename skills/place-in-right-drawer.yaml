@@ -15,5 +15,5 @@ stages:
   - holds (at ? right-drawer)
   - not (grasped robot)
 mpc:
-  gripper_keep: 0.9  # the robot's gripper command persists (docs/results.md, "A sixteenth session")
-  # stage_rule stays advance here: recheck was 5 behind over 80 validation trials (docs/results.md, "A thirty-eighth session")
+  gripper_keep: 0.9  # the robot's gripper command persists (docs/journal.md, "A sixteenth session")
+  # stage_rule stays advance here: recheck was 5 behind over 80 validation trials (docs/journal.md, "A thirty-eighth session")

@@ -15,4 +15,4 @@ stages:
   - holds (at ? desk)
   - not (grasped robot)
 mpc:
-  stage_rule: recheck  # the stage read afresh every frame (docs/results.md, "A thirty-eighth session")
+  stage_rule: recheck  # the stage read afresh every frame (docs/journal.md, "A thirty-eighth session")

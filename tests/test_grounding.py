@@ -182,7 +182,7 @@ def test_belief_revision_when_an_item_moved_and_unknowns_change_nothing() -> Non
 def test_an_item_no_reading_places_elsewhere_keeps_its_belief() -> None:
     """Rule 4 moves an item the open cabinet no longer shows to the desk only if the desk shows one.
 
-    The heads miss an item placed in the cabinet on a third of the places (docs/results.md, "A
+    The heads miss an item placed in the cabinet on a third of the places (docs/journal.md, "A
     thirty-first session"); moved to a desk that reads empty, it sent the oracle's grasp to a
     bare desk and the run stopped as stuck.
     """

@@ -106,7 +106,7 @@ def test_a_hand_pressing_on_the_shut_lid_does_not_push_it_into_the_cabinet(scene
     """Only the hinge's limit holds the lid (the furniture does not collide with itself), and
     PyBullet's limit does not undo a violation: pressed at its bar the lid went below shut, and
     one put there stayed (a learned open-cabinet trial pressed it to -0.50 rad and left it there;
-    docs/results.md, "A thirty-third session")."""
+    docs/journal.md, "A thirty-third session")."""
     give = scene.cfg.cabinet.door.give
     scene.reset_world()
     bar = oracle.handle_point(scene, "cabinet")

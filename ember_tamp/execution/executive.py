@@ -35,7 +35,7 @@ if TYPE_CHECKING:
 SKILL_BUDGET = 100
 IDLE_ATTEMPTS = 3  # attempts that change nothing, in a row, before a run stops as stuck
 GROUND_AT = ("home", "end", "both", "split")  # where the executive grounds after a skill (Executive's ground_at)
-DEFAULT_GROUND_AT = "both"  # chosen in the thirtieth session (docs/results.md); the paper's order is "home"
+DEFAULT_GROUND_AT = "both"  # chosen in the thirtieth session (docs/journal.md); the paper's order is "home"
 
 
 def check_ground_at(value: str | None) -> str:

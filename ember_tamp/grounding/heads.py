@@ -3,7 +3,7 @@
 The paper grounds a predicate with the success classifier of the skill that adds it. Those
 classifiers learn to tell a person's success examples from the robot's own frames, and for the
 object atoms they read "this skill just ended" rather than "an item rests on the desk" (the
-audit in docs/results.md). A binding with ``head: true`` is read instead by one multi-label CNN
+audit in docs/journal.md). A binding with ``head: true`` is read instead by one multi-label CNN
 fitted to labelled frames: four cameras through one shared convolutional trunk, their features
 side by side, one logit per atom, a cross-entropy only where the atom is judged (``visible``).
 

@@ -140,7 +140,7 @@ def graft(base: EmberModel, donor: EmberModel, skills: list[str], donor_path: Pa
     Each skill's heads (classifier, Q-function, value) read the latent of f_enc, so they move
     between two models that share the encoder: a run begun with ``--pretrained-from`` the base's
     run under ``schedule: frozen-latent``. A skill's heads and the f_T its MPC rolls go together
-    (docs/results.md measured the donor's heads with the base's f_T: they lost most of their
+    (docs/journal.md measured the donor's heads with the base's f_T: they lost most of their
     successes), so the grafted skill also takes the donor's f_T as its own
     (``EmberModel.dynamics``); every other skill keeps the base's heads and shared f_T.
 

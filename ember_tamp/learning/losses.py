@@ -118,7 +118,7 @@ def classifier_head_loss(
     and its target is lam for a positive, 1 − lam for a negative, so that the head rises
     gradually between the two sides rather than around each of its 100 examples. Measured
     offline on close-left-drawer it did not stop the head rejecting the robot's own shut frames
-    it trains against (docs/results.md, "A thirty-fourth session"). The plain Eq. 3 only (not
+    it trains against (docs/journal.md, "A thirty-fourth session"). The plain Eq. 3 only (not
     with ``prior``).
     """
     if mixup > 0:

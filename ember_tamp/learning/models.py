@@ -217,7 +217,7 @@ class PixelHead(nn.Module):
 class ColourCue(nn.Module):
     """Where each camera's rarely seen colours are: features appended to z (``cue: rare-colour``; ours).
 
-    Eq. 1's latent does not keep where a 5-15 pixel item is (docs/results.md, "A seventeenth
+    Eq. 1's latent does not keep where a 5-15 pixel item is (docs/journal.md, "A seventeenth
     session"), though the pixels do. This reads it back with no learning and no label. Fitted
     once on frames of the robot's own data (``fit``), it holds each camera's mean image and the
     share of each of 512 colour bins among the pixels that differ from it (by 0.1 in a channel:
