@@ -359,7 +359,12 @@ def ground(
         return
     from rich.table import Table
 
-    title = f"{image} ({', '.join(meta['cameras'])}; {'calibrated by ' + calibrated if calibrated else 'uncalibrated'})"
+    readers = []
+    if "heads" in grounder.sources:
+        readers.append(f"the grounding heads {heads}, with their own calibration")
+    if "stages" in grounder.sources:
+        readers.append(f"the stage classifiers, calibrated by {calibrated}" if calibrated else "the stage classifiers")
+    title = f"{image} ({', '.join(meta['cameras'])}; read by {' and '.join(readers) or 'entry points'})"
     table = Table(title=title, title_justify="left")
     for col in ("atom", "p", "holds", "read by", "seen"):
         table.add_column(col)

@@ -381,6 +381,13 @@ def test_calibrate_writes_a_map_that_ground_applies_and_refuses_a_stale_one(weig
     assert code == 0, stderr
     atoms = {a["atom"]: a for a in json.loads(stdout)["atoms"]}
     assert atoms["(opened cabinet)"]["by"] == "heads" and atoms["(opened cabinet)"]["holds"] is False
+    # The table's title says what read the atoms, naming the weights' map only where the stages read.
+    code, stdout, _ = invoke("ground", "--image", str(frame), "--weights", str(local), "--stages")
+    shown = " ".join(stdout.split())
+    assert code == 0 and "read by the stage classifiers, calibrated by" in shown and "heads" not in shown
+    code, stdout, _ = invoke("ground", "--image", str(frame), "--weights", str(local))
+    shown = " ".join(stdout.split())
+    assert code == 0 and "read by the grounding heads" in shown and "calibrated by" not in shown
     # The map names the weights it was fitted for; other weights, a typo'd atom, bad JSON are refused.
     cases = {
         "other weights": ({**doc, "weights_sha256": "0" * 64}, "fitted for other weights"),
