@@ -527,9 +527,16 @@ def run(
     if as_json:
         print(json.dumps(payload))
         return
+    if grounding == "truth" or grounder is None:
+        read_by = "the simulator's truth"
+    else:
+        read_by = " and ".join(
+            {"heads": "the grounding heads", "stages": "the stage classifiers"}.get(s, "entry points")
+            for s in dict.fromkeys(grounder.sources)
+        )
     out.print(
         f"goal {'reached' if result.success else 'NOT reached'} by ground truth; "
-        f"{'believed reached' if result.believed_success else 'not believed reached'} by the {grounding} grounding; "
+        f"{'believed reached' if result.believed_success else 'not believed reached'} as read by {read_by}; "
         f"{result.skills_executed} skills, {result.replans} replans, {result.steps}/{result.budget} steps, "
         f"{result.seconds:.1f} s" + (f"; video {written}" if written else "")
     )

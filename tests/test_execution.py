@@ -202,6 +202,9 @@ def test_run_with_learned_skills_and_classifier_grounding(tiny_weights: Path, tm
     payload = json.loads(r.stdout)
     # Untrained heads: whatever they decide, the loop runs within its budget and reports it.
     assert payload["steps"] <= payload["budget"] and isinstance(payload["success"], bool)
+    # Without --json the last line says what read the belief: the grounding heads, the default.
+    r = runner.invoke(app, ["run", "--goal", str(goal), "--weights", str(tiny_weights), "--seed", "0"])
+    assert r.exit_code == 0 and "as read by the grounding heads;" in " ".join(r.stdout.split()), r.stdout + r.stderr
 
 
 def test_a_method_is_refused_on_weights_without_its_networks(tiny_weights: Path) -> None:
