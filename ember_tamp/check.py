@@ -2,7 +2,8 @@
 
 ``ember-tamp check`` (and the start of ``ground``) runs this: a predicate no classifier
 grounds, an action no skill executes, a binding or skill naming a predicate, action or stage
-the domain or the skills do not have, an arity or type mismatch. Nothing here imports torch.
+the domain or the skills do not have, an arity or type mismatch, a skill naming an executor or
+a scripted prelude there is not. Nothing here imports torch.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from pathlib import Path
 
 from ember_tamp import paths
 from ember_tamp.errors import closest
+from ember_tamp.execution.registry import PRELUDES, executor_names
 from ember_tamp.grounding.registry import ANY, GROUNDING_YAML, Binding, effect_literals, load_registry
 from ember_tamp.planning.domain import DomainSpec, load_domain
 from ember_tamp.skillspec import SkillSources, SkillSpec, load_skills
@@ -38,9 +40,8 @@ def check(
     domain = load_domain(domain_path)
     bindings = load_registry(grounding_path)
     specs = load_skills(skills)
-    return domain, check_grounding(domain, bindings, specs) + check_skills(domain, specs) + check_stops(
-        domain, bindings, specs
-    )
+    found = check_grounding(domain, bindings, specs) + check_skills(domain, specs)
+    return domain, found + check_stops(domain, bindings, specs) + check_executors(specs)
 
 
 def check_grounding(domain: DomainSpec, bindings: list[Binding], skills: dict[str, SkillSpec]) -> list[Finding]:
@@ -130,6 +131,32 @@ def check_stops(domain: DomainSpec, bindings: list[Binding], skills: dict[str, S
                     spec.name,
                     f"stops by the grounding (mpc.stop_by), and no binding reads an effect of {spec.action}",
                     "stop_by: classifier",
+                )
+            )
+    return found
+
+
+def check_executors(skills: dict[str, SkillSpec]) -> list[Finding]:
+    """A skill's YAML may name its executor and a scripted prelude; each must be one there is."""
+    found: list[Finding] = []
+    names = executor_names()
+    for spec in skills.values():
+        if spec.executor is not None and spec.executor not in names:
+            found.append(
+                Finding(
+                    "skills",
+                    spec.name,
+                    f"names executor {spec.executor!r}, which is not registered",
+                    closest(spec.executor, names),
+                )
+            )
+        if spec.prelude is not None and spec.prelude not in PRELUDES:
+            found.append(
+                Finding(
+                    "skills",
+                    spec.name,
+                    f"runs prelude {spec.prelude!r}, which is not a scripted controller",
+                    closest(spec.prelude, PRELUDES),
                 )
             )
     return found

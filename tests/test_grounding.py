@@ -127,6 +127,25 @@ def test_check_refuses_a_skill_that_stops_by_a_grounding_that_cannot_read_its_ef
     assert not check_stops(SPEC, load_registry(), skills), "the shipped skills' stops can all be read"
 
 
+def test_check_names_a_skills_unknown_executor_or_prelude_and_the_closest_one() -> None:
+    """A skill's YAML may name its executor and a scripted prelude; a misspelt one is a finding."""
+    from ember_tamp.check import check_executors
+    from ember_tamp.skillspec import load_skills
+
+    skills = load_skills()
+    assert not check_executors(skills), "the shipped skills name executors and preludes there are"
+    typos = {
+        "insert-marker": skills["insert-marker"].model_copy(update={"prelude": "reorient-makrer"}),
+        "close-left-drawer": skills["close-left-drawer"].model_copy(update={"executor": "orcale"}),
+    }
+    found = check_executors({**skills, **typos})
+    assert sorted((f.name, f.hint) for f in found) == [
+        ("close-left-drawer", "oracle"),
+        ("insert-marker", "reorient-marker"),
+    ]
+    assert all(f.registry == "skills" and ("not registered" in f.problem or "scripted" in f.problem) for f in found)
+
+
 def test_the_effects_a_skill_may_stop_on_are_those_the_registry_can_tell() -> None:
     """mpc.stop_by: grounding reads an action's effects; a negated wildcard atom cannot be told."""
     from ember_tamp.grounding.grounder import effects_reader

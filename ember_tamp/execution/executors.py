@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from ember_tamp.errors import BadInput, Problem
+from ember_tamp.execution.registry import PRELUDES
 from ember_tamp.planning.service import Step
 from ember_tamp.skillspec import SkillSpec
 
@@ -189,7 +190,7 @@ class ScriptedPrelude(Executor):
 
     name = "scripted"
     privileged = True
-    CONTROLLERS: ClassVar[tuple[str, ...]] = ("reorient-marker",)
+    CONTROLLERS: ClassVar[tuple[str, ...]] = PRELUDES
 
     def __init__(self, which: str) -> None:
         if which not in self.CONTROLLERS:

@@ -15,6 +15,7 @@ from ember_tamp.errors import BadInput, Problem, closest
 
 ENTRY_POINT_GROUP = "ember_tamp.executors"
 LEARNED_METHODS = ("ember", "ember-no-dynamics", "ember-no-vae", "bee", "ember-skill-reward")
+PRELUDES = ("reorient-marker",)  # the scripted controllers a skill's YAML may run first (`prelude:`)
 
 EXECUTORS: dict[str, str] = {
     "oracle": "ember_tamp.execution.executors:OracleExecutor",
