@@ -724,9 +724,13 @@ MethodsOpt = Annotated[
         "--executor",
         "-e",
         help="Comma-separated: oracle (privileged reference), ember, ember-no-dynamics, ember-no-vae, bee, "
-        "ember-skill-reward; `eval skills` also random (uniformly random actions, a reference).",
+        "ember-skill-reward; `eval skills` also random (uniformly random actions, a reference); `eval tasks` "
+        "also ember-no-replan (Ablation 2) and oracle-grounded (the oracle's skills, the learned grounding).",
     ),
 ]
+# Table 2's methods beyond the executors: EMBER without replanning (the paper's Ablation 2), and the
+# oracle's skills grounded by the learned grounding instead of the truth (ours: the grounding's ceiling).
+TASK_ONLY_METHODS = ("ember-no-replan", "oracle-grounded")
 MpcOpt = Annotated[
     str | None,
     typer.Option(
@@ -792,7 +796,7 @@ def _check_methods(model: Any, methods: list[str]) -> None:
     from ember_tamp.learning.policy import check_method
 
     for m in methods:
-        if m not in REFERENCES:
+        if m not in REFERENCES and m != "oracle-grounded":  # the oracle's skills need no networks
             check_method(model, "ember" if m == "ember-no-replan" else m)
 
 
@@ -972,7 +976,7 @@ def eval_tasks(
 
     _check_split(objects)
     ground_at = check_ground_at(ground_at)
-    chosen_methods = _methods(methods, extra=("ember-no-replan",))
+    chosen_methods = _methods(methods, extra=TASK_ONLY_METHODS)
     mpc_update = _mpc(mpc, stop)
     goal_files = (
         [paths.resolve(Path(g.strip())) for g in goals.split(",")]

@@ -241,6 +241,47 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
     assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr
 
 
+def test_oracle_grounded_runs_the_oracles_skills_under_the_learned_grounding(
+    tiny_weights: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Table 2's ``oracle-grounded``: the oracle acts, the run's grounder reads; ``oracle`` reads the truth."""
+    from types import SimpleNamespace
+
+    from ember_tamp.execution import executive as executive_module
+    from ember_tamp.execution.executors import OracleExecutor
+    from ember_tamp.execution.tasks import evaluate_tasks
+    from ember_tamp.skillspec import load_skills
+
+    goal = tmp_path / "shut.pddl"
+    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
+  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    made: list[dict[str, object]] = []
+
+    class Recorder:
+        def __init__(self, scene: object, service: object, skills: object, executor: object, **kw: object) -> None:
+            made.append({"executor": executor, **kw})
+
+        def run(self) -> SimpleNamespace:
+            return SimpleNamespace(success=True, believed_success=True, steps=1, events=[])
+
+    monkeypatch.setattr(executive_module, "Executive", Recorder)
+    grounder = SimpleNamespace(cameras=("wrist", "left-shoulder", "right-shoulder", "left-waist"))
+    for method in ("oracle-grounded", "oracle"):
+        evaluate_tasks(Path("domain/ember.pddl"), [goal], method, 1, "test", 0, load_skills(), grounder=grounder)
+    grounded, truth = made
+    assert isinstance(grounded["executor"], OracleExecutor) and isinstance(truth["executor"], OracleExecutor)
+    assert (grounded["grounding"], grounded["grounder"]) == ("classifiers", grounder)
+    assert (truth["grounding"], truth["grounder"]) == ("truth", None)
+    # From the command line it needs the grounding's weights, not networks of its own.
+    r = runner.invoke(
+        app,
+        ["eval", "tasks", "--methods", "oracle-grounded", "--goals", str(goal), "--trials", "1",
+         "--weights", str(tiny_weights), "--json"],
+    )  # fmt: skip
+    assert r.exit_code == 0, r.stdout + r.stderr
+    assert json.loads(r.stdout)["oracle-grounded"]["shut"]["trials"] == 1
+
+
 def test_a_stopped_evaluation_resumes_from_its_trial_log(
     tiny_weights: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -3,7 +3,9 @@
 Each trial samples the goal's ``:init`` (all drawers and the cabinet closed in the shipped
 goals) with the seed ``(seed, CRC-32 of the goal's name, trial)``, so every method meets the
 same starts, runs the executive within 100 × K* steps and judges the goal by the simulator's
-ground truth (closed means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2.
+ground truth (closed means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2;
+``oracle-grounded`` (ours) is the oracle's skills grounded by the learned grounding, not the truth:
+what the grounding alone lets a run reach.
 """
 
 from __future__ import annotations
@@ -55,10 +57,11 @@ def evaluate_tasks(
     from sim.scene import DeskScene
 
     replan = method != "ember-no-replan"
-    executor = "ember" if method == "ember-no-replan" else method
+    executor = {"ember-no-replan": "ember", "oracle-grounded": "oracle"}.get(method, method)
     learned = executor in LEARNED_METHODS
+    grounded = learned or method == "oracle-grounded"  # read by ``grounder``, not the truth
     results: dict[str, dict[str, Any]] = {}
-    cameras = grounder.cameras if learned else None
+    cameras = grounder.cameras if grounded else None
     settings = skill_settings(skills.values())  # a goal's trials may run any skill
     for goal in goals:
         g = zlib.crc32(goal.stem.encode())
@@ -78,8 +81,8 @@ def evaluate_tasks(
                         service,
                         skills,
                         _executor(executor, service.domain.sha256, seed + i, model, mpc),
-                        grounding="classifiers" if learned else "truth",
-                        grounder=grounder if learned else None,
+                        grounding="classifiers" if grounded else "truth",
+                        grounder=grounder if grounded else None,
                         replan=replan,
                         seed=seed + i,
                         ground_at=ground_at,
