@@ -51,6 +51,14 @@ def run_goal(
         return executive.run()
 
 
+def _shut_goal(folder: Path) -> Path:
+    """A one-skill goal: shut the right drawer, open at the start."""
+    goal = folder / "shut.pddl"
+    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
+  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    return goal
+
+
 # Seeds whose oracle runs succeed (docs/execution.md reports the rate over seeds).
 @pytest.mark.parametrize("task,seed", [("organize-desk", 0), ("organize-markers", 4), ("rearrange", 1)])
 def test_oracle_reaches_the_paper_goals(task: str, seed: int) -> None:
@@ -194,9 +202,7 @@ def test_run_bad_input() -> None:
 
 def test_run_with_learned_skills_and_classifier_grounding(tiny_weights: Path, tmp_path: Path) -> None:
     """The default path: learned executor, classifier grounding, one set of weights loaded once."""
-    goal = tmp_path / "shut.pddl"
-    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
-  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    goal = _shut_goal(tmp_path)
     r = runner.invoke(app, ["run", "--goal", str(goal), "--weights", str(tiny_weights), "--seed", "0", "--json"])
     assert r.exit_code == 0, r.stdout + r.stderr
     payload = json.loads(r.stdout)
@@ -226,23 +232,22 @@ def test_eval_skills_and_tasks_with_learned_methods(tiny_weights: Path, tmp_path
     doc = json.loads(out.read_text())
     assert set(doc) == {"ember", "bee", "ember-skill-reward"}
     assert doc["ember"]["close-right-drawer"]["trials"] == 1
-    goal = tmp_path / "shut.pddl"
-    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
-  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    goal = _shut_goal(tmp_path)
     r = runner.invoke(
         app,
-        ["eval", "tasks", "--methods", "ember-no-replan", "--goals", str(goal), "--trials", "1",
+        ["eval", "tasks", "--methods", "ember-no-replan,oracle-grounded", "--goals", str(goal), "--trials", "1",
          "--weights", str(tiny_weights), "--json"],
     )  # fmt: skip
     assert r.exit_code == 0, r.stdout + r.stderr
-    row = json.loads(r.stdout)["ember-no-replan"]["shut"]
-    assert row["trials"] == 1 and row["successes"] in (0, 1) and len(row["steps"]) == 1
+    for method in ("ember-no-replan", "oracle-grounded"):  # the oracle's skills need no networks of their own
+        row = json.loads(r.stdout)[method]["shut"]
+        assert row["trials"] == 1 and row["successes"] in (0, 1) and len(row["steps"]) == 1
     r = runner.invoke(app, ["eval", "tasks", "--methods", "ember-no-replans", "--goals", str(goal)])
     assert r.exit_code == 2 and "did you mean 'ember-no-replan'" in r.stderr
 
 
 def test_oracle_grounded_runs_the_oracles_skills_under_the_learned_grounding(
-    tiny_weights: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """Table 2's ``oracle-grounded``: the oracle acts, the run's grounder reads; ``oracle`` reads the truth."""
     from types import SimpleNamespace
@@ -252,9 +257,7 @@ def test_oracle_grounded_runs_the_oracles_skills_under_the_learned_grounding(
     from ember_tamp.execution.tasks import evaluate_tasks
     from ember_tamp.skillspec import load_skills
 
-    goal = tmp_path / "shut.pddl"
-    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
-  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    goal = _shut_goal(tmp_path)
     made: list[dict[str, object]] = []
 
     class Recorder:
@@ -272,14 +275,6 @@ def test_oracle_grounded_runs_the_oracles_skills_under_the_learned_grounding(
     assert isinstance(grounded["executor"], OracleExecutor) and isinstance(truth["executor"], OracleExecutor)
     assert (grounded["grounding"], grounded["grounder"]) == ("classifiers", grounder)
     assert (truth["grounding"], truth["grounder"]) == ("truth", None)
-    # From the command line it needs the grounding's weights, not networks of its own.
-    r = runner.invoke(
-        app,
-        ["eval", "tasks", "--methods", "oracle-grounded", "--goals", str(goal), "--trials", "1",
-         "--weights", str(tiny_weights), "--json"],
-    )  # fmt: skip
-    assert r.exit_code == 0, r.stdout + r.stderr
-    assert json.loads(r.stdout)["oracle-grounded"]["shut"]["trials"] == 1
 
 
 def test_a_stopped_evaluation_resumes_from_its_trial_log(
@@ -324,9 +319,7 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(
     assert r.exit_code == 0, r.stdout + r.stderr
     assert len(log.read_text().splitlines()) == lines + 1, "the edited skill's trial ran again"
 
-    goal = tmp_path / "shut.pddl"
-    goal.write_text("""(define (problem shut) (:domain ember) (:objects robot - robot)
-  (:init (opened right-drawer)) (:goal (not (opened right-drawer))))""")
+    goal = _shut_goal(tmp_path)
     tasks = ["eval", "tasks", "--methods", "ember-no-replan", "--goals", str(goal), "--weights", str(tiny_weights)]
     r = runner.invoke(app, [*tasks, "--trials", "1", "--log", str(tmp_path / "tasks.jsonl"), "--json"])
     assert r.exit_code == 0, r.stdout + r.stderr
