@@ -75,7 +75,7 @@ def plot(results: Path) -> list[Path]:
     training = results / "training.json"
     if training.exists():
         data = {k: v for k, v in json.loads(training.read_text()).items() if not k.startswith("_")}
-        cols = 4
+        cols = min(4, max(1, len(data)))  # a run of one skill draws one panel
         rows = (len(data) + cols - 1) // cols
         fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows), sharey=True, squeeze=False)
         for ax, (name, d) in zip(axes.flat, data.items(), strict=False):
@@ -88,7 +88,8 @@ def plot(results: Path) -> list[Path]:
         for ax in list(axes.flat)[len(data) :]:
             ax.axis("off")
         axes.flat[0].legend(fontsize=7)
-        fig.suptitle("Training: success of the collected trajectories (moving mean of 10, exploration on)")
+        title = "Training: success of the collected trajectories (moving mean of 10, exploration on)"
+        fig.suptitle(title if cols > 2 else title.replace(" (", "\n("), fontsize=None if cols > 2 else 10)
         fig.tight_layout()
         written.append(_save(fig, results / "training.png"))
         plt.close(fig)
