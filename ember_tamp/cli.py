@@ -728,9 +728,6 @@ MethodsOpt = Annotated[
         "also ember-no-replan (Ablation 2) and oracle-grounded (the oracle's skills, the learned grounding).",
     ),
 ]
-# Table 2's methods beyond the executors: EMBER without replanning (the paper's Ablation 2), and the
-# oracle's skills grounded by the learned grounding instead of the truth (ours: the grounding's ceiling).
-TASK_ONLY_METHODS = ("ember-no-replan", "oracle-grounded")
 MpcOpt = Annotated[
     str | None,
     typer.Option(
@@ -793,11 +790,13 @@ def _methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
 def _check_methods(model: Any, methods: list[str]) -> None:
     """Refuse, before any trial runs, a learned method the weights have no networks for."""
     from ember_tamp.evaluation import REFERENCES
+    from ember_tamp.execution.tasks import task_method
     from ember_tamp.learning.policy import check_method
 
     for m in methods:
-        if m not in REFERENCES and m != "oracle-grounded":  # the oracle's skills need no networks
-            check_method(model, "ember" if m == "ember-no-replan" else m)
+        executor = task_method(m).executor  # Table 2's own methods run an executor's networks, or none
+        if executor not in REFERENCES:
+            check_method(model, executor)
 
 
 def _mpc(mode: str | None, stop: str | None = None) -> dict[str, Any] | None:
@@ -971,12 +970,12 @@ def eval_tasks(
     from rich.progress import Progress
 
     from ember_tamp.execution.executive import check_ground_at
-    from ember_tamp.execution.tasks import evaluate_tasks
+    from ember_tamp.execution.tasks import TASK_ONLY_METHODS, evaluate_tasks, task_method
     from ember_tamp.skillspec import load_skills
 
     _check_split(objects)
     ground_at = check_ground_at(ground_at)
-    chosen_methods = _methods(methods, extra=TASK_ONLY_METHODS)
+    chosen_methods = _methods(methods, extra=tuple(TASK_ONLY_METHODS))
     mpc_update = _mpc(mpc, stop)
     goal_files = (
         [paths.resolve(Path(g.strip())) for g in goals.split(",")]
@@ -989,7 +988,7 @@ def eval_tasks(
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False, skills=_skills(skills_dir))
     grounder = model = None
-    if any(m != "oracle" for m in chosen_methods):
+    if any(task_method(m).grounded for m in chosen_methods):
         from ember_tamp.planning.domain import load_domain
 
         grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages, registry)
@@ -1002,10 +1001,11 @@ def eval_tasks(
         for method in chosen_methods:
             results[method] = {}
             context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
-            if method != "oracle":
+            grounded = task_method(method).grounded
+            if grounded:
                 context |= _grounding_context(heads, stages, ground_at, registry)
                 context |= {"mpc": mpc_update} if mpc_update else {}
-            log = _trial_log(log_file, context, None if method == "oracle" else _weights(weights))
+            log = _trial_log(log_file, context, _weights(weights) if grounded else None)
             for goal in goal_files:  # a goal at a time, each merged once done: a stopped run keeps its goals
                 results[method] |= evaluate_tasks(
                     domain_path,

@@ -14,7 +14,7 @@ import hashlib
 import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -25,6 +25,27 @@ from ember_tamp.triallog import skill_settings
 
 if TYPE_CHECKING:
     from ember_tamp.triallog import TrialLog
+
+
+class TaskMethod(NamedTuple):
+    """How Table 2 runs a method: the executor that acts, whether it replans, what grounds it."""
+
+    executor: str
+    replan: bool
+    grounded: bool  # by the run's learned grounding (``grounder``), not the simulator's truth
+
+
+# Table 2's methods beyond the executors: EMBER under the paper's Ablation 2, and the oracle's
+# skills grounded by the learned grounding instead of the truth (ours: the grounding's ceiling).
+TASK_ONLY_METHODS = {
+    "ember-no-replan": TaskMethod("ember", replan=False, grounded=True),
+    "oracle-grounded": TaskMethod("oracle", replan=True, grounded=True),
+}
+
+
+def task_method(method: str) -> TaskMethod:
+    """``method``'s executor, replanning and grounding; an executor's own name runs as itself."""
+    return TASK_ONLY_METHODS.get(method) or TaskMethod(method, True, method in LEARNED_METHODS)
 
 
 def evaluate_tasks(
@@ -56,10 +77,7 @@ def evaluate_tasks(
     from sim import samplers
     from sim.scene import DeskScene
 
-    replan = method != "ember-no-replan"
-    executor = {"ember-no-replan": "ember", "oracle-grounded": "oracle"}.get(method, method)
-    learned = executor in LEARNED_METHODS
-    grounded = learned or method == "oracle-grounded"  # read by ``grounder``, not the truth
+    executor, replan, grounded = task_method(method)
     results: dict[str, dict[str, Any]] = {}
     cameras = grounder.cameras if grounded else None
     settings = skill_settings(skills.values())  # a goal's trials may run any skill
