@@ -359,12 +359,7 @@ def ground(
         return
     from rich.table import Table
 
-    readers = []
-    if "heads" in grounder.sources:
-        readers.append(f"the grounding heads {heads}, with their own calibration")
-    if "stages" in grounder.sources:
-        readers.append(f"the stage classifiers, calibrated by {calibrated}" if calibrated else "the stage classifiers")
-    title = f"{image} ({', '.join(meta['cameras'])}; read by {' and '.join(readers) or 'entry points'})"
+    title = f"{image} ({', '.join(meta['cameras'])}; read by {_read_by(grounder, heads, calibrated)})"
     table = Table(title=title, title_justify="left")
     for col in ("atom", "p", "holds", "read by", "seen"):
         table.add_column(col)
@@ -372,6 +367,19 @@ def ground(
         where = "yes" if v else f"no: {hidden_by(r.atom)} read shut"
         table.add_row(r.atom, f"{r.p:.3f}", "unknown" if r.holds is None else str(r.holds).lower(), by, where)
     out.print(table)
+
+
+def _read_by(grounder: Any, heads: Path | None = None, calibrated: str | None = None) -> str:
+    """What reads a grounder's atoms, in words; with ``heads`` and ``calibrated``, naming their files."""
+    words = []
+    for source in dict.fromkeys(grounder.sources):
+        if source == "heads":
+            words.append("the grounding heads" + (f" {heads}, with their own calibration" if heads else ""))
+        elif source == "stages":
+            words.append("the stage classifiers" + (f", calibrated by {calibrated}" if calibrated else ""))
+        else:
+            words.append("entry points")
+    return " and ".join(words)
 
 
 def _band(text: str | None) -> tuple[float, float] | None:
@@ -527,13 +535,7 @@ def run(
     if as_json:
         print(json.dumps(payload))
         return
-    if grounding == "truth" or grounder is None:
-        read_by = "the simulator's truth"
-    else:
-        read_by = " and ".join(
-            {"heads": "the grounding heads", "stages": "the stage classifiers"}.get(s, "entry points")
-            for s in dict.fromkeys(grounder.sources)
-        )
+    read_by = "the simulator's truth" if grounding == "truth" or grounder is None else _read_by(grounder)
     out.print(
         f"goal {'reached' if result.success else 'NOT reached'} by ground truth; "
         f"{'believed reached' if result.believed_success else 'not believed reached'} as read by {read_by}; "
