@@ -218,12 +218,21 @@ def test_chains_run_a_task_through_from_its_start_to_its_goal() -> None:
     for t in range(3):  # each task's episodes, every one in exactly one part
         assert [i for j in parts if j.index == t for i in j.episodes] == list(range(25))
     job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-desk"))
-    obs, labels = hd.record_chains(job, "val", cfg, CAMERAS)
+    # Frames only where the executive grounds (chain_every out of reach): the start, at home
+    # after every skill and at the run's end; with chain_ends, each skill's last frame as well.
+    at_grounds = cfg.model_copy(update={"chain_every": 10**6})
+    obs, labels = hd.record_chains(job, "val", at_grounds.model_copy(update={"chain_ends": True}), CAMERAS)
     assert obs.shape == (len(labels), len(CAMERAS), 64, 64, 3)
     service = PlanningService(paths.DOMAIN, paths.GOALS / "organize-desk.pddl")
     states = [frozenset(s.split("|")) for s in labels]
     assert not service.satisfies_goal(states[0]) and service.satisfies_goal(states[-1])
     assert len(set(states)) >= service.plan(states[0]).length  # a state of its own after every skill
+    _, home_labels = hd.record_chains(job, "val", at_grounds, CAMERAS)
+    skills_run = len(home_labels) - 2
+    assert skills_run >= service.plan(states[0]).length
+    assert len(labels) == len(home_labels) + skills_run  # one last frame per skill, nothing else moved
+    # The last frame of a place in the cabinet, before the arm's return, has the item there.
+    assert any("cabinet)" in s and "(opened cabinet)" in s for s in labels[1:-1:2])
     # The executive runs each skill's scripted prelude (the marker's re-orientation) before it:
     # without it the oracle's insert-marker never leaves a marker in the holder.
     job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-markers"))

@@ -67,6 +67,11 @@ class HeadsConfig(BaseModel):
     chains: int = 0
     val_chains: int = 0
     chain_every: int = 8
+    # A frame at each skill's last step too, before the arm goes home: the frame the executive's
+    # ``ground_at: both`` (its default) reads beside the one at home, and where it reads the atoms
+    # the cameras cannot see from home (``home: false``: an item in the cabinet, a marker in its
+    # holder). Off, a chain has such a frame only when a skill happens to end on a ``chain_every``.
+    chain_ends: bool = False
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
     steps: int = 12000
@@ -102,6 +107,7 @@ FRAME_FIELDS = (
     "chains",
     "val_chains",
     "chain_every",
+    "chain_ends",
 )
 RESUMING_FIELDS = ("steps", "checkpoint_every")
 CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
@@ -239,7 +245,8 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     oracle's, in a ``noisy`` share of the episodes perturbed as a row's. A frame wherever the
     executive grounds (the start, and at home after every skill: the states a task's groundings
     are made in, with items wherever its earlier skills left them) and every ``chain_every``
-    control steps between.
+    control steps between; with ``chain_ends``, also each skill's last frame, before the arm's
+    return (where ``ground_at: both`` reads the atoms not seen from home).
     """
     from ember_tamp import paths
     from ember_tamp.execution.executive import Executive
@@ -269,6 +276,11 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
                 super()._act(action, skill, stage)
                 if self.t % cfg.chain_every == 0:
                     frames.record()
+
+            def arm_reset(self) -> None:
+                if cfg.chain_ends:
+                    frames.record()  # the skill's last frame, as the executive renders it for `both`
+                super().arm_reset()
 
         for i in job.episodes:
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
