@@ -190,27 +190,6 @@ def test_belief_revision_on_a_drop_and_a_drawer_that_closed() -> None:
     assert any("object1" in n for n in notes) and any("closed" in n for n in notes)
 
 
-def test_a_grasp_that_closed_on_nothing_leaves_its_item_where_it_was() -> None:
-    """Rule 2: an item a grasp was to take, not seen held, stays at the grasp's source.
-
-    The old rule sent it to the desk whenever no location showed an unexplained item; after a
-    grasp from the left drawer that held nothing, beside another item in that drawer, the
-    oracle was sent to grasp it from a desk without it, and the run stopped as stuck (docs/journal.md,
-    "A forty-eighth session").
-    """
-    predicted = {"(in object2 robot)", "(grasped robot)", "(opened left-drawer)", "(at object1 left-drawer)"}
-    acted = {"(at object2 left-drawer)", "(in object2 robot)", "(grasped robot)"}
-    readings = {"(in ? robot)": False, "(grasped robot)": False, "(at ? left-drawer)": True, "(at ? desk)": False}
-    kept, notes = revise(predicted, readings, acted)
-    assert "(at object2 left-drawer)" in kept and "(grasped robot)" not in kept
-    assert any("the grasp left it at the left-drawer" in n for n in notes)
-    assert "(at object2 desk)" in revise(predicted, readings)[0]  # without the step's atoms: the old rule
-    # An item seen where the belief has none explains the drop first; a source seen empty is not kept.
-    assert "(at object2 desk)" in revise(predicted, {**readings, "(at ? desk)": True}, acted)[0]
-    emptied = {**readings, "(at ? left-drawer)": False}
-    assert "(at object2 left-drawer)" not in revise(predicted - {"(at object1 left-drawer)"}, emptied, acted)[0]
-
-
 def test_belief_revision_when_an_item_moved_and_unknowns_change_nothing() -> None:
     belief = {"(at object1 desk)", "(opened cabinet)", "(at object2 cabinet)"}
     moved, notes = revise(belief, {"(at ? cabinet)": False, "(at ? desk)": True, "(in ? robot)": False})

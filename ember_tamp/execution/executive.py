@@ -169,7 +169,7 @@ class Executive:
             # frame of the skill that changed it; anywhere else the belief keeps what it had.
             if verdicts.get(b.atom) is False and not (at_end and any(map(b.matches, acted))):
                 verdicts[b.atom] = None
-        return revise(predicted, verdicts, acted)
+        return revise(predicted, verdicts)
 
     def _effects_seen(self, step: Step) -> bool:
         """Whether the grounding sees the step's effects (its post-condition) now."""

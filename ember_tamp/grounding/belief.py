@@ -8,9 +8,7 @@ state the plan predicted. :func:`revise` then holds that belief against the read
 1. **Fully observable atoms** (``(opened X)``, ``(grasped robot)``) take the classifiers'
    reading.
 2. **A held item the classifiers no longer see held** was dropped: it goes to a location where
-   the classifiers see an item the belief cannot account for; else, where the skill just run was
-   to take it from (``acted``), it never left there (a grasp that closed on nothing), unless that
-   place is seen empty; else to the desk.
+   the classifiers see an item the belief cannot account for, else to the desk.
 3. **An item the classifiers see held, though the belief holds none,** was picked up: the belief
    takes it from a visible location where the classifiers no longer see an item.
 4. **An observable location that looks empty** (the desk; a drawer or the cabinet while open)
@@ -60,26 +58,13 @@ def _at(atoms: set[str], loc: str) -> list[str]:
     return [a.split()[1] for a in atoms if a.startswith("(at ") and a.endswith(f" {loc})")]
 
 
-def _source(acted: Collection[str], item: str) -> str | None:
-    """Where the skill just run was to take ``item`` from, if it was to take it."""
-    for a in acted:
-        words = a.strip("()").split()
-        if words[0] == "at" and words[1] == item and words[2] in LOCATIONS:
-            return words[2]
-    return None
-
-
-def revise(
-    belief: Iterable[str], readings: dict[str, bool | None], acted: Collection[str] = ()
-) -> tuple[frozenset[str], list[str]]:
+def revise(belief: Iterable[str], readings: dict[str, bool | None]) -> tuple[frozenset[str], list[str]]:
     """The belief revised by location-level readings, and a sentence for each revision.
 
     Args:
         belief: instance-level true atoms, e.g. ``(at object1 desk)``.
         readings: the classifiers' verdict per registry atom, e.g. ``{"(at ? desk)": False}``;
             None for unknown.
-        acted: the atoms the skill just run was to change (its plan step's added and deleted
-            atoms); a grasp's include where it was to take its item from (rule 2).
 
     """
     atoms = set(belief)
@@ -109,14 +94,9 @@ def revise(
     if held_seen is False:  # rule 2
         for item in _held(atoms):
             atoms -= {f"(in {item} robot)", "(grasped robot)"}
-            loc, source = unexplained(), _source(acted, item)
-            if loc is None and source is not None and not (observable(source) and seen(f"(at ? {source})") is False):
-                loc, note = source, f"{item} is not held: the grasp left it at the {source}"
-            else:
-                loc = loc or "desk"
-                note = f"{item} is no longer held: believed at the {loc}"
-            notes.append(note)
+            loc = unexplained() or "desk"
             atoms.add(f"(at {item} {loc})")
+            notes.append(f"{item} is no longer held: believed at the {loc}")
     for loc in LOCATIONS:  # rules 3 and 4
         if not observable(loc) or seen(f"(at ? {loc})") is not False:
             continue
