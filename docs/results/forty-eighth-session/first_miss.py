@@ -1,50 +1,103 @@
-"""For Table 2 trials of oracle-grounded: where the belief first parts from the truth (JSONL out)."""
-import json, sys, zlib
+"""For Table 2 trials of oracle-grounded: where the belief first parts from the truth (JSONL out).
+
+python docs/results/forty-eighth-session/first_miss.py OUT.jsonl HEADS SPLIT GOAL:TRIAL [GOAL:TRIAL ...]
+
+Each trial is `eval tasks --methods oracle-grounded`'s (seed 0, its start drawn as
+`tasks.evaluate_tasks` draws it, the executive's defaults), so its outcome is that log's. A line per
+trial: its outcome, and the first three groundings where the belief and the truth differ (the
+item atoms; where the robot is aside), with every atom's reading at home and on the skill's last
+frame.
+"""
+
+import json
+import sys
+import zlib
 from pathlib import Path
+from typing import Any
+
 import numpy as np
+
 from ember_tamp.execution.executive import Executive
 from ember_tamp.execution.tasks import _executor
-from ember_tamp.planning.service import PlanningService
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
+from ember_tamp.planning.service import PlanningService
 from ember_tamp.skillspec import load_skills
 from sim import samplers, truth
 from sim.scene import DeskScene
 
-out = open(sys.argv[1], "a")
-heads = Path(sys.argv[2])
-jobs = [(a.split(":")[0], int(a.split(":")[1])) for a in sys.argv[3:]]
-skills = load_skills()
-rel = lambda s: {a for a in s if not a.startswith("(at robot")}
-for goal_name, i in jobs:
-    goal = Path(f"goals/{goal_name}.pddl"); seed = 0
-    service = PlanningService(Path("domain/ember.pddl"), goal)
-    grounder = Grounder.from_checkpoint(Path("weights/ember.safetensors"), service.domain.sha256, load_registry(GROUNDING_YAML), heads=heads)
-    misses, last = [], {"skill": None}
-    orig_run_skill = Executive.run_skill
-    def run_skill(self, step, budget, detect=True):
-        last["skill"] = str(step)
-        return orig_run_skill(self, step, budget, detect)
-    orig = Executive.ground
-    def ground(self, predicted, acted=frozenset(), end_frame=None):
-        b, why = orig(self, predicted, acted, end_frame)
-        t = truth.ground_truth(self.scene)
-        wb, mt = sorted(rel(b) - t), sorted(rel(t) - b)
-        if (wb or mt) and len(misses) < 3:
+SEED = 0
+
+
+def relevant(atoms: frozenset[str]) -> set[str]:
+    return {a for a in atoms if not a.startswith("(at robot")}
+
+
+class Watched(Executive):
+    """The executive, noting where its belief first parts from the truth."""
+
+    misses: list[dict[str, Any]]
+    last_skill: str | None = None
+
+    def run_skill(self, step: Any, budget: int, detect: bool = True) -> Any:
+        self.last_skill = str(step)
+        return super().run_skill(step, budget, detect)
+
+    def ground(self, predicted: frozenset[str], acted: frozenset[str] = frozenset(), end_frame: Any = None) -> Any:
+        believed, why = super().ground(predicted, acted, end_frame)
+        true = truth.ground_truth(self.scene)
+        wrong, missed = sorted(relevant(believed) - true), sorted(relevant(true) - believed)
+        if (wrong or missed) and len(self.misses) < 3:
             frames = [self.scene.render()] + ([] if end_frame is None else [end_frame])
-            rs = self.grounder.read(np.stack(frames))
-            misses.append({"t": self.t, "after": last["skill"], "believed_not_true": wb, "true_not_believed": mt,
-                           "truth": sorted(rel(t)), "why": why,
-                           "p": {r.atom: [round(x[k].p, 3) for x in rs] for k, r in enumerate(rs[0])}})
-        return b, why
-    Executive.ground, Executive.run_skill = ground, run_skill
-    g = zlib.crc32(goal.stem.encode())
-    types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
-    with DeskScene(cameras=grounder.cameras) as scene:
-        samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), "test")
-        e = Executive(scene, service, skills, _executor("oracle", service.domain.sha256, seed + i, grounder.model),
-                      grounding="classifiers", grounder=grounder, replan=True, seed=seed + i, ground_at="both")
-        r = e.run()
-    Executive.ground, Executive.run_skill = orig, orig_run_skill
-    out.write(json.dumps({"goal": goal_name, "trial": i, "success": r.success, "believed": r.believed_success,
-                          "events": r.events, "misses": misses}) + "\n"); out.flush()
+            readings = self.grounder.read(np.stack(frames))
+            self.misses.append(
+                {
+                    "t": self.t,
+                    "after": self.last_skill,
+                    "believed_not_true": wrong,
+                    "true_not_believed": missed,
+                    "truth": sorted(relevant(true)),
+                    "why": why,
+                    "p": {r.atom: [round(each[k].p, 3) for each in readings] for k, r in enumerate(readings[0])},
+                }
+            )
+        return believed, why
+
+
+def main(out_path: str, heads: str, split: str, jobs: list[str]) -> None:
+    skills = load_skills()
+    with open(out_path, "a") as out:
+        for job in jobs:
+            goal_name, trial = job.split(":")[0], int(job.split(":")[1])
+            goal = Path(f"goals/{goal_name}.pddl")
+            service = PlanningService(Path("domain/ember.pddl"), goal)
+            grounder = Grounder.from_checkpoint(
+                Path("weights/ember.safetensors"),
+                service.domain.sha256,
+                load_registry(GROUNDING_YAML),
+                heads=Path(heads),
+            )
+            types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+            rng = np.random.default_rng([SEED, zlib.crc32(goal.stem.encode()), trial])
+            with DeskScene(cameras=grounder.cameras) as scene:
+                samplers.sample_init(scene, service.problem.init, types, rng, split)
+                executor = _executor("oracle", service.domain.sha256, SEED + trial, grounder.model)
+                executive = Watched(
+                    scene, service, skills, executor, grounding="classifiers", grounder=grounder, seed=SEED + trial
+                )
+                executive.misses = []
+                result = executive.run()
+            record = {
+                "goal": goal_name,
+                "trial": trial,
+                "success": result.success,
+                "believed": result.believed_success,
+                "events": result.events,
+                "misses": executive.misses,
+            }
+            out.write(json.dumps(record) + "\n")
+            out.flush()
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:])
