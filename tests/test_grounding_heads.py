@@ -233,6 +233,12 @@ def test_chains_run_a_task_through_from_its_start_to_its_goal() -> None:
     assert len(labels) == len(home_labels) + skills_run  # one last frame per skill, nothing else moved
     # The last frame of a place in the cabinet, before the arm's return, has the item there.
     assert any("cabinet)" in s and "(opened cabinet)" in s for s in labels[1:-1:2])
+    # Skills run to their scripts' ends (as under a learned grounding) still reach the goal, later.
+    script = at_grounds.model_copy(update={"chain_stop": "script"})
+    _, script_labels = hd.record_chains(job, "val", script.model_copy(update={"chain_every": 4}), CAMERAS)
+    _, truth_labels = hd.record_chains(job, "val", at_grounds.model_copy(update={"chain_every": 4}), CAMERAS)
+    assert service.satisfies_goal(frozenset(script_labels[-1].split("|")))
+    assert len(script_labels) > len(truth_labels)
     # The executive runs each skill's scripted prelude (the marker's re-orientation) before it:
     # without it the oracle's insert-marker never leaves a marker in the holder.
     job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-markers"))

@@ -72,6 +72,11 @@ class HeadsConfig(BaseModel):
     # the cameras cannot see from home (``home: false``: an item in the cabinet, a marker in its
     # holder). Off, a chain has such a frame only when a skill happens to end on a ``chain_every``.
     chain_ends: bool = False
+    # How a chain's skill ends: ``truth``, as soon as the truth sees its effects (the oracle's own
+    # Table 2 runs); ``script``, when its scripted controller is done, as in a run grounded by a
+    # learned grounding, which the oracle cannot consult (``eval tasks --methods oracle-grounded``:
+    # the hand has drawn back from what it placed). The truth still grounds between skills.
+    chain_stop: Literal["truth", "script"] = "truth"
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
     steps: int = 12000
@@ -108,6 +113,7 @@ FRAME_FIELDS = (
     "val_chains",
     "chain_every",
     "chain_ends",
+    "chain_stop",
 )
 RESUMING_FIELDS = ("steps", "checkpoint_every")
 CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
@@ -246,7 +252,8 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     executive grounds (the start, and at home after every skill: the states a task's groundings
     are made in, with items wherever its earlier skills left them) and every ``chain_every``
     control steps between; with ``chain_ends``, also each skill's last frame, before the arm's
-    return (where ``ground_at: both`` reads the atoms not seen from home).
+    return (where ``ground_at: both`` reads the atoms not seen from home). With ``chain_stop:
+    script`` a skill runs until its script is done, not until the truth sees its effects.
     """
     from ember_tamp import paths
     from ember_tamp.execution.executive import Executive
@@ -276,6 +283,9 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
                 super()._act(action, skill, stage)
                 if self.t % cfg.chain_every == 0:
                     frames.record()
+
+            def _effects_seen(self, step: Any) -> bool:
+                return cfg.chain_stop == "truth" and super()._effects_seen(step)
 
             def arm_reset(self) -> None:
                 if cfg.chain_ends:
