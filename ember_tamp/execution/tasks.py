@@ -74,7 +74,6 @@ def evaluate_tasks(
     """
     from ember_tamp.execution.executive import Executive
     from ember_tamp.planning.service import PlanningService
-    from sim import samplers
     from sim.scene import DeskScene
 
     executor, replan, grounded = task_method(method)
@@ -82,9 +81,7 @@ def evaluate_tasks(
     cameras = grounder.cameras if grounded else None
     settings = skill_settings(skills.values())  # a goal's trials may run any skill
     for goal in goals:
-        g = zlib.crc32(goal.stem.encode())
         service = PlanningService(domain, goal)
-        types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
         row: dict[str, Any] = {"successes": 0, "trials": trials, "believed": 0, "steps": []}
         key = f"{goal.stem}@{hashlib.sha256(goal.read_bytes()).hexdigest()[:16]}"
         for i in range(trials):
@@ -93,7 +90,7 @@ def evaluate_tasks(
                 # Every trial in a world of its own (0.1 s to build): its outcome depends on its
                 # seed alone, not on the goals or trials run before it in this process.
                 with DeskScene(cameras=cameras) as scene:
-                    samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, i]), split)
+                    draw_start(scene, service, goal.stem, seed, i, split)
                     executive = Executive(
                         scene,
                         service,
@@ -121,6 +118,15 @@ def evaluate_tasks(
                 progress(goal.stem, i + 1, row["successes"])
         results[goal.stem] = row
     return results
+
+
+def draw_start(scene: Any, service: Any, goal: str, seed: int, trial: int, split: str) -> None:
+    """Set ``scene`` to Table 2's start ``trial`` of the goal named ``goal``: seed ``(seed, CRC-32 of goal, trial)``."""
+    from sim import samplers
+
+    types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
+    g = zlib.crc32(goal.encode())
+    samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, trial]), split)
 
 
 def _executor(name: str, domain_sha256: str, seed: int, model: Any, mpc: dict[str, Any] | None = None) -> Any:

@@ -14,19 +14,19 @@ camera's pixels of the item.
 """
 
 import sys
-import zlib
 from pathlib import Path
 
 import numpy as np
 
 from ember_tamp.execution.executive import Executive
 from ember_tamp.execution.executors import OracleExecutor
+from ember_tamp.execution.tasks import draw_start
 from ember_tamp.grounding import heads as hd
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
 from ember_tamp.planning.service import PlanningService
 from ember_tamp.skillspec import load_skills
-from sim import oracle, samplers, truth
+from sim import oracle, truth
 from sim.scene import DeskScene
 
 sys.path.insert(0, str(Path(__file__).parent.parent))
@@ -68,13 +68,11 @@ class Watched(Executive):
 def main(trials: int, split: str, grounding: str, heads_files: list[str]) -> None:
     goal = Path("goals/organize-desk.pddl")
     service = PlanningService(Path("domain/ember.pddl"), goal)
-    types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
     skills, returns, ends = load_skills(), [], []
     observed = ("wrist", "left-shoulder", "right-shoulder", "left-waist")  # what the skills and heads see
     for trial in range(trials):
-        rng = np.random.default_rng([SEED, zlib.crc32(goal.stem.encode()), trial])
         with DeskScene(cameras=observed) as scene:
-            samplers.sample_init(scene, service.problem.init, types, rng, split)
+            draw_start(scene, service, goal.stem, SEED, trial, split)
             grounder = None
             if grounding == "shipped":
                 weights, heads = Path("weights/ember.safetensors"), Path("weights/grounding.safetensors")

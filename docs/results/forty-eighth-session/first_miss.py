@@ -11,19 +11,18 @@ frame.
 
 import json
 import sys
-import zlib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ember_tamp.execution.executive import Executive
-from ember_tamp.execution.tasks import _executor
+from ember_tamp.execution.tasks import _executor, draw_start
 from ember_tamp.grounding.grounder import Grounder
 from ember_tamp.grounding.registry import GROUNDING_YAML, load_registry
 from ember_tamp.planning.service import PlanningService
 from ember_tamp.skillspec import load_skills
-from sim import samplers, truth
+from sim import truth
 from sim.scene import DeskScene
 
 SEED = 0
@@ -77,10 +76,8 @@ def main(out_path: str, heads: str, split: str, jobs: list[str]) -> None:
                 load_registry(GROUNDING_YAML),
                 heads=Path(heads),
             )
-            types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
-            rng = np.random.default_rng([SEED, zlib.crc32(goal.stem.encode()), trial])
             with DeskScene(cameras=grounder.cameras) as scene:
-                samplers.sample_init(scene, service.problem.init, types, rng, split)
+                draw_start(scene, service, goal.stem, SEED, trial, split)
                 executor = _executor("oracle", service.domain.sha256, SEED + trial, grounder.model)
                 executive = Watched(
                     scene, service, skills, executor, grounding="classifiers", grounder=grounder, seed=SEED + trial
