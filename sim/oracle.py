@@ -376,8 +376,14 @@ def close_cabinet(scene: DeskScene) -> Controller:
 # -- marker -----------------------------------------------------------------------------------
 
 
-def insert_marker(scene: DeskScene, targets: tuple[str, ...] = ()) -> Controller:
-    """Lower the vertical marker in the gripper into the holder and let go."""
+def insert_marker(
+    scene: DeskScene, targets: tuple[str, ...] = (), miss: tuple[float, float] = (0.0, 0.0)
+) -> Controller:
+    """Lower the vertical marker in the gripper into the holder and let go.
+
+    ``miss`` aims the marker's tip that far (x, y metres) off the cup's centre: an insertion that
+    fails, the marker let go beside the holder or on its rim (the grounding heads' chains).
+    """
     if scene.grasp is None or scene.grasp.item is None:
         return
     marker = scene.items[scene.grasp.item]
@@ -387,7 +393,7 @@ def insert_marker(scene: DeskScene, targets: tuple[str, ...] = ()) -> Controller
     ee, _ = scene.ee_pose()
     below = ee[2] - tip[2]
     offset = np.array([ee[0] - tip[0], ee[1] - tip[1], 0.0])  # aim the tip, not the hand, at the cup
-    aim = hpos + offset
+    aim = hpos + offset + np.array([*miss, 0.0])
     yaw = scene.target_yaw
     floor = hpos[2] + 0.008
     yield from go(scene, _above(aim, max(SAFE_Z, floor + below + 0.08)), yaw, CLOSE, tol=0.01)

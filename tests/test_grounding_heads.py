@@ -244,6 +244,13 @@ def test_chains_run_a_task_through_from_its_start_to_its_goal() -> None:
     job = next(j for j in hd.jobs("val", cfg) if j.kind == "chain" and j.name.startswith("chain-organize-markers"))
     _, labels = hd.record_chains(job, "val", cfg, CAMERAS)
     assert any("(inserted " in s for s in labels)
+    # With chain_miss every insertion is aimed beside the holder: a marker is let go there, not
+    # in it, and the executive grasps it again.
+    missed = cfg.model_copy(update={"chain_miss": 1.0, "chain_every": 10**6})
+    _, labels = hd.record_chains(job, "val", missed, CAMERAS)
+    assert not any("(inserted " in s for s in labels)
+    held = [s for s in labels if "(in marker1 robot)" in s]
+    assert len(held) >= 2 and any("(at marker1 " in s for s in labels[labels.index(held[0]) + 1 :])
 
 
 def test_bench_ground_reports_both_ways_beside_their_naive_baselines() -> None:

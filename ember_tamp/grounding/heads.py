@@ -28,7 +28,7 @@ from typing import Any, Literal
 
 import numpy as np
 import torch
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 from safetensors import safe_open
 from safetensors.torch import save_file
 from torch import nn
@@ -77,6 +77,11 @@ class HeadsConfig(BaseModel):
     # learned grounding, which the oracle cannot consult (``eval tasks --methods oracle-grounded``:
     # the hand has drawn back from what it placed). The truth still grounds between skills.
     chain_stop: Literal["truth", "script"] = "truth"
+    # The chance that a chain's insert-marker is aimed 3-6 cm off the holder's centre, so the
+    # marker is let go beside the cup or on its rim and the executive replans (frames of a marker
+    # that is not inserted, near the holder). Its draws have a generator of their own: 0 records
+    # the same frames as before.
+    chain_miss: float = Field(0.0, ge=0.0, le=1.0)
     noisy: float = 0.5  # the share of a row's episodes whose scripted actions are perturbed
     noise: float = 0.3  # in those, the chance that a step's action is a uniformly random one
     steps: int = 12000
@@ -114,6 +119,7 @@ FRAME_FIELDS = (
     "chain_every",
     "chain_ends",
     "chain_stop",
+    "chain_miss",
 )
 RESUMING_FIELDS = ("steps", "checkpoint_every")
 CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
@@ -253,7 +259,8 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     are made in, with items wherever its earlier skills left them) and every ``chain_every``
     control steps between; with ``chain_ends``, also each skill's last frame, before the arm's
     return (where ``ground_at: both`` reads the atoms not seen from home). With ``chain_stop:
-    script`` a skill runs until its script is done, not until the truth sees its effects.
+    script`` a skill runs until its script is done, not until the truth sees its effects; with
+    ``chain_miss``, that share of the insertions is aimed beside the holder.
     """
     from ember_tamp import paths
     from ember_tamp.execution.executive import Executive
@@ -261,7 +268,7 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
     from ember_tamp.learning.models import ActionSpace
     from ember_tamp.planning.service import PlanningService
     from ember_tamp.skillspec import load_skills
-    from sim import samplers
+    from sim import oracle, samplers
     from sim.scene import DeskScene
 
     task = samplers.TASKS[job.index]
@@ -292,11 +299,25 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
                     frames.record()  # the skill's last frame, as the executive renders it for `both`
                 super().arm_reset()
 
+        class Missing(PerturbedOracle):
+            """The perturbed oracle, its insertions aimed beside the holder with chance ``chain_miss``."""
+
+            name = "oracle-missing"
+
+            def begin(self, step: Any, spec: Any, scene: Any | None) -> None:
+                super().begin(step, spec, scene)
+                if spec.action == "insert-marker" and cfg.chain_miss and misses.random() < cfg.chain_miss:
+                    assert scene is not None, "the oracle reads the simulator"
+                    angle, radius = misses.uniform(0.0, 2.0 * np.pi), misses.uniform(0.03, 0.06)
+                    aim = (radius * float(np.cos(angle)), radius * float(np.sin(angle)))
+                    self._controller = oracle.insert_marker(scene, tuple(a for a in step.args if a != "robot"), aim)
+
+        misses = np.random.default_rng([seed, 7000 + job.index, job.episodes.start])
         for i in job.episodes:
             samplers.sample_task(scene, task, np.random.default_rng([seed, 3000 + job.index, i]), split)
             noise = cfg.noise if i >= round(total * (1.0 - cfg.noisy)) else 0.0
             # Grounded where the chains' frames say (after the arm's return), whatever the default.
-            executor = PerturbedOracle(noise, g, space)
+            executor = Missing(noise, g, space)
             Recording(scene, service, skills, executor, grounding="truth", ground_at="home").run()
     return frames.chunk()
 
