@@ -277,6 +277,27 @@ def test_oracle_grounded_runs_the_oracles_skills_under_the_learned_grounding(
     assert (truth["grounding"], truth["grounder"]) == ("truth", None)
 
 
+def test_table_2_starts_on_validation_objects_are_drawn_apart_from_the_test_ones() -> None:
+    """Test starts keep the seeds their figures were measured with; validation ones differ from them."""
+    import zlib
+
+    from ember_tamp.execution.tasks import draw_start, start_seed
+
+    name = "organize-markers"
+    assert start_seed(name, 0, 3, "test") == [0, zlib.crc32(name.encode()), 3]
+    service = PlanningService(DOMAIN, ROOT / "goals" / f"{name}.pddl")
+
+    def markers(split: str, trial: int) -> np.ndarray:
+        with DeskScene() as scene:
+            draw_start(scene, service, name, 0, trial, split)
+            return np.array([scene.pose(it.body)[0] for _, it in sorted(scene.items.items()) if it.kind == "marker"])
+
+    # Markers differ between splits in their looks alone: unsalted, trial i was one start on both.
+    for trial in range(3):
+        assert np.abs(markers("val", trial) - markers("test", trial)).max() > 0.01
+    assert np.array_equal(markers("val", 1), markers("val", 1))  # seeded: the same start again
+
+
 def test_a_stopped_evaluation_resumes_from_its_trial_log(
     tiny_weights: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -1,8 +1,9 @@
 """Table 2: long-horizon tasks, Algorithm 2 from seeded starts, judged by ground truth.
 
 Each trial samples the goal's ``:init`` (all drawers and the cabinet closed in the shipped
-goals) with the seed ``(seed, CRC-32 of the goal's name, trial)``, so every method meets the
-same starts, runs the executive within 100 × K* steps and judges the goal by the simulator's
+goals) with the seed ``(seed, CRC-32 of the goal's name, trial)`` (on objects other than the
+test ones, with ``APART_SALT`` after it: :func:`draw_start`), so every method meets the same
+starts, runs the executive within 100 × K* steps and judges the goal by the simulator's
 ground truth (closed means shut). ``ember-no-replan`` is EMBER under the paper's Ablation 2;
 ``oracle-grounded`` (ours) is the oracle's skills grounded by the learned grounding, not the truth:
 what the grounding alone lets a run reach.
@@ -120,13 +121,31 @@ def evaluate_tasks(
     return results
 
 
+APART_SALT = 1  # appended to a Table 2 start's seed on validation (and training) objects
+
+
+def start_seed(goal: str, seed: int, trial: int, split: str) -> list[int]:
+    """The seed of Table 2's start ``trial`` of the goal named ``goal`` on ``split``'s objects.
+
+    Test starts keep ``(seed, CRC-32 of goal, trial)``, the seeds every Table 2 figure on test
+    objects was measured with. Other splits carry ``APART_SALT`` as well: without it a validation
+    start put the same items at the same places as the test start of its index, and
+    organize-markers' markers, which differ between splits in their looks alone, made the very
+    same runs (the oracle's, action for action), so a choice made on validation starts was made
+    on the test's (docs/journal.md, "A forty-ninth session"). Table 1 keeps its validation seeds
+    and salts its test ones (``evaluation.trial_seed``); Table 2 the other way round, because
+    its test figures are the ones that cost hours to measure again.
+    """
+    return [seed, zlib.crc32(goal.encode()), trial, *(() if split == "test" else (APART_SALT,))]
+
+
 def draw_start(scene: Any, service: Any, goal: str, seed: int, trial: int, split: str) -> None:
-    """Set ``scene`` to Table 2's start ``trial`` of the goal named ``goal``: seed ``(seed, CRC-32 of goal, trial)``."""
+    """Set ``scene`` to Table 2's start ``trial`` of the goal named ``goal`` (seeded by :func:`start_seed`)."""
     from sim import samplers
 
     types = {o: t for o, t in service.problem.objects.items() if t in ("item", "marker")}
-    g = zlib.crc32(goal.encode())
-    samplers.sample_init(scene, service.problem.init, types, np.random.default_rng([seed, g, trial]), split)
+    rng = np.random.default_rng(start_seed(goal, seed, trial, split))
+    samplers.sample_init(scene, service.problem.init, types, rng, split)
 
 
 def _executor(name: str, domain_sha256: str, seed: int, model: Any, mpc: dict[str, Any] | None = None) -> Any:
