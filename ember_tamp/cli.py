@@ -1003,6 +1003,8 @@ def eval_tasks(
         for method in chosen_methods:
             results[method] = {}
             context = {"table": "tasks", "method": method, "objects": objects, "seed": seed}
+            if objects != "test":  # drawn apart from the test starts since the forty-ninth session
+                context["starts"] = "apart"  # (tasks.start_seed): an older log's trials are other starts
             grounded = task_method(method).grounded
             if grounded:
                 context |= _grounding_context(heads, stages, ground_at, registry)

@@ -373,6 +373,12 @@ def test_a_stopped_evaluation_resumes_from_its_trial_log(
     assert runner.invoke(app, home).exit_code == 0 and made == ["split", "home"]
     records = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
     assert len(records) == 3 and "ground_at" not in records[2]["context"], "as logs before the option were"
+    # On validation objects a trial's context says its start is drawn apart from the test ones
+    # (tasks.start_seed), so a log of the starts before is not read back for them.
+    val = [*tasks, "--trials", "1", "--objects", "val", "--log", str(tmp_path / "tasks.jsonl"), "--json"]
+    assert runner.invoke(app, val).exit_code == 0
+    records = [json.loads(line) for line in (tmp_path / "tasks.jsonl").read_text().splitlines()]
+    assert records[-1]["context"]["starts"] == "apart" and "starts" not in records[0]["context"]
     r = runner.invoke(app, [*tasks, "--ground-at", "hom"])
     assert r.exit_code == 2 and "did you mean 'home'" in r.stderr and "Traceback" not in r.stderr
 
