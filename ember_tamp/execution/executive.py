@@ -34,6 +34,10 @@ if TYPE_CHECKING:
 
 SKILL_BUDGET = 100
 IDLE_ATTEMPTS = 3  # attempts that change nothing, in a row, before a run stops as stuck
+# Why a skill ended when its executor has no success detection of its own (the oracle) and the
+# run is grounded by a learned grounding, which judges it only after the arm's return: it ended,
+# it did not fail.
+SCRIPT_DONE = "its script is done; the executor has no success detection of its own, the grounding judges it"
 GROUND_AT = ("home", "end", "both", "split")  # where the executive grounds after a skill (Executive's ground_at)
 DEFAULT_GROUND_AT = "both"  # chosen in the thirtieth session (docs/journal.md); the paper's order is "home"
 
@@ -255,7 +259,8 @@ class Executive:
                 return SkillResult(str(step), True, used, "its post-condition is seen")
             if action is None:
                 if detect:
-                    why = "the executor stopped before its post-condition was seen"
+                    blind = self.grounding != "truth" and not self.executor.detects_success
+                    why = SCRIPT_DONE if blind else "the executor stopped before its post-condition was seen"
                     break
                 action = np.zeros(5)
                 action[4] = self.scene.gripper
@@ -365,7 +370,8 @@ class Executive:
             acted_at_all = self.t > t0  # a step of the skill or of its scripted prelude
             result.skills.append(r)
             result.skills_executed += 1
-            self.say(f"{step}: {'succeeded' if r.success else 'failed'} in {r.steps} steps ({r.why})")
+            verdict = "succeeded" if r.success else "ended" if r.why == SCRIPT_DONE else "failed"
+            self.say(f"{step}: {verdict} in {r.steps} steps ({r.why})")
             predicted = plan.states[i + 1]
             acted = predicted ^ plan.states[i]
             end_frame = None

@@ -35,6 +35,7 @@ class Executor(ABC):
 
     name: ClassVar[str]
     privileged: ClassVar[bool] = False
+    detects_success: ClassVar[bool] = False  # whether ``believes_done`` can ever be True (learned skills)
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -114,6 +115,7 @@ class LearnedExecutor(Executor):
     """EMBER's learned skills (or a comparison method's): latent MPC from pixels, stages tracked."""
 
     name = "ember"
+    detects_success = True
 
     def __init__(
         self,
