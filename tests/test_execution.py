@@ -707,6 +707,15 @@ def test_an_executor_without_success_detection_under_a_learned_grounding_ends_it
             assert skill.success and any("succeeded in" in line for line in said[grounding])
     assert not any(": failed in" in line for lines in said.values() for line in lines)
 
+    class Detector(Quitter):  # a plug-in with a success detector of its own need not say so
+        name = "detector"
+
+        def believes_done(self) -> bool:
+            return False
+
+    assert Detector.detects_success and LearnedExecutor.detects_success
+    assert not Quitter.detects_success and not OracleExecutor.detects_success
+
 
 @pytest.mark.parametrize("replan", [True, False])
 def test_the_final_grounding_revises_the_belief_the_run_ended_with(replan: bool, tmp_path: Path) -> None:

@@ -35,12 +35,16 @@ class Executor(ABC):
 
     name: ClassVar[str]
     privileged: ClassVar[bool] = False
-    detects_success: ClassVar[bool] = False  # whether ``believes_done`` can ever be True (learned skills)
+    # Whether ``believes_done`` can ever be True (the learned skills); by default, whether the
+    # class overrides it, so a plug-in executor with a detector of its own needs say nothing.
+    detects_success: ClassVar[bool] = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
         if not getattr(cls, "__abstractmethods__", None) and not isinstance(cls.__dict__.get("name"), str):
             raise TypeError(f"executor {cls.__qualname__} must set a class attribute `name`")
+        if "detects_success" not in cls.__dict__ and "believes_done" in cls.__dict__:
+            cls.detects_success = True
 
     @abstractmethod
     def begin(self, step: Step, spec: SkillSpec, scene: Any | None) -> None:
@@ -115,7 +119,6 @@ class LearnedExecutor(Executor):
     """EMBER's learned skills (or a comparison method's): latent MPC from pixels, stages tracked."""
 
     name = "ember"
-    detects_success = True
 
     def __init__(
         self,
