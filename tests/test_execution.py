@@ -667,23 +667,33 @@ def test_an_atom_unseen_from_home_keeps_its_belief_unless_the_skill_that_changed
                 assert "(at object1 cabinet)" not in moved and "(at object1 desk)" in moved
 
 
+class SeesNothing:
+    """A grounding that reads every atom unknown: the belief is what the plan predicted."""
+
+    def __init__(self) -> None:
+        from ember_tamp.grounding.registry import Binding
+
+        self.bindings = (Binding("(opened cabinet)"),)
+
+    def read(self, obs: np.ndarray) -> list[list[Any]]:
+        from ember_tamp.grounding.grounder import Reading
+
+        return [[Reading("(opened cabinet)", 0.5, None)] for _ in obs]
+
+
+def _open_cabinet_goal(tmp_path: Path) -> PlanningService:
+    goal = tmp_path / "open-cabinet.pddl"
+    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
+    return PlanningService(DOMAIN, goal)
+
+
 def test_an_executor_without_success_detection_under_a_learned_grounding_ends_its_skills_not_fails_them(
     tmp_path: Path,
 ) -> None:
     """The oracle under a learned grounding cannot see its own success: a skill it finishes is said to end."""
     from ember_tamp.execution.executive import SCRIPT_DONE
-    from ember_tamp.grounding.grounder import Reading
-    from ember_tamp.grounding.registry import Binding
 
-    class SeesNothing:
-        bindings = (Binding("(opened cabinet)"),)
-
-        def read(self, obs: np.ndarray) -> list[list[Reading]]:
-            return [[Reading("(opened cabinet)", 0.5, None)] for _ in obs]
-
-    goal = tmp_path / "open-cabinet.pddl"
-    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
-    service = PlanningService(DOMAIN, goal)
+    service = _open_cabinet_goal(tmp_path)
     said: dict[str, list[str]] = {"classifiers": [], "truth": []}
     for grounding, grounder in (("classifiers", SeesNothing()), ("truth", None)):
         with DeskScene() as scene:
@@ -720,18 +730,7 @@ def test_an_executor_without_success_detection_under_a_learned_grounding_ends_it
 @pytest.mark.parametrize("replan", [True, False])
 def test_the_final_grounding_revises_the_belief_the_run_ended_with(replan: bool, tmp_path: Path) -> None:
     """believed_success: the last reading starts from the run's final belief, not the start's."""
-    from ember_tamp.grounding.grounder import Reading
-    from ember_tamp.grounding.registry import Binding
-
-    class SeesNothing:  # every atom unknown: the belief is what the plan predicted
-        bindings = (Binding("(opened cabinet)"),)
-
-        def read(self, obs: np.ndarray) -> list[list[Reading]]:
-            return [[Reading("(opened cabinet)", 0.5, None)] for _ in obs]
-
-    goal = tmp_path / "open-cabinet.pddl"
-    goal.write_text(problem("open-cabinet", "", "", "(opened cabinet)"))
-    service = PlanningService(DOMAIN, goal)
+    service = _open_cabinet_goal(tmp_path)
     with DeskScene() as scene:
         samplers.sample_init(scene, service.problem.init, {}, np.random.default_rng(0), "test")
         executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=SeesNothing(), replan=replan)  # type: ignore[arg-type]
