@@ -310,7 +310,7 @@ def record_chains(job: Job, split: str, cfg: HeadsConfig, cameras: tuple[str, ..
                     assert scene is not None, "the oracle reads the simulator"
                     angle, radius = misses.uniform(0.0, 2.0 * np.pi), misses.uniform(0.03, 0.06)
                     aim = (radius * float(np.cos(angle)), radius * float(np.sin(angle)))
-                    self._controller = oracle.insert_marker(scene, tuple(a for a in step.args if a != "robot"), aim)
+                    self._controller = oracle.insert_marker(scene, miss=aim)  # it inserts the marker held
 
         misses = np.random.default_rng([seed, 7000 + job.index, job.episodes.start])
         for i in job.episodes:
