@@ -458,17 +458,32 @@ def go_home(scene: DeskScene) -> Controller:
     yield from go(scene, scene.cfg.robot.home_ee, 0.0, grip, tol=0.01)
 
 
-def arm_reset(scene: DeskScene) -> Controller:
-    """What the executive does after every skill: let go of a handle, if held, then ``go_home``.
+#: Steps the return waits, the hand open and still, when a skill ended with its fingers still
+#: opening: ``place``'s own wait after its release.
+RELEASE_WAIT = 4
 
-    A handle let go of is left straight upwards once the fingers have opened: drawn towards home
-    at once, the opening fingers hook it and drag it back (a cabinet door stopped just past
-    vertical falls shut).
+
+def arm_reset(scene: DeskScene) -> Controller:
+    """What the executive does after every skill: let go, then ``go_home``.
+
+    A handle, if held, is let go of and left straight upwards once the fingers have opened: drawn
+    towards home at once, the opening fingers hook it and drag it back (a cabinet door stopped
+    just past vertical falls shut). Fingers just told to open finish opening first: an item let
+    go of is still between them, and drawn up at once they carried it home with the hand, a skill
+    stopped the frame after its release (docs/journal.md, "A fiftieth session"). A real
+    gripper's open command blocks until the fingers are open; this is that wait.
     """
     if scene.grasp is not None and scene.grasp.handle is not None:
         yield from wait(scene, 3, OPEN)
         yield from go(scene, _above(scene.target_pos, scene.target_pos[2] + 0.15), scene.target_yaw, OPEN, tol=0.01)
+    elif scene.grasp is None and scene.gripper == OPEN and not fingers_open(scene):
+        yield from wait(scene, RELEASE_WAIT, OPEN)
     yield from go_home(scene)
+
+
+def fingers_open(scene: DeskScene, slack: float = 0.002) -> bool:
+    """The fingers are (within ``slack`` metres) as far apart as they open."""
+    return scene.finger_gap() >= 2 * scene.cfg.robot.finger_open - slack
 
 
 # -- registry ---------------------------------------------------------------------------------

@@ -102,6 +102,30 @@ def test_the_arm_reset_leaves_a_door_just_past_vertical_open(scene: DeskScene) -
     assert "(opened cabinet)" in truth.ground_truth(scene)
 
 
+def test_the_arm_reset_lets_the_fingers_open_before_it_draws_the_hand_away(scene: DeskScene) -> None:
+    """A skill stopped the frame after its release leaves the fingers opening around the item.
+
+    Drawn away at once, they carried a just-placed item home with the hand, where it fell on the
+    chest's top, out of every skill's reach (Table 2's organize-desk under the truth; docs/journal.md,
+    "A fiftieth session"). The reset now waits, the hand open and still, as ``place`` itself does;
+    once the fingers are open it is the return home at once, as before.
+    """
+    start = samplers.sample_skill(scene, "place-in-cabinet", np.random.default_rng([7, 0]), "val")
+    placed = lambda: skill_success(SPEC, "place-in-cabinet", start.targets, truth.ground_truth(scene))  # noqa: E731
+    oracle.run(scene, oracle.place(scene, "cabinet", start.targets), 100, until=placed)  # as the executive stops it
+    assert scene.grasp is None and not oracle.fingers_open(scene), scene.finger_gap()
+    at = scene.target_pos.copy()
+    reset = oracle.arm_reset(scene)
+    for _ in range(oracle.RELEASE_WAIT):
+        a = next(reset)
+        assert a[4] == oracle.OPEN and not np.any(a[:4]), a
+        scene.step(a)
+    assert np.allclose(scene.target_pos, at) and oracle.fingers_open(scene)
+    assert np.array_equal(next(reset), next(oracle.go_home(scene)))  # then home, as before
+    oracle.run(scene, oracle.arm_reset(scene), 100)
+    assert placed(), sorted(truth.ground_truth(scene))
+
+
 def test_a_hand_pressing_on_the_shut_lid_does_not_push_it_into_the_cabinet(scene: DeskScene) -> None:
     """Only the hinge's limit holds the lid (the furniture does not collide with itself), and
     PyBullet's limit does not undo a violation: pressed at its bar the lid went below shut, and
