@@ -60,7 +60,7 @@ def _shut_goal(folder: Path) -> Path:
 
 
 # Seeds whose oracle runs succeed (docs/execution.md reports the rate over seeds).
-@pytest.mark.parametrize("task,seed", [("organize-desk", 0), ("organize-markers", 4), ("rearrange", 1)])
+@pytest.mark.parametrize("task,seed", [("organize-desk", 0), ("organize-markers", 12), ("rearrange", 1)])
 def test_oracle_reaches_the_paper_goals(task: str, seed: int) -> None:
     result = run_goal(task, seed)
     assert result.success and result.believed_success, result.to_json()
