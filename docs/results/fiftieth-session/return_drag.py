@@ -42,7 +42,8 @@ class Watched(Executive):
         if self.item is not None and skill == "arm-reset":
             sc = self.scene
             z = sc.pose(sc.items[self.item].body)[0][2]
-            print(f"         return: gap {sc.finger_gap():.4f} m, hand z {sc.ee_pose()[0][2]:.3f}, {self.item} z {z:.3f}")
+            hand_z = sc.ee_pose()[0][2]
+            print(f"         return: gap {sc.finger_gap():.4f} m, hand z {hand_z:.3f}, {self.item} z {z:.3f}")
 
 
 NEW_ARM_RESET = oracle.arm_reset
