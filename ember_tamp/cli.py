@@ -1041,9 +1041,14 @@ def eval_grounding(
     objects: ObjectsOpt = "test",
     seed: SeedOpt = 0,
     trials: Annotated[int, typer.Option("--trials", help="Episodes per skill row and task.", min=1)] = 3,
-    errors: Annotated[Path, typer.Option("--errors", help="Folder for the frames the classifiers misread.")] = Path(
-        "runs/grounding-errors"
-    ),
+    errors: Annotated[
+        Path | None,
+        typer.Option(
+            "--errors",
+            help="Folder for the frames the classifiers misread [default: a folder of runs/grounding-errors/ "
+            "named by the draw and the heads, so audits of other draws or heads never share one].",
+        ),
+    ] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
     uncalibrated: Annotated[
         bool, typer.Option("--uncalibrated", help="Ignore the calibration beside the weights (the raw logits).")
@@ -1079,6 +1084,8 @@ def eval_grounding(
     else:
         states = from_run(paths.resolve(run), grounder.cameras, skill, every)
         read_on = f"frames of {run}'s own trajectories" + (f" ({skill})" if skill else "")
+    if errors is None:
+        errors = Path("runs/grounding-errors") / _audit_label(objects, seed, trials, run, skill, every, heads, stages)
     report = audit(grounder, states, errors)
     if run is not None:
         report |= {"run": str(run), "skill": skill, "every": every}
@@ -1104,6 +1111,14 @@ def eval_grounding(
             str(r["judged"]),
         )
     out.print(table)
+
+
+def _audit_label(
+    objects: str, seed: int, trials: int, run: Path | None, skill: str | None, every: int, heads: Path, stages: bool
+) -> str:
+    """The default misread-frames folder's name: the audit's draw (or run) and what read it."""
+    drawn = f"{objects}-seed{seed}-trials{trials}" if run is None else f"run-{run.name}-{skill or 'all'}-every{every}"
+    return f"{drawn}-{'stages' if stages else heads.stem}"
 
 
 @app.command("calibrate")

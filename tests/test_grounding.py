@@ -321,6 +321,37 @@ def test_eval_grounding_runs(weights: Path, tmp_path: Path) -> None:
         assert Path(e["frame"]).exists()
 
 
+def test_an_audit_leaves_only_its_own_misread_frames_in_its_folder(weights: Path, tmp_path: Path) -> None:
+    """Frames an earlier audit numbered in the folder are removed; anything else there is kept."""
+    folder = tmp_path / "errors"
+    folder.mkdir()
+    (folder / "9999.png").write_bytes(b"an earlier audit's frame")
+    (folder / "notes.txt").write_text("a person's")
+    code, stdout, stderr = invoke(
+        "eval", "grounding", "--weights", str(weights), "--trials", "1", "--errors", str(folder), "--json"
+    )
+    assert code == 0, stderr
+    frames = {Path(e["frame"]).name for e in json.loads(stdout)["errors"]}
+    assert {p.name for p in folder.glob("*.png")} == frames and "9999.png" not in frames
+    assert (folder / "notes.txt").read_text() == "a person's"
+
+
+def test_audits_of_other_draws_or_heads_get_other_default_folders() -> None:
+    from ember_tamp.cli import _audit_label
+
+    heads = Path("weights/grounding.safetensors")
+    labels = {
+        _audit_label("val", 4, 20, None, None, 4, heads, False),
+        _audit_label("val", 4, 20, None, None, 4, Path("runs/s51/heads-cm.safetensors"), False),
+        _audit_label("val", 3, 20, None, None, 4, heads, False),
+        _audit_label("test", 4, 20, None, None, 4, heads, False),
+        _audit_label("val", 4, 20, None, None, 4, heads, True),
+        _audit_label("val", 4, 20, Path("runs/base"), "open-cabinet", 4, heads, False),
+        _audit_label("val", 4, 20, Path("runs/base"), None, 4, heads, False),
+    }
+    assert len(labels) == 7 and all("/" not in label for label in labels)
+
+
 def test_eval_grounding_reads_a_training_runs_own_frames(weights: Path, tmp_path: Path) -> None:
     """--run audits the frames in a run's D against its record of the truth, every --every-th, --skill's only."""
     from ember_tamp.learning.dataset import Episode, EpisodeStore

@@ -100,7 +100,14 @@ def audit(
     errors_dir: Path | None = None,
     batch: int = 64,
 ) -> dict[str, Any]:
-    """Per-atom precision, recall, F1 over the states; the misread frames written to ``errors_dir``."""
+    """Per-atom precision, recall, F1 over the states; the misread frames written to ``errors_dir``.
+
+    The folder's frames are this audit's alone: frames an earlier audit numbered there are removed
+    first, so a folder never mixes two audits' misreadings under one numbering.
+    """
+    if errors_dir is not None and errors_dir.is_dir():
+        for old in errors_dir.glob("[0-9][0-9][0-9][0-9].png"):
+            old.unlink()
     counts = {b.atom: {"tp": 0, "fp": 0, "fn": 0, "tn": 0} for b in grounder.bindings}
     errors: list[dict[str, Any]] = []
     for start in range(0, len(states), batch):
