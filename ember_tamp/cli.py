@@ -1085,7 +1085,8 @@ def eval_grounding(
         states = from_run(paths.resolve(run), grounder.cameras, skill, every)
         read_on = f"frames of {run}'s own trajectories" + (f" ({skill})" if skill else "")
     if errors is None:
-        errors = Path("runs/grounding-errors") / _audit_label(objects, seed, trials, run, skill, every, heads, stages)
+        label = _audit_label(objects, seed, trials, run, skill, every, heads, stages)
+        errors = Path("runs/grounding-errors") / (label + ("-uncalibrated" if uncalibrated else ""))
     report = audit(grounder, states, errors)
     if run is not None:
         report |= {"run": str(run), "skill": skill, "every": every}
