@@ -106,8 +106,9 @@ def audit(
     first, so a folder never mixes two audits' misreadings under one numbering.
     """
     if errors_dir is not None and errors_dir.is_dir():
-        for old in errors_dir.glob("[0-9][0-9][0-9][0-9].png"):
-            old.unlink()
+        for old in errors_dir.glob("*.png"):
+            if old.stem.isdigit():
+                old.unlink()
     counts = {b.atom: {"tp": 0, "fp": 0, "fn": 0, "tn": 0} for b in grounder.bindings}
     errors: list[dict[str, Any]] = []
     for start in range(0, len(states), batch):
