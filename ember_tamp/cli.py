@@ -1045,8 +1045,9 @@ def eval_grounding(
         Path | None,
         typer.Option(
             "--errors",
-            help="Folder for the frames the classifiers misread [default: a folder of runs/grounding-errors/ "
-            "named by the draw and the heads, so audits of other draws or heads never share one].",
+            help="Folder for the frames the classifiers misread, as NNNN.png (numbered PNGs already there, an "
+            "earlier audit's, are removed first). By default a folder of runs/grounding-errors/ named by the draw "
+            "and the heads, so audits of other draws or heads never share one.",
         ),
     ] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
