@@ -1246,9 +1246,11 @@ def train_grounding(
         shutil.rmtree(run)
     stored = run / "heads-config.json"
     old = json.loads(stored.read_text()) if stored.exists() else None
-    now = cfg.model_dump(mode="json")
+    now = cfg.model_dump(mode="json") | {"recorder": hd.RECORDER}
     default = hd.HeadsConfig()  # a run recorded before a field existed recorded its default
     changed = [k for k in hd.FRAME_FIELDS if old is not None and old.get(k, getattr(default, k)) != now[k]]
+    if old is not None and old.get("recorder", 1) != hd.RECORDER:
+        changed.append(f"recorder (version {old.get('recorder', 1)}; this code records version {hd.RECORDER})")
     if changed:
         raise BadInput(
             Problem(f"this run's frames were recorded with another {', '.join(changed)}; pass --fresh", stored)

@@ -201,6 +201,15 @@ def test_train_grounding_end_to_end_resumes_and_refuses_a_changed_run(tmp_path: 
     assert {p: p.stat().st_mtime_ns for p in run.glob("frames/*/*.npz")} == chunks
     r = runner.invoke(app, [*args, "--episodes", "2"])
     assert r.exit_code == 2 and "recorded with another episodes; pass --fresh" in " ".join(r.stderr.split())
+    # Frames recorded by an earlier version of the recording code (a run without its version is
+    # version 1) are not resumed either: the configuration alone would not tell them apart.
+    stored = json.loads((run / "heads-config.json").read_text())
+    assert stored.pop("recorder") == hd.RECORDER
+    (run / "heads-config.json").write_text(json.dumps(stored))
+    r = runner.invoke(app, [*args, "--json"])
+    message = " ".join(r.stderr.split())
+    assert r.exit_code == 2 and "recorded with another recorder (version 1; this code records version" in message
+    assert "pass --fresh" in message
     config.write_text("episode: 2\n")
     r = runner.invoke(app, [*args, "--fresh"])
     assert r.exit_code == 2 and "did you mean 'episodes'" in " ".join(r.stderr.split())

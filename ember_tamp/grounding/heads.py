@@ -121,6 +121,12 @@ FRAME_FIELDS = (
     "chain_stop",
     "chain_miss",
 )
+#: The version of the code that records a run's frames, kept beside its configuration: frames
+#: recorded by another version are not resumed (``train-grounding`` asks for ``--fresh``), since
+#: no configuration field says that the recording itself changed. A run recorded before the
+#: version was kept is version 1. 2: the arm's return between a chain's skills waits for fingers
+#: just told to open (docs/journal.md, "A fiftieth session").
+RECORDER = 2
 RESUMING_FIELDS = ("steps", "checkpoint_every")
 CALIBRATION_FIELDS = ("calibration", "calibration_seed", "calibration_trials")
 
