@@ -1249,8 +1249,9 @@ def train_grounding(
     now = cfg.model_dump(mode="json") | {"recorder": hd.RECORDER}
     default = hd.HeadsConfig()  # a run recorded before a field existed recorded its default
     changed = [k for k in hd.FRAME_FIELDS if old is not None and old.get(k, getattr(default, k)) != now[k]]
-    if old is not None and old.get("recorder", 1) != hd.RECORDER:
-        changed.append(f"recorder (version {old.get('recorder', 1)}; this code records version {hd.RECORDER})")
+    recorder = hd.RECORDER if old is None else old.get("recorder", 1)  # kept since version 2
+    if recorder != hd.RECORDER:
+        changed.append(f"recorder (version {recorder}; this code records version {hd.RECORDER})")
     if changed:
         raise BadInput(
             Problem(f"this run's frames were recorded with another {', '.join(changed)}; pass --fresh", stored)

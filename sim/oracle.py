@@ -22,6 +22,9 @@ from sim.scene import DeskScene
 Controller = Iterator[np.ndarray]
 OPEN, CLOSE = 0.0, 1.0
 SAFE_Z = 0.24  # above the drawers' walls, the chest and the cabinet's walls
+#: Steps a place waits with the hand open and still after its release before it moves away, and
+#: the arm's return too when a skill was stopped with its fingers still opening (``arm_reset``).
+RELEASE_WAIT = 4
 
 
 def _action(scene: DeskScene, target: np.ndarray, yaw: float, grip: float) -> np.ndarray:
@@ -270,7 +273,7 @@ def place(scene: DeskScene, location: str, targets: tuple[str, ...] = ()) -> Con
     yield from go(scene, _above(scene.target_pos, SAFE_Z), yaw, CLOSE, tol=0.03)
     yield from go(scene, _above(spot, SAFE_Z), yaw, CLOSE, tol=0.02)
     yield from go(scene, _above(spot, release_z), yaw, CLOSE, tol=0.006, speed_cm=2.5)
-    yield from wait(scene, 4, OPEN)
+    yield from wait(scene, RELEASE_WAIT, OPEN)
     yield from go(scene, _above(spot, SAFE_Z), yaw, OPEN, tol=0.03)
 
 
@@ -456,11 +459,6 @@ def go_home(scene: DeskScene) -> Controller:
     grip = scene.gripper
     yield from go(scene, _above(scene.target_pos, max(scene.target_pos[2], SAFE_Z)), scene.target_yaw, grip, tol=0.03)
     yield from go(scene, scene.cfg.robot.home_ee, 0.0, grip, tol=0.01)
-
-
-#: Steps the return waits, the hand open and still, when a skill ended with its fingers still
-#: opening: ``place``'s own wait after its release.
-RELEASE_WAIT = 4
 
 
 def arm_reset(scene: DeskScene) -> Controller:
