@@ -9,7 +9,8 @@ The ``when`` lines of ``skills/<name>.yaml`` use this small vocabulary; all line
 - ``holding-handle LOC``: the gripper holds that handle.
 - ``around-item LOC``: the open gripper straddles an item resting at LOC, at grasping height.
 - ``over LOC`` / ``over holder``: an item held, the hand above the location's (or holder's)
-  opening.
+  opening. ``over holder CM``: and the held item's lower end at most CM cm above the holder's
+  base (a stage low over the cup, on the way down into it: the cup is 5 cm tall).
 - ``lifted``: the held item is at least 5 cm above the surface it was taken from.
 - ``shut LOC``: the drawer pushed all the way in, or the door down (not merely ajar).
 - ``past LOC Q``: the drawer pulled out further than Q metres, or the door lifted past Q
@@ -51,6 +52,10 @@ def check_when(line: str) -> str | None:
                 f"expected 'near-handle LOCATION [CM]' with LOCATION one of {', '.join(JOINTED)} and CM a "
                 f"number of centimetres, got {line!r}"
             )
+    if head == "over":
+        where, _, cm = line.removeprefix("over ").partition(" ")
+        if cm and (where != "holder" or not re.fullmatch(r"\d+(\.\d+)?", cm)):
+            return f"expected 'over LOCATION' or 'over holder CM' with CM a number of centimetres, got {line!r}"
     if head in {"past", "below"}:
         where, _, q = line.removeprefix(f"{head} ").partition(" ")
         if where not in JOINTED or not re.fullmatch(r"\d+(\.\d+)?", q):
@@ -96,7 +101,14 @@ def holds(scene: DeskScene, line: str, atoms: frozenset[str] | None = None) -> b
     if head == "over":
         if scene.grasp is None or scene.grasp.item is None:
             return False
-        return _over(scene, arg, ee)
+        where, _, cm = arg.partition(" ")
+        if not _over(scene, where, ee):
+            return False
+        if not cm:
+            return True
+        lo, _ = scene.aabb(scene.items[scene.grasp.item].body)
+        hpos, _ = scene.pose(scene.holder)
+        return bool(lo[2] - hpos[2] <= float(cm) / 100)
     if head == "lifted":
         if scene.grasp is None or scene.grasp.item is None:
             return False
