@@ -711,10 +711,10 @@ def test_an_executor_without_success_detection_under_a_learned_grounding_ends_it
         assert result.success
         (skill,) = result.skills
         if grounding == "classifiers":
-            assert not skill.success and skill.why == SCRIPT_DONE
+            assert not skill.success and skill.ended and skill.why == SCRIPT_DONE
             assert any(line.startswith("(open-cabinet robot): ended in") for line in said[grounding])
         else:  # the truth sees the door open: the skill succeeds
-            assert skill.success and any("succeeded in" in line for line in said[grounding])
+            assert skill.success and not skill.ended and any("succeeded in" in line for line in said[grounding])
     assert not any(": failed in" in line for lines in said.values() for line in lines)
 
     class Detector(Quitter):  # a plug-in with a success detector of its own need not say so

@@ -436,6 +436,28 @@ def test_a_reaching_stage_is_the_hand_within_its_radius_of_the_handle(scene: Des
     assert not stages.holds(scene, "near-handle left-drawer")
 
 
+def test_a_stage_low_over_the_cup_holds_on_the_way_down_not_high_above_it(scene: DeskScene) -> None:
+    from sim import stages
+
+    assert stages.check_when("over holder 7") is None and stages.check_when("over holder") is None
+    assert "'over holder CM'" in (stages.check_when("over holder low") or "")
+    assert "'over holder CM'" in (stages.check_when("over cabinet 7") or "")
+    start = samplers.sample_skill(scene, "insert-marker", np.random.default_rng(0))
+    for _ in oracle.reorient_marker(scene):
+        pass
+    over, low = [], []
+
+    def record(_: np.ndarray) -> None:
+        over.append(stages.holds(scene, "over holder"))
+        low.append(stages.holds(scene, "over holder 7"))
+
+    oracle.run(scene, oracle.insert_marker(scene, start.targets), on_step=record)
+    assert truth.ground_truth(scene) >= {f"(inserted {start.targets[0]})"}
+    first_over = over.index(True)
+    assert not low[first_over], "the hand first comes over the cup high above it"
+    assert any(low) and all(o for o, w in zip(over, low, strict=True) if w), "low over the cup is over it"
+
+
 @pytest.mark.parametrize(
     "row, where", [("grasp-from-desk/single", "desk"), ("grasp-from-right-drawer/clutter", "right-drawer")]
 )

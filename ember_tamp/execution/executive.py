@@ -60,6 +60,9 @@ class SkillResult:
     success: bool
     steps: int
     why: str
+    #: The executor's script ran to its end and it sees no success of its own (a scripted
+    #: executor under learned grounding): not a failure, the grounding after it judges the skill.
+    ended: bool = False
 
 
 @dataclass
@@ -251,7 +254,7 @@ class Executive:
         self.executor.robot_gripper(self.scene.gripper)  # the robot's own last command, not the world
         self.executor.effects_reader(self._effects_reader(step))
         self.executor.begin(step, spec, self.scene if self.executor.privileged else None)
-        why = "ran out of its step budget"
+        why, ended = "ran out of its step budget", False
         while used < budget:
             obs = self.scene.render()
             action = self.executor.act(obs)
@@ -259,8 +262,8 @@ class Executive:
                 return SkillResult(str(step), True, used, "its post-condition is seen")
             if action is None:
                 if detect:
-                    blind = self.grounding != "truth" and not self.executor.detects_success
-                    why = SCRIPT_DONE if blind else "the executor stopped before its post-condition was seen"
+                    ended = self.grounding != "truth" and not self.executor.detects_success
+                    why = SCRIPT_DONE if ended else "the executor stopped before its post-condition was seen"
                     break
                 action = np.zeros(5)
                 action[4] = self.scene.gripper
@@ -274,7 +277,8 @@ class Executive:
                 self.say(f"the world diverged ({diverged}): restored the state before {step}")
                 return SkillResult(str(step), False, used, f"the world diverged: {diverged}; restored")
         success = self._effects_seen(step) if detect else False
-        return SkillResult(str(step), success, used, "its post-condition is seen" if success else why)
+        why = "its post-condition is seen" if success else why
+        return SkillResult(str(step), success, used, why, ended=ended and not success)
 
     def arm_reset(self) -> None:
         """The arm back home after a skill (a scripted motion, as on the paper's robot)."""
@@ -370,7 +374,7 @@ class Executive:
             acted_at_all = self.t > t0  # a step of the skill or of its scripted prelude
             result.skills.append(r)
             result.skills_executed += 1
-            verdict = "succeeded" if r.success else "ended" if r.why == SCRIPT_DONE else "failed"
+            verdict = "succeeded" if r.success else "ended" if r.ended else "failed"
             self.say(f"{step}: {verdict} in {r.steps} steps ({r.why})")
             predicted = plan.states[i + 1]
             acted = predicted ^ plan.states[i]
