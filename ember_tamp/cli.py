@@ -1045,9 +1045,10 @@ def eval_grounding(
         Path | None,
         typer.Option(
             "--errors",
-            help="Folder for the frames the classifiers misread, as NNNN.png (numbered PNGs already there, an "
-            "earlier audit's, are removed first). By default a folder of runs/grounding-errors/ named by the draw "
-            "and the heads, so audits of other draws or heads never share one.",
+            help="Folder for the frames the classifiers misread, as NNNN.png, listed in its audit-frames.txt (an "
+            "earlier audit's listed frames there are removed first; numbered PNGs no audit listed stop the audit, "
+            "exit 2). By default a folder of runs/grounding-errors/ named by the draw and the heads, so audits of "
+            "other draws or heads never share one.",
         ),
     ] = None,
     domain: DomainOpt = Path("domain/ember.pddl"),
@@ -1070,7 +1071,7 @@ def eval_grounding(
 ) -> None:
     """Per-atom precision, recall and F1 of the classifiers against ground truth, on held-out states."""
     from ember_tamp.grounding import calibration
-    from ember_tamp.grounding.audit import audit, collect, from_run
+    from ember_tamp.grounding.audit import audit, collect, earlier_frames, from_run
     from ember_tamp.planning.domain import load_domain
 
     if run is None:
@@ -1080,14 +1081,15 @@ def eval_grounding(
     domain_path = paths.resolve(domain)
     _require_clean(domain_path, as_json=False)
     grounder = _grounder(_weights(weights), load_domain(domain_path).sha256, heads, stages, calibrated=not uncalibrated)
+    if errors is None:
+        label = _audit_label(objects, seed, trials, run, skill, every, heads, stages)
+        errors = Path("runs/grounding-errors") / (label + ("-uncalibrated" if uncalibrated else ""))
+    earlier_frames(errors)  # a folder that holds frames no audit wrote is refused before the states are drawn
     if run is None:
         states, read_on = collect(grounder.cameras, objects, seed, trials), f"{objects} states"
     else:
         states = from_run(paths.resolve(run), grounder.cameras, skill, every)
         read_on = f"frames of {run}'s own trajectories" + (f" ({skill})" if skill else "")
-    if errors is None:
-        label = _audit_label(objects, seed, trials, run, skill, every, heads, stages)
-        errors = Path("runs/grounding-errors") / (label + ("-uncalibrated" if uncalibrated else ""))
     report = audit(grounder, states, errors)
     if run is not None:
         report |= {"run": str(run), "skill": skill, "every": every}

@@ -322,18 +322,35 @@ def test_eval_grounding_runs(weights: Path, tmp_path: Path) -> None:
 
 
 def test_an_audit_leaves_only_its_own_misread_frames_in_its_folder(weights: Path, tmp_path: Path) -> None:
-    """Frames an earlier audit numbered in the folder are removed; anything else there is kept."""
+    """Frames an earlier audit listed in the folder are removed; anything else there is kept."""
     folder = tmp_path / "errors"
     folder.mkdir()
     (folder / "9999.png").write_bytes(b"an earlier audit's frame")
+    (folder / "audit-frames.txt").write_text("9999.png\n")
     (folder / "notes.txt").write_text("a person's")
-    code, stdout, stderr = invoke(
-        "eval", "grounding", "--weights", str(weights), "--trials", "1", "--errors", str(folder), "--json"
-    )
+    args = ("eval", "grounding", "--weights", str(weights), "--trials", "1", "--errors", str(folder), "--json")
+    code, stdout, stderr = invoke(*args)
     assert code == 0, stderr
     frames = {Path(e["frame"]).name for e in json.loads(stdout)["errors"]}
     assert {p.name for p in folder.glob("*.png")} == frames and "9999.png" not in frames
+    assert set((folder / "audit-frames.txt").read_text().split()) == frames
     assert (folder / "notes.txt").read_text() == "a person's"
+
+    code, stdout, stderr = invoke(*args)  # its own frames, listed, are replaced by the next audit's
+    assert code == 0, stderr
+    assert {Path(e["frame"]).name for e in json.loads(stdout)["errors"]} == frames
+
+
+def test_an_audit_refuses_a_folder_with_numbered_frames_no_audit_wrote(weights: Path, tmp_path: Path) -> None:
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    (folder / "0001.png").write_bytes(b"a person's own frame")
+    code, stdout, stderr = invoke(
+        "eval", "grounding", "--weights", str(weights), "--trials", "1", "--errors", str(folder), "--json"
+    )
+    assert code == 2 and "0001.png" in stderr and "--errors" in stderr and "Traceback" not in stderr
+    assert json.loads(stdout)["error"]["kind"] == "bad-input"
+    assert (folder / "0001.png").read_bytes() == b"a person's own frame"
 
 
 def test_audits_of_other_draws_or_heads_get_other_default_folders() -> None:

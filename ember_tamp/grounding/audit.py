@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ember_tamp.atomic import write_text
 from ember_tamp.errors import BadInput, Problem, closest
 from ember_tamp.grounding import calibration
 from ember_tamp.grounding.belief import visible
@@ -94,6 +95,35 @@ def f1(fires: np.ndarray, truth: np.ndarray) -> float | None:
     return 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else None
 
 
+#: The list an audit keeps in its ``errors_dir`` of the frames it wrote there, one name a line.
+FRAMES_LIST = "audit-frames.txt"
+
+
+def earlier_frames(errors_dir: Path) -> list[Path]:
+    """The numbered frames an earlier audit wrote in ``errors_dir``, which the next audit replaces.
+
+    Raises BadInput if the folder holds numbered PNGs that no audit listed (a person's own, or an
+    audit's from before the list was kept): the audit would write over them, so it refuses.
+    """
+    if not errors_dir.is_dir():
+        return []
+    listed = errors_dir / FRAMES_LIST
+    ours = set(listed.read_text().split()) if listed.is_file() else set()
+    numbered = sorted(p for p in errors_dir.glob("*.png") if p.stem.isdigit())
+    foreign = [p.name for p in numbered if p.name not in ours]
+    if foreign:
+        shown = ", ".join(foreign[:3]) + (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")
+        raise BadInput(
+            Problem(
+                f"holds numbered frames that no audit wrote ({shown}; an audit lists its own in {FRAMES_LIST}); "
+                "an audit numbers its misread frames 0000.png, 0001.png, ... there: give --errors another "
+                "folder, or empty this one",
+                errors_dir,
+            )
+        )
+    return numbered
+
+
 def audit(
     grounder: Grounder,
     states: list[tuple[np.ndarray, frozenset[str], str]],
@@ -102,15 +132,16 @@ def audit(
 ) -> dict[str, Any]:
     """Per-atom precision, recall, F1 over the states; the misread frames written to ``errors_dir``.
 
-    The folder's frames are this audit's alone: frames an earlier audit numbered there are removed
-    first, so a folder never mixes two audits' misreadings under one numbering.
+    The folder's frames are this audit's alone: the frames an earlier audit numbered there (those
+    its ``audit-frames.txt`` lists) are removed first, so a folder never mixes two audits'
+    misreadings under one numbering; numbered PNGs no audit listed stop it (``earlier_frames``).
     """
-    if errors_dir is not None and errors_dir.is_dir():
-        for old in errors_dir.glob("*.png"):
-            if old.stem.isdigit():
-                old.unlink()
+    if errors_dir is not None:
+        for old in earlier_frames(errors_dir):
+            old.unlink()
     counts = {b.atom: {"tp": 0, "fp": 0, "fn": 0, "tn": 0} for b in grounder.bindings}
     errors: list[dict[str, Any]] = []
+    written: list[str] = []
     for start in range(0, len(states), batch):
         chunk = states[start : start + batch]
         readings = grounder.read(np.stack([s[0] for s in chunk]))
@@ -126,6 +157,8 @@ def audit(
                     entry = {"state": where, "atom": b.atom, "p": round(r.p, 3), "truth": truth_holds}
                     if errors_dir is not None:
                         name = f"{len(errors):04d}.png"
+                        written.append(name)  # listed before it is written: a crash leaves no unlisted frame
+                        write_text(errors_dir / FRAMES_LIST, "\n".join(written) + "\n")
                         write_image(errors_dir / name, tile(obs))
                         entry["frame"] = str(errors_dir / name)
                     errors.append(entry)
