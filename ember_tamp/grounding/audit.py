@@ -139,6 +139,8 @@ def audit(
     if errors_dir is not None:
         for old in earlier_frames(errors_dir):
             old.unlink()
+        if (errors_dir / FRAMES_LIST).is_file():  # the removed frames' names give no leave to remove a later file
+            write_text(errors_dir / FRAMES_LIST, "")
     counts = {b.atom: {"tp": 0, "fp": 0, "fn": 0, "tn": 0} for b in grounder.bindings}
     errors: list[dict[str, Any]] = []
     written: list[str] = []
