@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# The fifty-first session's measure 1 (protocol.md): export each arm grafted into the shipped
-# weights, then validation seed 0 (20 trials) for each arm under the low-stage skill file and for
-# the shipped skill under skills/, two processes at a time. Run from the repository root:
+# The fifty-first session's measures (protocol.md): export each arm grafted into the shipped
+# weights, then validation seed SEED (20 trials) for each arm under the low-stage skill file (or
+# the skill file SKILLS names: addendum 2's arms, the forty-first session's) and, unless
+# WITH_SHIPPED=0, for the shipped skill under skills/, two processes at a time. Run from the
+# repository root:
 #   bash docs/results/fifty-first-session/measure1.sh SEED ARM...
+#   SKILLS=docs/results/forty-first-session/insert-marker.yaml WITH_SHIPPED=0 bash docs/results/fifty-first-session/measure1.sh 0 IW0 IW1
 set -euo pipefail
 seed=$1
 shift
-low=docs/results/fifty-first-session/insert-marker-low.yaml
+low=${SKILLS:-docs/results/fifty-first-session/insert-marker-low.yaml}
 for arm in "$@"; do
     [ -f runs/s56/$arm.safetensors ] || ember-tamp export --run weights/ember.safetensors \
         --skills-from runs/s56/$arm:insert-marker --out runs/s56/$arm.safetensors

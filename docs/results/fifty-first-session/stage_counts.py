@@ -3,7 +3,7 @@
 Reads the simulator's record of D's skill trajectories (the random-action episodes of the shared
 pretraining, written first, are left out) (``truth.json``: which of the skill's stages truly held at each
 frame; for evaluation only, the learner never opens it), in blocks of 60 trajectories (the
-curriculum's phases), and the insertions: truly, and believed by the last stage's classifier.
+curriculum's phases), and the insertions: truly, believed by the last stage's classifier, and both.
 Run from the repository root:
     python docs/results/fifty-first-session/stage_counts.py runs/s56/IL0 [runs/s56/IL1 ...]
 """
@@ -34,6 +34,7 @@ def main(runs: list[str]) -> None:
             c.update(held)
             c["inserted (truth)"] += bool(info["true"])
             c["inserted (believed)"] += bool(info["believed"])
+            c["believed and true"] += bool(info["believed"]) and bool(info["true"])
         print(run)
         for b, c in sorted(blocks.items()):
             counts = ", ".join(f"{k} {v}" for k, v in c.items())
