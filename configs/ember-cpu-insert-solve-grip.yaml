@@ -3,8 +3,8 @@
 # (configs/ember-cpu-insert-grip.yaml), each start first run part way through the scripted
 # insertion (reset_solve: the marker carried over the cup and down towards it; none of the
 # script's actions enter D), for a uniformly drawn share of its steps up to 95 %, later up to 70 %
-# and 40 %, then none. That session found the release rewarded only from starts within about a
-# centimetre of the cup's centre, and not learned from further off:
+# and 40 %, then none. That session found the release rewarded almost only from starts within 1.5
+# cm of the cup's centre, and not learned from further off:
 #   ember-tamp examples --skill insert-marker --skills docs/results/forty-first-session/insert-marker.yaml --count 100 --wander 30
 #   ember-tamp train --skill insert-marker --config configs/ember-cpu-insert-solve-grip.yaml --run RUN \
 #       --skills docs/results/forty-first-session/insert-marker.yaml --pretrained-from weights/ember.safetensors
