@@ -48,6 +48,13 @@ class MPCConfig(BaseModel):
         "a sequence's first) with this probability, else is drawn uniformly from {open, close}; also the "
         "exploration's random actions (ours; 0: the paper's uniform samples; docs/learning.md)",
     )
+    gripper_latch: bool = Field(
+        False,
+        description="a release skill lets go once: once the skill's executed gripper command is open, every later "
+        "command is open (the exploration's random actions, Eq. 5's candidates, within a candidate from its first "
+        "open step, Q's sampled actions where a latent's gripper memory is open, the executed command), so with "
+        "grip_memory a shut memory means the item is still held (ours; docs/learning.md)",
+    )
     motion_hold: float = Field(
         0.0,
         ge=0.0,

@@ -13,7 +13,7 @@ from __future__ import annotations
 import torch
 from torch.nn import functional as F
 
-from ember_tamp.learning.models import ActionSpace, Dynamics, EmberModel, to_input
+from ember_tamp.learning.models import ActionSpace, Dynamics, EmberModel, open_where_let_go, to_input
 
 MOVING = 0.1  # summed colour difference from the batch's per-pixel median that counts as moving
 
@@ -167,17 +167,22 @@ def q_target(
     r: torch.Tensor | None = None,
     n_step: int = 1,
     window: int = 1,
+    latch: bool = False,
 ) -> torch.Tensor:
     """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given.
 
     z_next holds the next frames of windows of ``window`` transitions each (flattened), and each
     target backs the rewards of up to ``n_step`` of its window's later frames up at once
-    (``n_step_returns``; n_step 1, the default, is the one-step target above).
+    (``n_step_returns``; n_step 1, the default, is the one-step target above). With ``latch``
+    (``mpc.gripper_latch``; z_next carries the gripper memory) the maximum at a latent whose
+    memory is open is over open commands only.
     """
     if r is None:
         r = (model.success_prob(z_next, stage) > 0.5).float()
     b = len(z_next)
     a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
+    if latch:
+        open_where_let_go(a, z_next)
     q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)
     return n_step_returns(r.view(-1, window), q.view(-1, window), gamma, n_step).reshape(-1)
 
@@ -219,8 +224,14 @@ def value_target(
     space: ActionSpace,
     m1: int,
     generator: torch.Generator | None = None,
+    latch: bool = False,
 ) -> torch.Tensor:
-    """Max over m1 uniform actions of f_Q^k(z, a): what the fast mode's value head learns."""
+    """Max over m1 uniform actions of f_Q^k(z, a): what the fast mode's value head learns.
+
+    ``latch`` as in ``q_target``.
+    """
     b = len(z)
     a = space.normalize(space.sample(b * m1, generator)).view(b, m1, 5)
+    if latch:
+        open_where_let_go(a, z)
     return _over_actions(model, model.Q(stage), z, a).amax(dim=1)

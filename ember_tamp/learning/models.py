@@ -79,6 +79,19 @@ class ActionSpace:
             seqs[:, 1:, 4] = seqs[:, :1, 4]
         return seqs
 
+    @staticmethod
+    def latch(seqs: torch.Tensor, previous: float | None) -> torch.Tensor:
+        """``seqs`` (n, length, 5), in place, with each sequence's gripper let go once (``mpc.gripper_latch``).
+
+        From a sequence's first open command on, every command is open; with ``previous`` open
+        (the command last executed) every command is.
+        """
+        if previous is not None and previous < 0.5:
+            seqs[..., 4] = 0.0
+        else:
+            seqs[..., 4] = torch.cummin(seqs[..., 4], dim=-1).values
+        return seqs
+
     def normalize(self, a: torch.Tensor) -> torch.Tensor:
         return torch.cat([a[..., :4] / self.scale, grip_signal(a[..., 4:])], dim=-1)
 
@@ -324,6 +337,16 @@ def is_member(stage: str) -> bool:
 def grip_signal(grip: torch.Tensor | float) -> torch.Tensor:
     """A gripper command (0 open, 1 shut) as the networks read it: -1 open, +1 shut."""
     return torch.as_tensor(grip) * 2 - 1
+
+
+def open_where_let_go(a: torch.Tensor, z: torch.Tensor) -> torch.Tensor:
+    """Normalised actions a (b, m, 5), in place, open wherever latent z (b, d + 1)'s gripper memory is open.
+
+    Under ``mpc.gripper_latch`` a hand that has let go never closes again, so Q's maximum at such a
+    latent is over open commands only (it has never seen another there).
+    """
+    a[..., 4] = torch.where(z[:, -1:] < 0, torch.full_like(a[..., 4], -1.0), a[..., 4])
+    return a
 
 
 def append_memory(z: torch.Tensor, memory: torch.Tensor | float) -> torch.Tensor:

@@ -30,7 +30,9 @@ def select_action(
     sampled candidates tend to keep it (``ActionSpace.sample_sequences``); with
     ``cfg.gripper_steps == "one"`` each candidate holds one gripper command for its L steps; with
     ``cfg.motion_hold`` that share of the candidates holds its first motion for its L steps; with
-    ``cfg.wrist == "fixed"`` no sampled action turns the wrist.
+    ``cfg.wrist == "fixed"`` no sampled action turns the wrist; with ``cfg.gripper_latch`` the hand
+    lets go once (``ActionSpace.latch``: once ``previous_grip`` is open every command is, and within a
+    candidate every command after its first open one).
 
     ``method``: ``ember`` (Eq. 5; with ``cfg.fast`` the distilled value head scores the
     sequences instead of the max over m1 of Q), ``ember-no-dynamics`` (argmax over m1 sampled
@@ -48,7 +50,8 @@ def select_action(
     fixed = cfg.wrist == "fixed"
     members = model.members(stage)  # the stage's own heads, then its ensemble members'
     if method in ("ember-no-dynamics", "ember-no-vae"):
-        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed)[:, 0]
+        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed)
+        a = (space.latch(a, previous_grip) if cfg.gripper_latch else a)[:, 0]
         if model.pixels:  # z is the image (1, C, H, W): one CNN pass, m1 actions scored against it
             q = model.Q(stage)(z, space.normalize(a)[None])[0]
         else:
@@ -60,16 +63,21 @@ def select_action(
     seqs = space.sample_sequences(
         m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold, fixed
     )
+    if cfg.gripper_latch:
+        space.latch(seqs, previous_grip)
     # 2-3. Each member rolls its f_T L steps from z_t through each and scores the predicted z_{t+L}
     # (the m1 actions of Eq. 5's maximum drawn once too); a candidate's score is their mean.
     actions = space.normalize(seqs)
     maximised: torch.Tensor | None = None
     if method != "bee" and not cfg.fast:
         maximised = space.normalize(space.sample(m0 * m1, generator, fixed)).view(m0, m1, 5)
+        if cfg.gripper_latch:  # at z_{t+L} a candidate that has let go has only open commands
+            maximised[..., 4] = torch.where(seqs[:, -1:, 4] < 0.5, -1.0, maximised[..., 4])
     score = torch.stack([_score(model, m, z, actions, maximised, method) for m in members]).mean(0)
     # 4. Execute the first action of the best sequence (its gripper command from Q at z_t, if asked).
     first = seqs[int(score.argmax()), 0]
-    if cfg.gripper == "q" and method != "bee":
+    let_go = cfg.gripper_latch and previous_grip is not None and previous_grip < 0.5
+    if cfg.gripper == "q" and method != "bee" and not let_go:
         both = first.repeat(2, 1)
         both[:, 4] = torch.tensor([0.0, 1.0])
         q = torch.stack(

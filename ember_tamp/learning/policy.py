@@ -139,12 +139,16 @@ class EmberPolicy:
 
         With ``mpc.gripper_keep`` > 0 its gripper command tends to keep the last one; with
         ``mpc.gripper_steps == "one"`` it keeps it (once there is one), so only MPC changes it; with
-        ``mpc.wrist: fixed`` it does not turn the wrist.
+        ``mpc.wrist: fixed`` it does not turn the wrist; with ``mpc.gripper_latch`` it stays open once
+        the hand has let go.
         """
         mpc = self.cfg.mpc
-        random: np.ndarray = self.space.sample_sequences(
+        drawn = self.space.sample_sequences(
             1, 1, mpc.gripper_keep, self.grip, self.generator, fixed_wrist=mpc.wrist == "fixed"
-        )[0, 0].numpy()
+        )
+        if mpc.gripper_latch:
+            self.space.latch(drawn, self.grip)
+        random: np.ndarray = drawn[0, 0].numpy()
         if mpc.gripper_steps == "one" and self.grip is not None:
             random[4] = self.grip
         self.grip = float(random[4])

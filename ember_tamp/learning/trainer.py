@@ -37,7 +37,14 @@ from ember_tamp.evaluation import judge_skill
 from ember_tamp.learning import checkpoint, losses
 from ember_tamp.learning.config import LearnerConfig, MPCConfig
 from ember_tamp.learning.dataset import Episode, EpisodeStore
-from ember_tamp.learning.models import ActionSpace, EmberModel, append_memory, grip_signal, windows_to_input
+from ember_tamp.learning.models import (
+    ActionSpace,
+    EmberModel,
+    append_memory,
+    grip_signal,
+    skill_of,
+    windows_to_input,
+)
 from ember_tamp.learning.policy import EmberPolicy
 from ember_tamp.planning.domain import DomainSpec
 from ember_tamp.skillspec import SkillSpec
@@ -354,6 +361,7 @@ class Trainer:
         self._reward_heads: Any = None  # reward: grounding; the heads and each skill's effects, loaded at first use
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
+        self._latched: set[str] = set()  # skills whose mpc.gripper_latch restricts Q's maximum after a release
 
     # -- Algorithm 1 ----------------------------------------------------------------------------
 
@@ -497,6 +505,8 @@ class Trainer:
             self._add_stage(s)
         self._load_examples(spec)
         self._read_labels(spec)
+        if skill_config(spec, self.cfg).mpc.gripper_latch:
+            self._latched.add(spec.name)
         cfg = self.cfg
         while not state["done"]:
             t0 = time.perf_counter()
@@ -877,13 +887,14 @@ class Trainer:
                 model, s, z_pos, self._noisy(neg), prior, cfg.classifier_mixup, self.generator
             )
             r = rewards.get(s) if rewards is not None else None
+            latch = cfg.grip_memory and skill_of(s) in self._latched  # the latents carry the memory
             y = losses.q_target(
                 model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r,
-                n_step=cfg.n_step, window=a.shape[1],
+                n_step=cfg.n_step, window=a.shape[1], latch=latch,
             )  # fmt: skip
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
-                target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator)
+                target_v = losses.value_target(model, s, z_t, self.space, cfg.q_actions, self.generator, latch)
                 v = v + torch.nn.functional.mse_loss(model.V(s)(z_t), target_v)
         return {"classifier": cls, "q": q, "value": v}
 
