@@ -2031,3 +2031,64 @@ def test_a_run_with_the_gripper_memory_caches_each_frames_last_command(tmp_path:
     assert z.shape[-1] == cfg.z_dim + 1
     assert z[:, -1].tolist() == [2 * c - 1 for c in commands]
     assert trainer.model.f_T.net[0].in_features == cfg.z_dim + 5  # f_T reads z and the action, no memory
+
+
+def test_the_gripper_latch_lets_go_once_in_exploration_eq5_and_eq4s_maximum(tmp_path: Path) -> None:
+    """``mpc.gripper_latch``: once a skill's executed command is open every later one is, in its random
+    actions, its MPC's candidates and its collected D; Eq. 4's and the value head's maximum at a latent
+    whose memory is open is over open commands only. Off, nothing changes."""
+    g = lambda: torch.Generator().manual_seed(7)  # noqa: E731
+    seqs = SPACE.sample_sequences(400, 5, 0.0, 1.0, g())
+    latched = SPACE.latch(seqs.clone(), 1.0)
+    assert torch.equal(latched[..., :4], seqs[..., :4]), "only the gripper changes"
+    assert torch.all(latched[:, 1:, 4] <= latched[:, :-1, 4]), "never shut again after an open step"
+    assert torch.equal(latched[:, 0, 4], seqs[:, 0, 4]) and bool((latched[..., 4] == 1).all(1).any())
+    assert torch.all(SPACE.latch(seqs.clone(), 0.0)[..., 4] == 0.0), "let go before: open throughout"
+    assert torch.equal(SPACE.latch(seqs.clone(), None), latched)
+    # Eq. 5 with a value that is the memory (+1 shut): shut wins, unless the hand has let go.
+    stage = "toy/goal"
+    cfg = FROZEN.model_copy(update={"grip_memory": True, "mpc": MPCConfig(m0=16, m1=4, L=1, fast=True)})
+    model = EmberModel(cfg)
+    model.add_stage(stage)
+
+    class Last(torch.nn.Module):  # the last input: the memory for V, the action's gripper for Q
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return x[..., -1:]
+
+    model.V(stage).net = Last()  # type: ignore[assignment]
+    z = torch.randn(1, cfg.z_dim)
+    latch_cfg = cfg.mpc.model_copy(update={"gripper_latch": True})
+
+    def pick(mpc: MPCConfig, grip: float, seed: int) -> float:
+        generator = torch.Generator().manual_seed(seed)
+        return float(select_action(model, z, stage, mpc, SPACE, generator=generator, previous_grip=grip)[4])
+
+    for i in range(4):
+        assert pick(cfg.mpc, 0.0, i) == 1.0 and pick(latch_cfg, 1.0, i) == 1.0
+        assert pick(latch_cfg, 0.0, i) == 0.0, "let go once: the shut candidates are gone"
+    # Eq. 4's target and the value head's: max over sampled actions of a Q that is the action's command.
+    model.Q(stage, target=True).net = Last()  # type: ignore[assignment]
+    model.Q(stage).net = Last()  # type: ignore[assignment]
+    memory = torch.tensor([-1.0, 1.0, -1.0, 1.0])  # open, shut, open, shut
+    z_next = torch.cat([torch.randn(4, cfg.z_dim), memory[:, None]], dim=1)
+    r = torch.zeros(4)
+    free = losses.q_target(model, stage, z_next, SPACE, 16, 0.5, g(), r)
+    held = losses.q_target(model, stage, z_next, SPACE, 16, 0.5, g(), r, latch=True)
+    assert free.tolist() == [0.5] * 4, "some sampled action is shut everywhere"
+    assert held.tolist() == [-0.5, 0.5, -0.5, 0.5]
+    assert losses.value_target(model, stage, z_next, SPACE, 16, g(), latch=True).tolist() == [-1.0, 1.0, -1.0, 1.0]
+    # A run: exploration (every action random, fair coins) and D let go once.
+    spec = _examples(tmp_path, "close-right-drawer")
+    spec = spec.model_copy(update={"mpc": {"gripper_latch": True}})  # type: ignore[attr-defined]
+    update = {"grip_memory": True, "max_trajectories": 2, "min_trajectories": 2, "epsilon": 1.0}
+    trainer = Trainer(FROZEN.model_copy(update=update), tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()  # type: ignore[attr-defined]
+    assert trainer._latched == {spec.name}  # type: ignore[attr-defined]
+    episodes = [e.index for e in trainer.D.entries if e.skill == spec.name]
+    opened = 0
+    for i in episodes:
+        commands = np.array([trainer.D.record(i)["info"]["grip"], *trainer.D.steps(i)["actions"][:, 4]])
+        assert np.all(np.diff(commands) <= 0), commands
+        opened += int((commands == 0).any())
+    assert opened > 0, "the coins did open the hand"
