@@ -309,7 +309,7 @@ def run_learned(
             first = t
             if stop_when_believed:
                 break
-        if t == max_steps:
+        if t == max_steps or policy.ended:  # mpc.release_steps after the hand let go: the skill is over
             break
         scene.step(policy.choose(z))
     return first

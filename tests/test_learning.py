@@ -2092,3 +2092,43 @@ def test_the_gripper_latch_lets_go_once_in_exploration_eq5_and_eq4s_maximum(tmp_
         assert np.all(np.diff(commands) <= 0), commands
         opened += int((commands == 0).any())
     assert opened > 0, "the coins did open the hand"
+
+
+def test_release_steps_end_a_latched_skill_after_it_let_go_and_eq4_stops_there(tmp_path: Path) -> None:
+    """``mpc.release_steps``: a latched skill ends that many steps after the step that let go, in
+    training as in evaluation, and Eq. 4 does not bootstrap past such an end (y = r there)."""
+    with pytest.raises(ValueError, match="it needs gripper_latch"):
+        MPCConfig(release_steps=3)
+    # Eq. 4's target with a Q that is 1 everywhere: gamma where the episode runs on, r where it ended.
+    stage = "toy/goal"
+    model = EmberModel(FROZEN)
+    model.add_stage(stage)
+
+    class One(torch.nn.Module):
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return torch.ones(*x.shape[:-1], 1)
+
+    model.Q(stage, target=True).net = One()  # type: ignore[assignment]
+    z_next, r = torch.randn(4, FROZEN.z_dim), torch.tensor([0.0, 0.0, 1.0, 0.0])
+    y = losses.q_target(model, stage, z_next, SPACE, 4, 0.5, r=r, done=torch.tensor([0.0, 1.0, 1.0, 0.0]))
+    assert y.tolist() == [0.5, 0.0, 1.0, 0.5]
+    # A run whose every action is random (fair coins): each episode ends two steps after it let go.
+    spec = _examples(tmp_path, "place-on-desk")  # it begins with the item held
+    spec = spec.model_copy(update={"mpc": {"gripper_latch": True, "release_steps": 2}})  # type: ignore[attr-defined]
+    update = {"grip_memory": True, "max_trajectories": 3, "min_trajectories": 3, "epsilon": 1.0, "H_train": 12}
+    trainer = Trainer(FROZEN.model_copy(update=update), tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})
+    trainer.train([spec.name])  # type: ignore[attr-defined]
+    trainer.close()  # type: ignore[attr-defined]
+    ended = 0
+    for e in trainer.D.entries:
+        commands = trainer.D.steps(e.index)["actions"][:, 4]
+        released = bool(trainer.D.record(e.index)["info"].get("released"))
+        opened = np.flatnonzero(commands == 0)
+        if released:
+            ended += 1
+            assert len(commands) == opened[0] + 3 < 12, "the step that let go, then two more"
+            done = trainer._terminal([(e.index, len(commands) - 2)], 2)  # type: ignore[attr-defined]
+            assert done is not None and done.tolist() == [0.0, 1.0], "its last frame is the end"
+        else:
+            assert len(opened) <= 2 and len(commands) == 12, "never let go for three steps: it ran on"
+    assert ended > 0

@@ -179,7 +179,10 @@ class LearnedExecutor(Executor):
         self.seed += 1
 
     def act(self, obs: np.ndarray) -> np.ndarray | None:
-        action: np.ndarray = self._policy.act(obs)
+        z = self._policy.observe(obs)
+        if self._policy.ended:  # mpc.release_steps after the hand let go: the skill is over
+            return None
+        action: np.ndarray = self._policy.choose(z)
         return action
 
     def believes_done(self) -> bool:

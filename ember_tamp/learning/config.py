@@ -55,6 +55,13 @@ class MPCConfig(BaseModel):
         "open step, Q's sampled actions where a latent's gripper memory is open, the executed command), so with "
         "grip_memory a shut memory means the item is still held (ours; docs/learning.md)",
     )
+    release_steps: int = Field(
+        0,
+        ge=0,
+        description="with gripper_latch, the skill ends this many steps after the step that let go (in training, "
+        "in `eval skills` and in the executive), and in training that end is terminal in Eq. 4: the item has "
+        "settled, in place or not, and nothing after can change it (ours; 0: it runs on; docs/learning.md)",
+    )
     motion_hold: float = Field(
         0.0,
         ge=0.0,
@@ -122,6 +129,8 @@ class MPCConfig(BaseModel):
             raise ValueError(
                 f"advance_frames counts frames before moving on for good; stage_rule {self.stage_rule!r} never does"
             )
+        if self.release_steps and not self.gripper_latch:
+            raise ValueError("release_steps counts the steps after the hand let go for good: it needs gripper_latch")
         return self
 
 

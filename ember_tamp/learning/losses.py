@@ -168,6 +168,7 @@ def q_target(
     n_step: int = 1,
     window: int = 1,
     latch: bool = False,
+    done: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """Y = r + gamma·(1 − r)·max over m1 uniform actions of the target Q, r = 1{f_R(z') > 0.5} unless given.
 
@@ -175,7 +176,8 @@ def q_target(
     target backs the rewards of up to ``n_step`` of its window's later frames up at once
     (``n_step_returns``; n_step 1, the default, is the one-step target above). With ``latch``
     (``mpc.gripper_latch``; z_next carries the gripper memory) the maximum at a latent whose
-    memory is open is over open commands only.
+    memory is open is over open commands only. ``done`` (as z_next, 1 where z_next ends its
+    episode for good: ``mpc.release_steps``) stops the bootstrap there: y = r.
     """
     if r is None:
         r = (model.success_prob(z_next, stage) > 0.5).float()
@@ -184,6 +186,8 @@ def q_target(
     if latch:
         open_where_let_go(a, z_next)
     q = _over_actions(model, model.Q(stage, target=True), z_next, a).amax(dim=1)
+    if done is not None:
+        q = q * (1 - done)
     return n_step_returns(r.view(-1, window), q.view(-1, window), gamma, n_step).reshape(-1)
 
 

@@ -91,6 +91,7 @@ class EmberPolicy:
         """
         self.k = self._next(-1)  # the first stage worked through
         self.grip: float | None = grip  # the gripper command last executed
+        self.open_steps = 0  # under mpc.gripper_latch: the steps executed since (and with) the one that let go
         self.probs: list[float] = [0.0] * len(self.stages)
         self.believed = 0  # the stop rule's frames running (believed_frames)
         self.advancing = 0  # consecutive frames on which the current stage's classifier fired
@@ -151,8 +152,19 @@ class EmberPolicy:
         random: np.ndarray = drawn[0, 0].numpy()
         if mpc.gripper_steps == "one" and self.grip is not None:
             random[4] = self.grip
-        self.grip = float(random[4])
+        self._executed(float(random[4]))
         return random
+
+    def _executed(self, grip: float) -> None:
+        self.grip = grip
+        if self.cfg.mpc.gripper_latch and grip < 0.5:
+            self.open_steps += 1
+
+    @property
+    def ended(self) -> bool:
+        """Whether the skill is over by ``mpc.release_steps``: that many steps since the one that let go."""
+        steps = self.cfg.mpc.release_steps
+        return steps > 0 and self.open_steps > steps
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         """The next action for an uint8 observation (n_cameras, H, W, 3)."""
@@ -166,7 +178,7 @@ class EmberPolicy:
             self.model, z, self.stage, self.cfg.mpc, self.space, self.cfg.method, self.generator, self.grip
         )
         action: np.ndarray = chosen.numpy().copy()
-        self.grip = float(action[4])
+        self._executed(float(action[4]))
         if self.explore and self.cfg.noise_cm > 0:
             action[:3] += self.rng.normal(0.0, self.cfg.noise_cm, size=3)
         return action

@@ -361,6 +361,7 @@ class Trainer:
         self._reward_heads: Any = None  # reward: grounding; the heads and each skill's effects, loaded at first use
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
+        self._ends: dict[int, bool] = {}  # per episode, whether it ended for good (mpc.release_steps)
         self._latched: set[str] = set()  # skills whose mpc.gripper_latch restricts Q's maximum after a release
 
     # -- Algorithm 1 ----------------------------------------------------------------------------
@@ -633,6 +634,8 @@ class Trainer:
             acts.append(a)
             obs.append(scene.render())
             record_truth()
+            if policy.ended:  # mpc.release_steps after the hand let go: the episode's end, terminal in Eq. 4
+                break
         if not random_actions:
             policy.observe(obs[-1])
         stage_ids.append(policy.k)
@@ -654,6 +657,7 @@ class Trainer:
                 "believed": policy.succeeded,
                 "true": true,
                 "stages": reached,
+                **({"released": True} if policy.ended else {}),
             },
             labels,
         )
@@ -763,10 +767,29 @@ class Trainer:
             elif cfg.reward == "grounding":  # the last stage's; the earlier ones keep their classifiers
                 rewards = {stages[-1]: self._heads_read(skill, at, L)}
             heads = self._head_losses(
-                stages, z, a, lambda s: self._pick(self._z_positives[s]), extra, said, rewards, negatives
-            )
+                stages, z, a, lambda s: self._pick(self._z_positives[s]), extra, said, rewards, negatives,
+                self._terminal(at, L),
+            )  # fmt: skip
             self._step({"dynamics": dyn, **heads}, totals, steps)
         return {k: round(v, 4) for k, v in totals.items()}
+
+    def _terminal(self, windows: list[tuple[int, int]], L: int) -> torch.Tensor | None:
+        """1 at frames t + 1 .. t + L of each (episode, t) window that end an episode for good, else 0.
+
+        An episode ends for good when its skill stopped ``mpc.release_steps`` after letting go
+        (``info["released"]``, recorded as it was collected); None when no window holds such an end.
+        """
+        ends = [len(self._latent(i)[1]) if self._released(i) else -1 for i, _ in windows]
+        if max(ends, default=-1) < 0:
+            return None
+        return torch.tensor(
+            [float(t + u == end) for (_, t), end in zip(windows, ends, strict=True) for u in range(1, L + 1)]
+        )
+
+    def _released(self, index: int) -> bool:
+        if index not in self._ends:  # one read of the episode's record
+            self._ends[index] = bool(self.D.record(index)["info"].get("released", False))
+        return self._ends[index]
 
     def _truly_holds(self, stage: str, windows: list[tuple[int, int]], L: int) -> torch.Tensor:
         """``reward: truth``: 1 where ``stage`` truly holds at frames t + 1 .. t + L of each (episode, t) window.
@@ -862,6 +885,7 @@ class Trainer:
         said: dict[str, torch.Tensor] | None = None,
         rewards: dict[str, torch.Tensor] | None = None,
         negatives: torch.Tensor | None = None,
+        done: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         """Eqs. 3-4 and the value head for ``stages`` on windows z (B, L + 1, ...) and actions (B, L, 5).
 
@@ -870,7 +894,8 @@ class Trainer:
         person said hold it, in the same order);
         ``rewards[stage]``, where given, is Eq. 4's reward at z[:, 1:] in place of the classifier's;
         ``positives(stage)`` gives a minibatch of that stage's examples, in the heads' input
-        space. Pixel heads (ember-no-vae) have no value head.
+        space; ``done`` (as z[:, 1:] flattened, or None) marks the frames that end their episode
+        for good (``_terminal``). Pixel heads (ember-no-vae) have no value head.
         """
         cfg, model = self.cfg, self.model
         feat = z.shape[2:]
@@ -890,7 +915,7 @@ class Trainer:
             latch = cfg.grip_memory and skill_of(s) in self._latched  # the latents carry the memory
             y = losses.q_target(
                 model, s, z_next, self.space, cfg.q_actions, cfg.gamma, self.generator, r,
-                n_step=cfg.n_step, window=a.shape[1], latch=latch,
+                n_step=cfg.n_step, window=a.shape[1], latch=latch, done=done,
             )  # fmt: skip
             q = q + losses.q_loss(model, s, z_t, a_t, y)
             if not model.pixels:
