@@ -3,11 +3,12 @@
 # grafted into the shipped weights (fp16), validation seed SEED (20 trials) under the latch's skill
 # file, then the traces from 10 validation starts from home, two processes at a time. Run from the
 # repository root:
-#   bash docs/results/fifty-second-session/measure.sh SEED ARM...
+#   [SKILLS=FILE] bash docs/results/fifty-second-session/measure.sh SEED ARM...
+# (SKILLS: the skill file, the latch's by default; addendum 3's arms, insert-marker-release.yaml)
 set -euo pipefail
 seed=$1
 shift
-skills=docs/results/fifty-second-session/insert-marker-latch.yaml
+skills=${SKILLS:-docs/results/fifty-second-session/insert-marker-latch.yaml}
 here=docs/results/fifty-second-session
 for arm in "$@"; do
     [ -f runs/s57/$arm.safetensors ] || ember-tamp export --run weights/ember.safetensors \
