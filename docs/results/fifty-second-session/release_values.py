@@ -58,7 +58,9 @@ def main(run: Path) -> None:
         acts = np.load(run / "data" / f"{i:06d}" / "steps.npz")["actions"]
         grip0 = float(rec["info"].get("grip", 1.0))
         memory = np.concatenate([[grip0], acts[:, 4]])  # the command last executed before each frame
-        held = np.array([any(a.startswith("(in marker") and a.endswith(" robot)") for a in atoms) for atoms in rec["truth"]])
+        held = np.array(
+            [any(a.startswith("(in marker") and a.endswith(" robot)") for a in atoms) for atoms in rec["truth"]]
+        )
         stages = rec["info"]["stages"]
         inserted = np.array(["inserted" in s for s in stages])
         with torch.no_grad():
@@ -81,8 +83,9 @@ def main(run: Path) -> None:
             print(f"  {k}: 0 frames")
             continue
         print(
-            f"  {k}: {len(v)} frames; V {np.median(v):.3f} median ({np.percentile(v, 10):.3f}-{np.percentile(v, 90):.3f}, "
-            f"10th-90th), mean {v.mean():.3f}; classifier p > 0.5 on {np.mean(p > 0.5):.3f}"
+            f"  {k}: {len(v)} frames; V {np.median(v):.3f} median "
+            f"({np.percentile(v, 10):.3f}-{np.percentile(v, 90):.3f}, 10th-90th), mean {v.mean():.3f}; "
+            f"classifier p > 0.5 on {np.mean(p > 0.5):.3f}"
         )
     ins, drop = np.concatenate(groups["let go, inserted"]), np.concatenate(groups["let go, not inserted"])
     held_v = np.concatenate(groups["held"])
