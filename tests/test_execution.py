@@ -736,3 +736,30 @@ def test_the_final_grounding_revises_the_belief_the_run_ended_with(replan: bool,
         executive = Executive(scene, service, SKILLS, OracleExecutor(), grounder=SeesNothing(), replan=replan)  # type: ignore[arg-type]
         result = executive.run()
     assert result.success and result.believed_success, "the door the plan opened is still believed open"
+
+
+def test_a_skill_with_release_steps_is_over_that_many_steps_after_it_let_go(tiny_weights: Path) -> None:
+    """mpc.release_steps: `run_learned` stops there and the learned executor returns no action from then on."""
+    from ember_tamp.evaluation import run_learned
+
+    released = {"gripper_latch": True, "release_steps": 1, "gripper_keep": 0.0}  # fair coins: it lets go soon
+    spec = SKILLS["place-in-left-drawer"]
+    model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
+    seen: list[tuple[int, int]] = []
+    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        samplers.sample_skill(scene, "place-in-left-drawer", np.random.default_rng(0), "test")
+        scene.gripper = 1.0  # holding, as the skill begins
+        obs = scene.render()
+        record = lambda t, policy: seen.append((t, policy.open_steps))  # noqa: E731
+        run_learned(scene, model, spec, "ember", 60, [0], released, stop_when_believed=False, on_step=record)
+    last, opened = seen[-1]
+    assert last < 60 and opened == 2, "the step that let go and one more, then over"
+    learned = LearnedExecutor(tiny_weights, SPEC.sha256, mpc=released)
+    learned.robot_gripper(1.0)
+    learned.begin(Step("place-in-left-drawer", ("robot", "o1")), spec, None)
+    actions = []
+    while (a := learned.act(obs)) is not None and len(actions) < 60:
+        actions.append(a)
+    commands = [float(x[4]) for x in actions]
+    assert a is None and commands[-2:] == [0.0, 0.0] and commands.count(0.0) == 2, "over after its two open steps"
+    assert commands == sorted(commands, reverse=True), "shut until it let go, never shut again"
