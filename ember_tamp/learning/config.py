@@ -59,8 +59,8 @@ class MPCConfig(BaseModel):
         0,
         ge=0,
         description="with gripper_latch, the skill ends this many steps after the step that let go (in training, "
-        "in `eval skills` and in the executive), and in training that end is terminal in Eq. 4: the item has "
-        "settled, in place or not, and nothing after can change it (ours; 0: it runs on; docs/learning.md)",
+        "in `eval skills` and in the executive), and in frozen-latent training that end is terminal in Eq. 4: the "
+        "item has settled, in place or not, and nothing after can change it (ours; 0: it runs on; docs/learning.md)",
     )
     motion_hold: float = Field(
         0.0,
