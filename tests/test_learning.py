@@ -2132,3 +2132,36 @@ def test_release_steps_end_a_latched_skill_after_it_let_go_and_eq4_stops_there(t
         else:
             assert len(opened) <= 2 and len(commands) == 12, "never let go for three steps: it ran on"
     assert ended > 0
+
+
+def test_gripper_split_takes_the_release_the_best_sequences_put_off() -> None:
+    """``mpc.gripper: split`` (with the latch): open now when the best candidate that lets go within its horizon
+    outscores the best that holds, else keep the command; the winner's own first step may hold either way."""
+    with pytest.raises(ValueError, match="it needs gripper_latch"):
+        MPCConfig(gripper="split")
+    stage = "toy/goal"
+    cfg = FROZEN.model_copy(update={"grip_memory": True, "mpc": MPCConfig(m0=32, m1=4, L=4, fast=True)})
+    model = EmberModel(cfg)
+    model.add_stage(stage)
+
+    class Memory(torch.nn.Module):  # the value: the memory times a sign (+1 shut, -1 open)
+        sign = 1.0
+
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return self.sign * x[..., -1:]
+
+    value = Memory()
+    model.V(stage).net = value  # type: ignore[assignment]
+    z = torch.randn(1, cfg.z_dim)
+    latch = cfg.mpc.model_copy(update={"gripper_latch": True, "gripper_keep": 0.8})
+    split = latch.model_copy(update={"gripper": "split"})
+
+    def pick(mpc: MPCConfig, seed: int) -> float:
+        generator = torch.Generator().manual_seed(seed)
+        return float(select_action(model, z, stage, mpc, SPACE, generator=generator, previous_grip=1.0)[4])
+
+    value.sign = -1.0  # letting go scores best: the winners end open, most still shut at their first step
+    assert {pick(split, i) for i in range(8)} == {0.0}
+    assert 1.0 in {pick(latch, i) for i in range(8)}, "the winner's first step put the release off"
+    value.sign = 1.0  # holding scores best: the command is kept
+    assert {pick(split, i) for i in range(8)} == {1.0}

@@ -28,10 +28,12 @@ class MPCConfig(BaseModel):
     fast: bool = Field(
         False, description="score sequences with the distilled value head V^k instead of max over m1 of Q^k"
     )
-    gripper: Literal["sequence", "q"] = Field(
+    gripper: Literal["sequence", "q", "split"] = Field(
         "sequence",
-        description="the executed gripper command: the best sequence's own (Eq. 5), or the one of {open, close} "
-        "that the stage's Q-function prefers at z_t for the best sequence's first motion (ours; docs/learning.md)",
+        description="the executed gripper command: the best sequence's own (Eq. 5); the one of {open, close} "
+        "that the stage's Q-function prefers at z_t for the best sequence's first motion; or, with gripper_latch, "
+        "'split': open now when the best candidate that lets go within its horizon outscores the best that holds, "
+        "else the command last executed, so a release the search keeps putting off is taken (ours; docs/learning.md)",
     )
     gripper_steps: Literal["each", "one"] = Field(
         "each",
@@ -131,6 +133,8 @@ class MPCConfig(BaseModel):
             )
         if self.release_steps and not self.gripper_latch:
             raise ValueError("release_steps counts the steps after the hand let go for good: it needs gripper_latch")
+        if self.gripper == "split" and not self.gripper_latch:
+            raise ValueError("gripper 'split' weighs letting go for good against holding: it needs gripper_latch")
         return self
 
 

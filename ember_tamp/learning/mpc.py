@@ -84,6 +84,25 @@ def select_action(
             [model.Q(m)(model.with_memory(z, m, previous_grip).expand(2, -1), space.normalize(both)) for m in members]
         ).mean(0)
         first = both[int(q.argmax())]
+    if cfg.gripper == "split" and not let_go:
+        first = _split(first, seqs, score, previous_grip)
+    return first
+
+
+def _split(first: torch.Tensor, seqs: torch.Tensor, score: torch.Tensor, previous_grip: float | None) -> torch.Tensor:
+    """``mpc.gripper: split``: the best sequence's first motion, with the release decided by the candidates.
+
+    It opens now when the best candidate that lets go within its horizon outscores the best that
+    holds throughout, and otherwise keeps the command last executed (the winner's own if unknown).
+    """
+    opens = (seqs[..., 4] < 0.5).any(dim=1)
+    if not opens.any() or opens.all():
+        return first
+    first = first.clone()
+    if float(score[opens].max()) > float(score[~opens].max()):
+        first[4] = 0.0
+    elif previous_grip is not None:
+        first[4] = float(previous_grip)
     return first
 
 
