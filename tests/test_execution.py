@@ -740,26 +740,43 @@ def test_the_final_grounding_revises_the_belief_the_run_ended_with(replan: bool,
 
 def test_a_skill_with_release_steps_is_over_that_many_steps_after_it_let_go(tiny_weights: Path) -> None:
     """mpc.release_steps: `run_learned` stops there and the learned executor returns no action from then on."""
-    from ember_tamp.evaluation import run_learned
+    import torch
 
-    released = {"gripper_latch": True, "release_steps": 1, "gripper_keep": 0.0}  # fair coins: it lets go soon
+    from ember_tamp.evaluation import run_learned
+    from ember_tamp.learning import policy as policy_module
+
+    calls: list[int] = []
+
+    def shut_three_times(*args: object, **kwargs: object) -> torch.Tensor:
+        """A search that holds for three steps and then lets go (the latch is the search's own, not tested here)."""
+        calls.append(1)
+        return torch.tensor([0.0, 0.0, 0.0, 0.0, 1.0 if len(calls) <= 3 else 0.0])
+
+    released = {"gripper_latch": True, "release_steps": 1}
     spec = SKILLS["place-in-left-drawer"]
     model, _ = checkpoint.load(tiny_weights, SPEC.sha256)
     seen: list[tuple[int, int]] = []
-    with DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+    with pytest.MonkeyPatch.context() as mp, DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        mp.setattr(policy_module, "select_action", shut_three_times)
         samplers.sample_skill(scene, "place-in-left-drawer", np.random.default_rng(0), "test")
         scene.gripper = 1.0  # holding, as the skill begins
         obs = scene.render()
         record = lambda t, policy: seen.append((t, policy.open_steps))  # noqa: E731
         run_learned(scene, model, spec, "ember", 60, [0], released, stop_when_believed=False, on_step=record)
-    last, opened = seen[-1]
-    assert last < 60 and opened == 2, "the step that let go and one more, then over"
-    learned = LearnedExecutor(tiny_weights, SPEC.sha256, mpc=released)
-    learned.robot_gripper(1.0)
-    learned.begin(Step("place-in-left-drawer", ("robot", "o1")), spec, None)
-    actions = []
-    while (a := learned.act(obs)) is not None and len(actions) < 60:
-        actions.append(a)
-    commands = [float(x[4]) for x in actions]
-    assert a is None and commands[-2:] == [0.0, 0.0] and commands.count(0.0) == 2, "over after its two open steps"
-    assert commands == sorted(commands, reverse=True), "shut until it let go, never shut again"
+        assert seen[-1] == (5, 2), "three steps held, the step that let go and one more, then over"
+        calls.clear()
+        learned = LearnedExecutor(tiny_weights, SPEC.sha256, mpc=released)
+        learned.robot_gripper(1.0)
+        learned.begin(Step("place-in-left-drawer", ("robot", "o1")), spec, None)
+        actions = []
+        while (a := learned.act(obs)) is not None and len(actions) < 60:
+            actions.append(a)
+    assert a is None and [float(x[4]) for x in actions] == [1.0, 1.0, 1.0, 0.0, 0.0], "over after its two open steps"
+    unlatched = {"release_steps": 0}
+    calls.clear()
+    with pytest.MonkeyPatch.context() as mp, DeskScene(cameras=tuple(model.cfg.cameras)) as scene:
+        mp.setattr(policy_module, "select_action", shut_three_times)
+        samplers.sample_skill(scene, "place-in-left-drawer", np.random.default_rng(0), "test")
+        seen.clear()
+        run_learned(scene, model, spec, "ember", 8, [0], unlatched, stop_when_believed=False, on_step=record)
+    assert seen[-1][0] == 8, "without it the skill runs its steps"

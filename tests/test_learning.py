@@ -998,9 +998,9 @@ def test_reward_holdout_reads_eq4s_reward_on_trajectories_its_classifier_never_s
         drawn.append({i for i, _ in out[2]})
         return out
 
-    def heads_spy(stages, z, a, positives, extra, said, rewards, negatives):  # type: ignore[no-untyped-def]
+    def heads_spy(stages, z, a, positives, extra, said, rewards, negatives, done=None):  # type: ignore[no-untyped-def]
         given.append(negatives)
-        return real_heads(stages, z, a, positives, extra, said, rewards, negatives)
+        return real_heads(stages, z, a, positives, extra, said, rewards, negatives, done)
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(trainer, "_windows_at", windows_spy)
