@@ -2078,7 +2078,7 @@ def test_the_gripper_latch_lets_go_once_in_exploration_eq5_and_eq4s_maximum(tmp_
     assert held.tolist() == [-0.5, 0.5, -0.5, 0.5]
     assert losses.value_target(model, stage, z_next, SPACE, 16, g(), latch=True).tolist() == [-1.0, 1.0, -1.0, 1.0]
     # A run: exploration (every action random, fair coins) and D let go once.
-    spec = _examples(tmp_path, "close-right-drawer")
+    spec = _examples(tmp_path, "place-on-desk")  # it begins with the item held
     spec = spec.model_copy(update={"mpc": {"gripper_latch": True}})  # type: ignore[attr-defined]
     update = {"grip_memory": True, "max_trajectories": 2, "min_trajectories": 2, "epsilon": 1.0}
     trainer = Trainer(FROZEN.model_copy(update=update), tmp_path / "run", load_domain(DOMAIN), {spec.name: spec})
@@ -2090,8 +2090,8 @@ def test_the_gripper_latch_lets_go_once_in_exploration_eq5_and_eq4s_maximum(tmp_
     for i in episodes:
         commands = np.array([trainer.D.record(i)["info"]["grip"], *trainer.D.steps(i)["actions"][:, 4]])
         assert np.all(np.diff(commands) <= 0), commands
-        opened += int((commands == 0).any())
-    assert opened > 0, "the coins did open the hand"
+        opened += int(commands[0] == 1 and (commands == 0).any())
+    assert opened > 0, "held as it began, the coins opened the hand"
 
 
 def test_release_steps_end_a_latched_skill_after_it_let_go_and_eq4_stops_there(tmp_path: Path) -> None:
