@@ -2122,7 +2122,7 @@ def test_release_steps_end_a_latched_skill_after_it_let_go_and_eq4_stops_there(t
     ended = 0
     for e in trainer.D.entries:
         commands = trainer.D.steps(e.index)["actions"][:, 4]
-        released = bool(trainer.D.record(e.index)["info"].get("released"))
+        released = bool(trainer.D.steps(e.index).get("terminal", False))
         opened = np.flatnonzero(commands == 0)
         if released:
             ended += 1

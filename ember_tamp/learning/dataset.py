@@ -8,7 +8,9 @@ Layout of ``<run>/data``::
                               the executor was in at each frame; and, where a person was asked
                               about some frames (``label_queries``), labels (T + 1, n_stages)
                               int8: 1 where they said the skill's stage holds, 0 where not,
-                              -1 where they were not asked. The learner may read these.
+                              -1 where they were not asked; and terminal, a 0-d bool, in an
+                              episode that ended for good (``mpc.release_steps``). The
+                              learner may read these.
     000017/truth.json         the simulator's true atoms per frame, and in ``info`` the row,
                               the judged outcome and (``stages``) which of the skill's stages
                               truly held at each frame: for evaluation only; the learner never
@@ -45,6 +47,7 @@ class Episode:
     truth: list[list[str]] = field(default_factory=list)  # privileged, evaluation only
     info: dict[str, Any] = field(default_factory=dict)
     labels: np.ndarray | None = None  # int8 (T + 1, n_stages): a person's answers, -1 unasked
+    terminal: bool = False  # it ended for good (mpc.release_steps): Eq. 4 stops at its last frame
 
 
 @dataclass(frozen=True)
@@ -113,10 +116,12 @@ class EpisodeStore:
         tmp.mkdir()
         np.save(tmp / "obs.npy", np.ascontiguousarray(ep.obs, dtype=np.uint8))
         actions, stages = ep.actions.astype(np.float32), ep.stages.astype(np.int16)
-        if ep.labels is None:
-            np.savez(tmp / "steps.npz", actions=actions, stages=stages)
-        else:
-            np.savez(tmp / "steps.npz", actions=actions, stages=stages, labels=ep.labels.astype(np.int8))
+        arrays: dict[str, np.ndarray] = {"actions": actions, "stages": stages}
+        if ep.labels is not None:
+            arrays["labels"] = ep.labels.astype(np.int8)
+        if ep.terminal:
+            arrays["terminal"] = np.array(True)
+        np.savez(tmp / "steps.npz", **arrays)  # type: ignore[arg-type]  # (the stub types allow_pickle as a kwarg)
         (tmp / "truth.json").write_text(json.dumps({"truth": ep.truth, "info": ep.info}))
         for f in tmp.iterdir():
             with open(f, "rb") as fh:

@@ -361,7 +361,6 @@ class Trainer:
         self._reward_heads: Any = None  # reward: grounding; the heads and each skill's effects, loaded at first use
         self._latents: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}  # frozen-latent: (z, a) per episode
         self._scene: Any = None
-        self._ends: dict[int, bool] = {}  # per episode, whether it ended for good (mpc.release_steps)
         self._latched: set[str] = set()  # skills whose mpc.gripper_latch restricts Q's maximum after a release
 
     # -- Algorithm 1 ----------------------------------------------------------------------------
@@ -657,9 +656,9 @@ class Trainer:
                 "believed": policy.succeeded,
                 "true": true,
                 "stages": reached,
-                **({"released": True} if policy.ended else {}),
             },
             labels,
+            terminal=policy.ended,
         )
         return ep, policy.succeeded, true
 
@@ -777,19 +776,15 @@ class Trainer:
         """1 at frames t + 1 .. t + L of each (episode, t) window that end an episode for good, else 0.
 
         An episode ends for good when its skill stopped ``mpc.release_steps`` after letting go
-        (``info["released"]``, recorded as it was collected); None when no window holds such an end.
+        (``terminal`` in its steps, recorded as it was collected); None when no window holds such an end.
         """
-        ends = [len(self._latent(i)[1]) if self._released(i) else -1 for i, _ in windows]
+        steps = [self.D.steps(i) for i, _ in windows]  # read once per episode, then kept
+        ends = [len(s["actions"]) if bool(s.get("terminal", False)) else -1 for s in steps]
         if max(ends, default=-1) < 0:
             return None
         return torch.tensor(
             [float(t + u == end) for (_, t), end in zip(windows, ends, strict=True) for u in range(1, L + 1)]
         )
-
-    def _released(self, index: int) -> bool:
-        if index not in self._ends:  # one read of the episode's record
-            self._ends[index] = bool(self.D.record(index)["info"].get("released", False))
-        return self._ends[index]
 
     def _truly_holds(self, stage: str, windows: list[tuple[int, int]], L: int) -> torch.Tensor:
         """``reward: truth``: 1 where ``stage`` truly holds at frames t + 1 .. t + L of each (episode, t) window.
