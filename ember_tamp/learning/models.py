@@ -54,6 +54,7 @@ class ActionSpace:
         hold: bool = False,
         motion_hold: float = 0.0,
         fixed_wrist: bool = False,
+        latch: bool = False,
     ) -> torch.Tensor:
         """``n`` sequences (n, length, 5) of ``sample``'s actions whose gripper commands persist.
 
@@ -63,7 +64,8 @@ class ActionSpace:
         With ``motion_hold`` the first round(n · motion_hold) sequences repeat their first motion
         (translation and wrist rotation) over all their steps, straight lines; the draws are the
         same whatever it is, so 0 is the uniform sampling draw for draw. ``fixed_wrist`` as for
-        ``sample``.
+        ``sample``. With ``latch`` each sequence lets go once (``ActionSpace.latch``, from
+        ``previous``), after the rest.
         """
         seqs = self.sample(n * length, generator, fixed_wrist).view(n, length, 5)
         held = round(n * motion_hold)
@@ -77,7 +79,7 @@ class ActionSpace:
                     seqs[:, t, 4] = torch.where(kept[:, t], before, seqs[:, t, 4])
         if hold:
             seqs[:, 1:, 4] = seqs[:, :1, 4]
-        return seqs
+        return self.latch(seqs, previous) if latch else seqs
 
     @staticmethod
     def latch(seqs: torch.Tensor, previous: float | None) -> torch.Tensor:

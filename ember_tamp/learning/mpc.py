@@ -50,8 +50,9 @@ def select_action(
     fixed = cfg.wrist == "fixed"
     members = model.members(stage)  # the stage's own heads, then its ensemble members'
     if method in ("ember-no-dynamics", "ember-no-vae"):
-        a = space.sample_sequences(m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed)
-        a = (space.latch(a, previous_grip) if cfg.gripper_latch else a)[:, 0]
+        a = space.sample_sequences(
+            m1, 1, cfg.gripper_keep, previous_grip, generator, fixed_wrist=fixed, latch=cfg.gripper_latch
+        )[:, 0]
         if model.pixels:  # z is the image (1, C, H, W): one CNN pass, m1 actions scored against it
             q = model.Q(stage)(z, space.normalize(a)[None])[0]
         else:
@@ -61,10 +62,9 @@ def select_action(
         return a[int(q.argmax())]
     # 1. m0 candidate sequences of L actions, drawn once for every member.
     seqs = space.sample_sequences(
-        m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold, fixed
-    )
-    if cfg.gripper_latch:
-        space.latch(seqs, previous_grip)
+        m0, L, cfg.gripper_keep, previous_grip, generator, cfg.gripper_steps == "one", cfg.motion_hold, fixed,
+        cfg.gripper_latch,
+    )  # fmt: skip
     # 2-3. Each member rolls its f_T L steps from z_t through each and scores the predicted z_{t+L}
     # (the m1 actions of Eq. 5's maximum drawn once too); a candidate's score is their mean.
     actions = space.normalize(seqs)

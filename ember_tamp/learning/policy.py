@@ -144,12 +144,9 @@ class EmberPolicy:
         the hand has let go.
         """
         mpc = self.cfg.mpc
-        drawn = self.space.sample_sequences(
-            1, 1, mpc.gripper_keep, self.grip, self.generator, fixed_wrist=mpc.wrist == "fixed"
-        )
-        if mpc.gripper_latch:
-            self.space.latch(drawn, self.grip)
-        random: np.ndarray = drawn[0, 0].numpy()
+        random: np.ndarray = self.space.sample_sequences(
+            1, 1, mpc.gripper_keep, self.grip, self.generator, fixed_wrist=mpc.wrist == "fixed", latch=mpc.gripper_latch
+        )[0, 0].numpy()
         if mpc.gripper_steps == "one" and self.grip is not None:
             random[4] = self.grip
         self._executed(float(random[4]))

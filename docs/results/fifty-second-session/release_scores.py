@@ -42,8 +42,9 @@ def split(
 ) -> tuple[float, float, bool] | None:
     """(best letting-go score, best holding score, whether the best candidate opens at once) at z (1, d)."""
     space, m0, L = ActionSpace(), cfg.mpc.m0, cfg.mpc.L
-    seqs = space.sample_sequences(m0, L, cfg.mpc.gripper_keep, 1.0, g, hold, fixed_wrist=cfg.mpc.wrist == "fixed")
-    space.latch(seqs, 1.0)
+    seqs = space.sample_sequences(
+        m0, L, cfg.mpc.gripper_keep, 1.0, g, hold, fixed_wrist=cfg.mpc.wrist == "fixed", latch=True
+    )
     a = space.normalize(seqs)
     with torch.no_grad():
         z_L = model.dynamics(stage).rollout(z.expand(m0, -1), a)[:, -1]
